@@ -1,0 +1,1 @@
+g2dp_library(evaluation DEPS g2dp_core)

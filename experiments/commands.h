@@ -1,0 +1,18 @@
+// The g2dp command line: every subcommand group adds itself to the CLI11 app through one
+// function, listed in BuiltinCommands() (commands.cc). A new subcommand is a new file plus one
+// line there.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <vector>
+
+namespace g2dp {
+
+using CommandAdder = void (*)(CLI::App& app);
+
+void AddVersionCommand(CLI::App& app);
+
+// Every built-in subcommand group, in --help order.
+std::vector<CommandAdder> BuiltinCommands();
+
+}  // namespace g2dp

@@ -1,0 +1,1 @@
+g2dp_library(guidance DEPS g2dp_core g2dp_occupancy g2dp_evaluation)

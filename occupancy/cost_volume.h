@@ -1,0 +1,78 @@
+// The spatio-temporal cost volume psi_tau(x, y), tau = 1..T, in the ego frame of one planning
+// call (x forward, y left, origin at the rear axle), shared read-only by guidance and refiners as
+// std::shared_ptr<const CostVolume>.
+//
+//   psi_tau = gamma * O_tau + (1 - gamma) * R          (paper eq. fused-cost-grid)
+//
+// Grid geometry: cell (i, j), i along x in [0, size_x), j along y in [0, size_y), has its centre
+// at (origin_x + (i + 0.5) res, origin_y + (j + 0.5) res). Slice tau is stored row-major with
+// j as the row: data[(tau - 1) * size_y * size_x + j * size_x + i].
+//
+// Queries: bilinear interpolation between the four surrounding cell centres, returning the value
+// and its spatial gradient from one call. A query whose four-cell stencil is not inside the grid
+// (closer than half a cell to the border, or outside) returns cost 1 with zero gradient: the
+// outside is treated as unknown and maximally costly, and no memory outside the grid is read.
+// Fractional tau interpolates linearly between slices floor(tau) and ceil(tau), clamped to [1, T].
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace g2dp {
+
+struct GridSpec {
+  int size_x = 200;        // cells along x (forward)
+  int size_y = 200;        // cells along y (left)
+  double resolution = 0.5;  // m per cell
+  double origin_x = -50.0;  // ego-frame x of the grid's lower edge
+  double origin_y = -50.0;  // ego-frame y of the grid's lower edge
+
+  int cells() const { return size_x * size_y; }
+  double CellCenterX(int i) const { return origin_x + (i + 0.5) * resolution; }
+  double CellCenterY(int j) const { return origin_y + (j + 0.5) * resolution; }
+  bool IsValid(std::string* error) const;
+};
+
+// A value and its gradient d/dx, d/dy (per metre) at one query point.
+struct CostSample {
+  double value = 1.0;
+  double d_dx = 0.0;
+  double d_dy = 0.0;
+};
+
+class CostVolume {
+ public:
+  // T slices spaced slice_dt seconds apart; slice tau is at time tau * slice_dt after the call.
+  CostVolume(GridSpec spec, int num_slices, double slice_dt);
+
+  const GridSpec& spec() const { return spec_; }
+  int num_slices() const { return num_slices_; }
+  double slice_dt() const { return slice_dt_; }
+  // Mutable / read-only access to slice tau (1-based).
+  float* slice(int tau) { return data_.data() + static_cast<size_t>(tau - 1) * spec_.cells(); }
+  const float* slice(int tau) const {
+    return data_.data() + static_cast<size_t>(tau - 1) * spec_.cells();
+  }
+  float At(int tau, int i, int j) const { return slice(tau)[j * spec_.size_x + i]; }
+
+  // Bilinear value and gradient of slice `tau` (fractional allowed, see above) at ego-frame (x, y).
+  CostSample Query(double tau, double x, double y) const;
+  // The same at time t seconds after the planning call (tau = t / slice_dt).
+  CostSample QueryAtTime(double t, double x, double y) const { return Query(t / slice_dt_, x, y); }
+
+ private:
+  CostSample QuerySlice(int tau, double x, double y) const;
+  GridSpec spec_;
+  int num_slices_;
+  double slice_dt_;
+  std::vector<float> data_;
+};
+
+// psi_tau = gamma O_tau + (1 - gamma) R for every slice. `occupancy` holds T slices laid out as
+// CostVolume's data, `route_map` one slice; both on `spec`.
+std::shared_ptr<const CostVolume> FuseCostVolume(const GridSpec& spec, const std::vector<float>& occupancy,
+                                                 int num_slices, const std::vector<float>& route_map,
+                                                 double gamma, double slice_dt);
+
+}  // namespace g2dp

@@ -1,0 +1,28 @@
+# One test executable per folder: tests/<folder>/*_test.cc -> g2dp_<folder>_tests.
+include(GoogleTest)
+set(G2DP_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Recorded driving data (read in place, never copied)")
+
+function(g2dp_tests folder)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc
+       ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_util.cc)
+  if(NOT test_sources)
+    return()
+  endif()
+  add_executable(g2dp_${folder}_tests ${test_sources})
+  target_link_libraries(g2dp_${folder}_tests PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+  target_include_directories(g2dp_${folder}_tests PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(g2dp_${folder}_tests PRIVATE
+      G2DP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" G2DP_SHARED_DATA_DIR="${G2DP_SHARED_DATA_DIR}")
+  gtest_discover_tests(g2dp_${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
+                       DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endfunction()
+
+g2dp_tests(core g2dp_core)
+g2dp_tests(scenarios g2dp_scenarios g2dp_evaluation)
+g2dp_tests(evaluation g2dp_evaluation g2dp_scenarios)
+g2dp_tests(occupancy g2dp_occupancy g2dp_scenarios)
+g2dp_tests(guidance g2dp_guidance g2dp_scenarios)
+g2dp_tests(diffusion g2dp_diffusion g2dp_scenarios)
+g2dp_tests(refine g2dp_refine g2dp_scenarios)
+g2dp_tests(experiments g2dp_experiments)
