@@ -6,6 +6,15 @@
 
 namespace g2dp {
 
+CLI::App* GroupCommand(CLI::App& app, const std::string& name, const std::string& description) {
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    if (sub->get_name() == name) return sub;
+  }
+  CLI::App* group = app.add_subcommand(name, description);
+  group->require_subcommand(1);
+  return group;
+}
+
 void AddVersionCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("version", "Print the build's git revision and machine");
   cmd->callback([] {

@@ -4,11 +4,16 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <string>
 #include <vector>
 
 namespace g2dp {
 
 using CommandAdder = void (*)(CLI::App& app);
+
+// The subcommand group `name` (e.g. "scenarios", "train", "eval"), created on first use, so that
+// several files can add subcommands to one group without knowing about each other.
+CLI::App* GroupCommand(CLI::App& app, const std::string& name, const std::string& description);
 
 void AddVersionCommand(CLI::App& app);
 
