@@ -62,10 +62,13 @@ class WeightedSum : public EnergyTerm {
  private:
   std::vector<Entry> terms_;
   mutable std::vector<double> last_values_;
+  mutable TrajectoryGradient scratch_;  // one term's gradient, reused across calls
 };
 
-// E(x) = sum_k w_k (|p_k - r_k|^2 + (theta_k - theta_ref_k)^2), a reference-tracking term used to
-// test the energy layer and available as `tracking` to refiners.
+// E(x) = sum_k w_k (|p_k - r_k|^2 + wrap(theta_k - theta_ref_k)^2), a reference-tracking term used
+// to test the energy layer and available as `tracking` to refiners. Empty `weights` means all 1;
+// otherwise one weight per reference pose (std::invalid_argument if not). Evaluate returns false
+// when x and the reference differ in size.
 class QuadraticEnergy : public EnergyTerm {
  public:
   QuadraticEnergy(Trajectory reference, std::vector<double> weights);
@@ -93,6 +96,7 @@ struct GradientCheckResult {
 // pre-filled with a sentinel.
 GradientCheckResult CheckEnergyGradient(const EnergyTerm& term, const Trajectory& x,
                                         double h = 1e-5, double abs_tol = 1e-5,
-                                        double rel_tol = 1e-3);
+                                        double rel_tol = 1e-3,
+                                        const std::vector<int>& fixed_poses = {});
 
 }  // namespace g2dp

@@ -8,7 +8,7 @@
 
 namespace g2dp {
 
-// SplitMix64 finaliser: a well-mixed 64-bit hash of x.
+// One SplitMix64 step: z = x + 0x9e3779b97f4a7c15, then the SplitMix64 finaliser (a bijection).
 std::uint64_t Mix64(std::uint64_t x);
 // FNV-1a of a string, mixed.
 std::uint64_t HashString(std::string_view text);
