@@ -34,7 +34,6 @@ ConfigNode ConfigNode::FromString(const std::string& yaml, const std::string& so
     throw ConfigError(source + ": malformed YAML: " + e.what());
   }
   if (!node || node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
-  if (!node.IsMap()) throw ConfigError(source + ": the top level must be a map of options");
   return ConfigNode(node, source);
 }
 
@@ -57,6 +56,8 @@ void ConfigNode::ApplyOverride(const std::string& assignment) {
     throw ConfigError("override '" + assignment + "': malformed value: " + e.what());
   }
   if (!node_ || node_.IsNull()) node_ = YAML::Node(YAML::NodeType::Map);
+  if (!node_.IsMap())
+    throw ConfigError("override '" + assignment + "': " + Where("") + " is not a map");
   YAML::Node cursor = node_;
   std::string walked = path_;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {

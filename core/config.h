@@ -61,7 +61,9 @@ class ConfigNode {
   YAML::Node& yaml() { return node_; }
   const std::string& source() const { return source_; }
   const std::string& path() const { return path_; }
-  std::string PathOf(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::string PathOf(const std::string& key) const {
+    return path_.empty() ? key : path_ + "." + key;
+  }
   // "file: field 'a.b' ..." prefix for error messages.
   std::string Where(const std::string& key) const;
 
@@ -82,8 +84,9 @@ struct HasVisit<T, std::void_t<decltype(std::declval<T&>().Visit(std::declval<in
 template <typename T, typename = void>
 struct HasIsValid : std::false_type {};
 template <typename T>
-struct HasIsValid<T, std::void_t<decltype(std::declval<const T&>().IsValid(
-                          std::declval<std::string*>()))>> : std::true_type {};
+struct HasIsValid<
+    T, std::void_t<decltype(std::declval<const T&>().IsValid(std::declval<std::string*>()))>>
+    : std::true_type {};
 
 template <typename T>
 T ReadScalar(const ConfigNode& parent, const std::string& key) {

@@ -40,7 +40,8 @@ class WaypointEnergy : public EnergyTerm {
   virtual double ValueAtWaypoint(int k, const Pose2& pose, double* grad) const = 0;
 };
 
-// E(x) = sum_i w_i E_i(x). Evaluate() also records each term's last value for reporting.
+// E(x) = sum_i w_i E_i(x). Evaluate() also records each term's last value for reporting, so one
+// WeightedSum must not be evaluated from several threads at once (give each worker its own).
 class WeightedSum : public EnergyTerm {
  public:
   struct Entry {

@@ -12,12 +12,6 @@ constexpr double kBoundaryEps = 1e-9;
 
 double Cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-// Half-extent of a box projected on the unit axis n.
-double ProjectedRadius(const OrientedBox& box, const Vec2& n) {
-  return 0.5 * box.length * std::abs(box.Forward().dot(n)) +
-         0.5 * box.width * std::abs(box.Left().dot(n));
-}
-
 // Orientation of c relative to the directed line a -> b: +1 left, -1 right, 0 collinear.
 int Orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
   const double cross = Cross(b - a, c - a);
@@ -86,11 +80,15 @@ Polygon OrientedBox::AsPolygon() const {
 }
 
 double SignedDistance(const OrientedBox& a, const OrientedBox& b) {
-  const Vec2 axes[4] = {a.Forward(), a.Left(), b.Forward(), b.Left()};
+  const Vec2 fa = a.Forward(), la = a.Left(), fb = b.Forward(), lb = b.Left();
   const Vec2 delta = b.center - a.center;
+  // Half-extent of a box with axes (f, l) projected on the unit axis n.
+  auto radius = [](const OrientedBox& box, const Vec2& f, const Vec2& l, const Vec2& n) {
+    return 0.5 * box.length * std::abs(f.dot(n)) + 0.5 * box.width * std::abs(l.dot(n));
+  };
   double d = -std::numeric_limits<double>::infinity();
-  for (const Vec2& n : axes) {
-    const double gap = std::abs(delta.dot(n)) - (ProjectedRadius(a, n) + ProjectedRadius(b, n));
+  for (const Vec2& n : {fa, la, fb, lb}) {
+    const double gap = std::abs(delta.dot(n)) - (radius(a, fa, la, n) + radius(b, fb, lb, n));
     d = std::max(d, gap);
   }
   return d;
@@ -126,7 +124,14 @@ bool Contains(const Polygon& polygon, const Vec2& point) {
   for (size_t i = 0, j = n - 1; i < n; j = i++) {
     const Vec2& pi = polygon[i];
     const Vec2& pj = polygon[j];
-    if (DistanceToSegment(point, pj, pi) <= kBoundaryEps) return true;
+    // Boundary test only for edges whose bounding box holds the point (cheap rejection).
+    if (point.x() >= std::min(pi.x(), pj.x()) - kBoundaryEps &&
+        point.x() <= std::max(pi.x(), pj.x()) + kBoundaryEps &&
+        point.y() >= std::min(pi.y(), pj.y()) - kBoundaryEps &&
+        point.y() <= std::max(pi.y(), pj.y()) + kBoundaryEps &&
+        DistanceToSegment(point, pj, pi) <= kBoundaryEps) {
+      return true;
+    }
     if ((pi.y() > point.y()) != (pj.y() > point.y())) {
       const double x_cross = pj.x() + (point.y() - pj.y()) * (pi.x() - pj.x()) / (pi.y() - pj.y());
       if (point.x() < x_cross) inside = !inside;

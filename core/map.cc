@@ -59,7 +59,21 @@ Polygon Lane::AsPolygon() const {
 
 void Map::BuildIndex() {
   lane_index_.clear();
-  for (size_t i = 0; i < lanes.size(); ++i) lane_index_[lanes[i].id] = static_cast<int>(i);
+  lane_areas_.clear();
+  lane_areas_.reserve(lanes.size());
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    lane_index_[lanes[i].id] = static_cast<int>(i);
+    LaneArea area;
+    area.polygon = lanes[i].AsPolygon();
+    if (!area.polygon.empty()) {
+      area.min = area.max = area.polygon.front();
+      for (const Vec2& p : area.polygon) {
+        area.min = area.min.cwiseMin(p);
+        area.max = area.max.cwiseMax(p);
+      }
+    }
+    lane_areas_.push_back(std::move(area));
+  }
 }
 
 const Lane* Map::FindLane(int id) const {
@@ -76,8 +90,20 @@ const Lane* Map::FindLane(int id) const {
 
 std::vector<int> Map::LanesContaining(const Vec2& point) const {
   std::vector<int> ids;
-  for (const Lane& lane : lanes) {
-    if (Contains(lane.AsPolygon(), point)) ids.push_back(lane.id);
+  if (lane_areas_.size() != lanes.size()) {  // no index: compute polygons on the fly
+    for (const Lane& lane : lanes) {
+      if (Contains(lane.AsPolygon(), point)) ids.push_back(lane.id);
+    }
+    return ids;
+  }
+  constexpr double kEps = 1e-9;
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    const LaneArea& area = lane_areas_[i];
+    if (area.polygon.empty() || (point.array() < area.min.array() - kEps).any() ||
+        (point.array() > area.max.array() + kEps).any()) {
+      continue;
+    }
+    if (Contains(area.polygon, point)) ids.push_back(lanes[i].id);
   }
   return ids;
 }

@@ -27,7 +27,7 @@ struct Lane {
   double speed_limit = 0.0;  // m/s; 0 means unknown
   std::vector<int> predecessors;
   std::vector<int> successors;
-  int left_neighbor = -1;   // adjacent lane in the same direction, -1 if none
+  int left_neighbor = -1;  // adjacent lane in the same direction, -1 if none
   int right_neighbor = -1;
   bool is_connector = false;
   int roadblock_id = -1;
@@ -72,7 +72,9 @@ class Map {
   std::vector<Polygon> drivable_area;  // union of these polygons is drivable
   std::vector<TrafficLight> traffic_lights;
 
-  // Rebuilds the id -> index table; call after editing `lanes`.
+  // Rebuilds the id -> index table and caches each lane's polygon and bounding box (used by
+  // LanesContaining); call after editing `lanes`. Without it (or after adding / removing lanes)
+  // queries fall back to computing polygons on the fly.
   void BuildIndex();
   // Lane by id; nullptr when unknown.
   const Lane* FindLane(int id) const;
@@ -87,7 +89,13 @@ class Map {
   TrafficLightState LightState(int lane_id, int frame) const;
 
  private:
+  struct LaneArea {
+    Polygon polygon;
+    Vec2 min = Vec2::Zero();  // axis-aligned bounding box
+    Vec2 max = Vec2::Zero();
+  };
   std::map<int, int> lane_index_;
+  std::vector<LaneArea> lane_areas_;  // parallel to `lanes` after BuildIndex
 };
 
 }  // namespace g2dp

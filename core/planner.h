@@ -25,9 +25,9 @@ struct ObservedAgent {
 };
 
 struct PlannerInput {
-  int frame = 0;       // scenario frame of the current step
-  double time = 0.0;   // s since the scenario start
-  EgoState ego;        // current ego state
+  int frame = 0;                      // scenario frame of the current step
+  double time = 0.0;                  // s since the scenario start
+  EgoState ego;                       // current ego state
   std::vector<EgoState> ego_history;  // oldest first, last = current
   std::vector<ObservedAgent> agents;  // agents valid at the current frame
   const Map* map = nullptr;

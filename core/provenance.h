@@ -18,6 +18,7 @@ struct Provenance {
 
 Provenance CurrentProvenance(const std::string& command_line = "");
 // {"git_revision":..., ..., "config": <resolved config>}.
-nlohmann::json ProvenanceJson(const Provenance& provenance, const std::string& resolved_config_yaml);
+nlohmann::json ProvenanceJson(const Provenance& provenance,
+                              const std::string& resolved_config_yaml);
 
 }  // namespace g2dp

@@ -27,7 +27,8 @@ class Registry {
 
   // Registers a factory; registering a name twice is an error.
   void Register(const std::string& name, std::string doc, Factory factory) {
-    if (entries_.count(name)) throw std::invalid_argument(kind_ + " '" + name + "' registered twice");
+    if (entries_.count(name))
+      throw std::invalid_argument(kind_ + " '" + name + "' registered twice");
     entries_[name] = Entry{std::move(doc), std::move(factory)};
   }
 

@@ -16,7 +16,7 @@ namespace g2dp {
 // The route is an ordered list of lane ids (lanes and connectors) from the ego start to the goal.
 struct Route {
   std::vector<int> lane_ids;
-  Pose2 goal;                  // goal pose (rear axle)
+  Pose2 goal;                          // goal pose (rear axle)
   std::optional<Polygon> goal_region;  // optional region the ego should reach
 };
 
@@ -34,7 +34,7 @@ struct Scenario {
   Map map;
   std::vector<Agent> agents;
   VehicleParameters ego_vehicle;
-  EgoState ego_initial;             // ego at the start frame
+  EgoState ego_initial;              // ego at the start frame
   std::vector<EgoState> expert_log;  // one per frame when known, empty otherwise
   Route route;
 

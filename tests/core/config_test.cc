@@ -197,7 +197,10 @@ TEST(ConfigTest, FileErrorsNameTheFile) {
   EXPECT_EQ(good.source(), path);
   EXPECT_EQ(ReadOptions<OuterOptions>(good).steps, 7);
   std::remove(path.c_str());
-  EXPECT_THROW(ConfigNode::FromString("- 1\n- 2\n"), ConfigError);  // top level not a map
+  // A non-map document loads, but cannot be read as options.
+  const ConfigNode list = ConfigNode::FromString("- 1\n- 2\n", "list.yaml");
+  EXPECT_FALSE(list.IsMap());
+  EXPECT_THROW(ReadOptions<OuterOptions>(list), ConfigError);
 }
 
 }  // namespace

@@ -68,6 +68,12 @@ TEST(MapTest, LanesContaining) {
   EXPECT_EQ(map.LanesContaining({10, 3}), std::vector<int>({2}));
   EXPECT_EQ(map.LanesContaining({10, 2}), std::vector<int>({1, 2}));  // shared boundary
   EXPECT_TRUE(map.LanesContaining({10, 9}).empty());
+  Map unindexed = TwoWayRoad();
+  unindexed.lanes.push_back(unindexed.lanes[0]);  // index now stale: computed on the fly
+  unindexed.lanes.back().id = 5;
+  EXPECT_EQ(unindexed.LanesContaining({10, 1}), std::vector<int>({1, 5}));
+  unindexed.BuildIndex();
+  EXPECT_EQ(unindexed.LanesContaining({10, 1}), std::vector<int>({1, 5}));
 }
 
 TEST(MapTest, NearestLanePrefersAgreeingHeading) {
