@@ -7,12 +7,9 @@
 
 namespace g2dp {
 
-Polyline::Polyline(std::vector<Vec2> points) {
-  points_.reserve(points.size());
-  for (const Vec2& p : points) {
-    if (!points_.empty() && (p - points_.back()).norm() <= 1e-12) continue;
-    points_.push_back(p);
-  }
+Polyline::Polyline(std::vector<Vec2> points) : points_(std::move(points)) {
+  const auto same = [](const Vec2& a, const Vec2& b) { return (a - b).norm() <= 1e-12; };
+  points_.erase(std::unique(points_.begin(), points_.end(), same), points_.end());
   arc_lengths_.reserve(points_.size());
   double s = 0.0;
   for (size_t i = 0; i < points_.size(); ++i) {
