@@ -26,11 +26,6 @@ bool BoxesOverlap(const OrientedBox& a, const OrientedBox& b, double tolerance) 
   return SignedDistance(a, b) < -tolerance;
 }
 
-bool InAnyPolygon(const std::vector<Polygon>& polygons, const Vec2& p) {
-  return std::any_of(polygons.begin(), polygons.end(),
-                     [&](const Polygon& poly) { return Contains(poly, p); });
-}
-
 template <typename Area>
 bool InAnyArea(const std::vector<Area>& areas, const Vec2& p) {
   return std::any_of(areas.begin(), areas.end(),
