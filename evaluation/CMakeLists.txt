@@ -1,1 +1,1 @@
-g2dp_library(evaluation DEPS g2dp_core)
+g2dp_library(evaluation DEPS g2dp_core ZLIB::ZLIB)

@@ -1,0 +1,62 @@
+// The closed-loop simulator (nuplan_metrics.md 1.1-1.5): from the scenario's start frame, at every
+// 0.1 s step the planner sees a PlannerInput (ego and agents with a 2 s history), its trajectory
+// is recorded and tracked by the two-stage controller for one step; agents are replayed from the
+// log (non-reactive) or driven by IDM (reactive: start-frame vehicles; pedestrians and static
+// objects replayed; cyclists absent). The history of N iterations has N - 1 samples: the last
+// iteration is not propagated.
+#pragma once
+
+#include <string>
+
+#include "core/planner.h"
+#include "evaluation/controller.h"
+#include "evaluation/idm_agents.h"
+#include "evaluation/simulation_log.h"
+
+namespace g2dp {
+
+struct SimulatorOptions {
+  double duration = 15.0;    // s, capped by the scenario's length
+  int history_samples = 21;  // ego / agent history given to the planner (2 s + current)
+  ControllerOptions controller;
+  IdmOptions idm;
+  MetricOptions metrics;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("duration", duration, "simulated time (s), capped by the scenario");
+    v("history_samples", history_samples, "history samples in each PlannerInput");
+    v("controller", controller, "two-stage controller (LQR + kinematic bicycle)");
+    v("idm", idm, "reactive IDM agents");
+    v("metrics", metrics, "metric thresholds");
+  }
+  bool IsValid(std::string* error) const;
+};
+
+struct SimulationResult {
+  SimulationLog log;
+  MetricScores scores;
+};
+
+class Simulator {
+ public:
+  explicit Simulator(const SimulatorOptions& options = {});
+  // Runs one scenario. Throws std::runtime_error naming the planner and step when the planner
+  // returns an unusable trajectory (fewer than 2 poses, dt <= 0, non-finite poses).
+  SimulationLog Run(const Scenario& scenario, Planner& planner, SimulationMode mode) const;
+  // Run + metrics.
+  SimulationResult RunAndEvaluate(const Scenario& scenario, Planner& planner,
+                                  SimulationMode mode) const;
+  const SimulatorOptions& options() const { return options_; }
+
+ private:
+  SimulatorOptions options_;
+};
+
+// The ego states of the expert at every iteration of the run (start frame on); empty without log.
+std::vector<Vec2> ExpertCenters(const Scenario& scenario, int iterations);
+// All metrics of a log against the scenario (its map and expert).
+MetricScores EvaluateLog(const Scenario& scenario, const MapIndex& map, const SimulationLog& log,
+                         const MetricOptions& options = {});
+
+}  // namespace g2dp
