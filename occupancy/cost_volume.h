@@ -13,6 +13,7 @@
 // (closer than half a cell to the border, or outside) returns cost 1 with zero gradient: the
 // outside is treated as unknown and maximally costly, and no memory outside the grid is read.
 // Fractional tau interpolates linearly between slices floor(tau) and ceil(tau), clamped to [1, T].
+// Non-finite tau, x or y return a NaN value with zero gradient, so callers' finiteness checks fire.
 #pragma once
 
 #include <memory>
@@ -22,11 +23,20 @@
 namespace g2dp {
 
 struct GridSpec {
-  int size_x = 200;        // cells along x (forward)
-  int size_y = 200;        // cells along y (left)
+  int size_x = 200;         // cells along x (forward)
+  int size_y = 200;         // cells along y (left)
   double resolution = 0.5;  // m per cell
   double origin_x = -50.0;  // ego-frame x of the grid's lower edge
   double origin_y = -50.0;  // ego-frame y of the grid's lower edge
+
+  template <typename V>
+  void Visit(V& v) {
+    v("size_x", size_x, "cells along x (forward)");
+    v("size_y", size_y, "cells along y (left)");
+    v("resolution", resolution, "metres per cell");
+    v("origin_x", origin_x, "ego-frame x (m) of the grid's lower edge");
+    v("origin_y", origin_y, "ego-frame y (m) of the grid's lower edge");
+  }
 
   int cells() const { return size_x * size_y; }
   double CellCenterX(int i) const { return origin_x + (i + 0.5) * resolution; }
@@ -69,10 +79,18 @@ class CostVolume {
   std::vector<float> data_;
 };
 
+// psi_tau = gamma O_tau + (1 - gamma) R for every slice of `volume` (its spec and slice count),
+// in place, allocating nothing. Throws std::invalid_argument on wrong sizes or gamma outside [0,
+// 1].
+void FuseCostVolumeInto(const std::vector<float>& occupancy, const std::vector<float>& route_map,
+                        double gamma, CostVolume* volume);
+
 // psi_tau = gamma O_tau + (1 - gamma) R for every slice. `occupancy` holds T slices laid out as
 // CostVolume's data, `route_map` one slice; both on `spec`.
-std::shared_ptr<const CostVolume> FuseCostVolume(const GridSpec& spec, const std::vector<float>& occupancy,
-                                                 int num_slices, const std::vector<float>& route_map,
-                                                 double gamma, double slice_dt);
+std::shared_ptr<const CostVolume> FuseCostVolume(const GridSpec& spec,
+                                                 const std::vector<float>& occupancy,
+                                                 int num_slices,
+                                                 const std::vector<float>& route_map, double gamma,
+                                                 double slice_dt);
 
 }  // namespace g2dp

@@ -1,0 +1,150 @@
+#include "occupancy/bev_rasterizer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "occupancy/grid_painter.h"
+#include "occupancy/map_lookup.h"
+
+namespace g2dp {
+
+const char* StaticChannelName(int channel) {
+  static const char* kNames[kNumStaticChannels] = {"drivable_area",
+                                                   "lane_centerline",
+                                                   "lane_direction_cos",
+                                                   "lane_direction_sin",
+                                                   "lane_boundary",
+                                                   "crosswalk",
+                                                   "route",
+                                                   "red_stop_line"};
+  return channel >= 0 && channel < kNumStaticChannels ? kNames[channel] : "unknown";
+}
+
+bool BevRasterOptions::IsValid(std::string* error) const {
+  std::ostringstream why;
+  std::string grid_error;
+  if (!grid.IsValid(&grid_error)) {
+    why << "grid: " << grid_error;
+  } else if (history_frames < 1) {
+    why << "history_frames must be >= 1, got " << history_frames;
+  } else if (history_stride < 1) {
+    why << "history_stride must be >= 1, got " << history_stride;
+  } else if (shift_bits < 0 || shift_bits > 8) {
+    why << "shift_bits must be in [0, 8], got " << shift_bits;
+  } else if (!(line_width >= 0.0)) {
+    why << "line_width must be >= 0, got " << line_width;
+  }
+  if (why.str().empty()) return true;
+  if (error) *error = why.str();
+  return false;
+}
+
+BevRasterizer::BevRasterizer(BevRasterOptions options) : options_(options) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument("BevRasterOptions: " + error);
+}
+
+void BevRasterizer::Rasterize(const PlannerInput& input, BevRasters* out) const {
+  RasterizeDynamic(input, out);
+  RasterizeStatic(input, out);
+}
+
+void BevRasterizer::RasterizeDynamic(const PlannerInput& input, BevRasters* out) const {
+  const int t_hist = options_.history_frames;
+  out->grid = options_.grid;
+  out->history_frames = t_hist;
+  out->dynamic_history.assign(static_cast<size_t>(options_.DynamicPlanes()) * out->grid.cells(),
+                              0.0f);
+  GridPainter painter(options_.grid, input.ego.pose, options_.shift_bits);
+  for (const ObservedAgent& agent : input.agents) {
+    const int channel = static_cast<int>(agent.type);
+    if (agent.history.empty() || channel < 0 || channel >= kNumDynamicChannels) continue;
+    const double radius = 0.5 * std::hypot(agent.length, agent.width);
+    for (int k = 0; k < t_hist; ++k) {
+      const int index =
+          static_cast<int>(agent.history.size()) - 1 - (t_hist - 1 - k) * options_.history_stride;
+      if (index < 0) continue;
+      const AgentState& s = agent.history[index];
+      if (!s.valid || !painter.MayTouch(s.position(), radius)) continue;
+      OrientedBox box{s.position(), s.heading, agent.length, agent.width};
+      cv::Mat plane = painter.Wrap(out->DynamicPlane(channel, k));
+      painter.FillBox(plane, box, 1.0);
+    }
+  }
+}
+
+namespace {
+
+void DrawLaneDirection(GridPainter& painter, const Lane& lane, double ego_heading,
+                       cv::Mat& cos_plane, cv::Mat& sin_plane) {
+  const std::vector<Vec2>& pts = lane.centerline.points();
+  for (size_t k = 0; k + 1 < pts.size(); ++k) {
+    const Vec2 d = pts[k + 1] - pts[k];
+    const double rel = std::atan2(d.y(), d.x()) - ego_heading;
+    painter.DrawSegment(cos_plane, pts[k], pts[k + 1], std::cos(rel), lane.width);
+    painter.DrawSegment(sin_plane, pts[k], pts[k + 1], std::sin(rel), lane.width);
+  }
+}
+
+}  // namespace
+
+void BevRasterizer::RasterizeStatic(const PlannerInput& input, BevRasters* out) const {
+  out->grid = options_.grid;
+  out->history_frames = options_.history_frames;
+  out->static_map.assign(static_cast<size_t>(kNumStaticChannels) * out->grid.cells(), 0.0f);
+  if (input.map == nullptr) return;
+  const Map& map = *input.map;
+  GridPainter painter(options_.grid, input.ego.pose, options_.shift_bits);
+  auto plane = [&](int c) { return painter.Wrap(out->StaticPlane(c)); };
+  cv::Mat drivable = plane(kDrivableArea), centerline = plane(kLaneCenterline);
+  cv::Mat dir_cos = plane(kLaneDirectionCos), dir_sin = plane(kLaneDirectionSin);
+  cv::Mat boundary = plane(kLaneBoundary), crosswalk = plane(kCrosswalk);
+  cv::Mat route = plane(kRoute), stop = plane(kRedStopLine);
+  const double line = options_.line_width;
+
+  for (const Polygon& area : map.drivable_area) {
+    if (painter.MayTouch(area, 0.0)) painter.FillPolygon(drivable, area, 1.0);
+  }
+  for (const Lane& lane : map.lanes) {
+    if (!painter.MayTouch(lane.centerline.points(), lane.width)) continue;
+    painter.FillPolygon(drivable, lane.AsPolygon(), 1.0);
+    DrawLaneDirection(painter, lane, input.ego.pose.heading, dir_cos, dir_sin);
+  }
+  // Lines go on top of the direction bands so that every lane's own line is visible.
+  for (const Lane& lane : map.lanes) {
+    if (!painter.MayTouch(lane.centerline.points(), lane.width)) continue;
+    painter.DrawPolyline(centerline, lane.centerline.points(), 1.0, line);
+    painter.DrawPolyline(boundary, lane.left_boundary, 1.0, line);
+    painter.DrawPolyline(boundary, lane.right_boundary, 1.0, line);
+  }
+  for (const Crosswalk& cw : map.crosswalks) {
+    if (painter.MayTouch(cw.polygon, 0.0)) painter.FillPolygon(crosswalk, cw.polygon, 1.0);
+  }
+  if (input.route != nullptr) {
+    for (int id : input.route->lane_ids) {
+      const Lane* lane = FindLaneById(map, id);
+      if (lane && painter.MayTouch(lane->centerline.points(), lane->width)) {
+        painter.FillPolygon(route, lane->AsPolygon(), 1.0);
+      }
+    }
+  }
+  for (const TrafficLight& light : map.traffic_lights) {
+    if (input.frame < 0 || input.frame >= static_cast<int>(light.states.size()) ||
+        light.states[input.frame] != TrafficLightState::kRed) {
+      continue;
+    }
+    double width = 0.0;
+    for (int id : light.lane_ids) {
+      if (const Lane* lane = FindLaneById(map, id)) width = std::max(width, lane->width);
+    }
+    if (width == 0.0) width = 3.5;
+    const Vec2 across(-std::sin(light.stop_line_heading), std::cos(light.stop_line_heading));
+    const Vec2 a = light.stop_line_center - 0.5 * width * across;
+    const Vec2 b = light.stop_line_center + 0.5 * width * across;
+    painter.DrawSegment(stop, a, b, 1.0, line);
+  }
+}
+
+}  // namespace g2dp

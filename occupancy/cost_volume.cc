@@ -1,0 +1,125 @@
+#include "occupancy/cost_volume.h"
+
+#include <cassert>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace g2dp {
+
+bool GridSpec::IsValid(std::string* error) const {
+  std::ostringstream why;
+  if (size_x < 2 || size_y < 2) {
+    why << "grid size must be at least 2 x 2, got " << size_x << " x " << size_y;
+  } else if (!(resolution > 0.0) || !std::isfinite(resolution)) {
+    why << "resolution must be a positive number of metres, got " << resolution;
+  } else if (!std::isfinite(origin_x) || !std::isfinite(origin_y)) {
+    why << "origin must be finite, got (" << origin_x << ", " << origin_y << ")";
+  } else if (static_cast<long long>(size_x) * size_y > (1LL << 28)) {
+    why << "grid of " << size_x << " x " << size_y << " cells is too large";
+  }
+  if (why.str().empty()) return true;
+  if (error) *error = why.str();
+  return false;
+}
+
+CostVolume::CostVolume(GridSpec spec, int num_slices, double slice_dt)
+    : spec_(spec), num_slices_(num_slices), slice_dt_(slice_dt) {
+  std::string error;
+  if (!spec_.IsValid(&error)) throw std::invalid_argument("CostVolume: " + error);
+  if (num_slices < 1) {
+    throw std::invalid_argument("CostVolume: num_slices must be >= 1, got " +
+                                std::to_string(num_slices));
+  }
+  if (!(slice_dt > 0.0) || !std::isfinite(slice_dt)) {
+    throw std::invalid_argument("CostVolume: slice_dt must be > 0, got " +
+                                std::to_string(slice_dt));
+  }
+  data_.assign(static_cast<size_t>(num_slices) * spec_.cells(), 0.0f);
+}
+
+// Continuous cell coordinate fx = (x - origin_x) / res - 0.5 puts cell centres at integers; the
+// stencil {i0, i0 + 1} is inside when fx is in [0, size_x - 1] (i0 = size_x - 2 at the far edge).
+CostSample CostVolume::QuerySlice(int tau, double x, double y) const {
+  assert(tau >= 1 && tau <= num_slices_);
+  const double inv_res = 1.0 / spec_.resolution;
+  const double fx = (x - spec_.origin_x) * inv_res - 0.5;
+  const double fy = (y - spec_.origin_y) * inv_res - 0.5;
+  const double max_x = spec_.size_x - 1;
+  const double max_y = spec_.size_y - 1;
+  if (!(fx >= 0.0 && fx <= max_x && fy >= 0.0 && fy <= max_y)) return CostSample{};
+  const int i0 = std::min(static_cast<int>(fx), spec_.size_x - 2);
+  const int j0 = std::min(static_cast<int>(fy), spec_.size_y - 2);
+  const double a = fx - i0;
+  const double b = fy - j0;
+  const float* row0 = slice(tau) + static_cast<size_t>(j0) * spec_.size_x + i0;
+  const float* row1 = row0 + spec_.size_x;
+  const double v00 = row0[0], v10 = row0[1], v01 = row1[0], v11 = row1[1];
+  CostSample s;
+  s.value = (1.0 - b) * ((1.0 - a) * v00 + a * v10) + b * ((1.0 - a) * v01 + a * v11);
+  s.d_dx = ((1.0 - b) * (v10 - v00) + b * (v11 - v01)) * inv_res;
+  s.d_dy = ((1.0 - a) * (v01 - v00) + a * (v11 - v10)) * inv_res;
+  return s;
+}
+
+CostSample CostVolume::Query(double tau, double x, double y) const {
+  if (!std::isfinite(tau) || !std::isfinite(x) || !std::isfinite(y)) {
+    CostSample nan;
+    nan.value = std::numeric_limits<double>::quiet_NaN();
+    return nan;
+  }
+  if (tau <= 1.0) return QuerySlice(1, x, y);
+  if (tau >= num_slices_) return QuerySlice(num_slices_, x, y);
+  const int t0 = static_cast<int>(tau);
+  const double w = tau - t0;
+  const CostSample s0 = QuerySlice(t0, x, y);
+  if (w == 0.0) return s0;
+  const CostSample s1 = QuerySlice(t0 + 1, x, y);
+  CostSample s;
+  s.value = (1.0 - w) * s0.value + w * s1.value;
+  s.d_dx = (1.0 - w) * s0.d_dx + w * s1.d_dx;
+  s.d_dy = (1.0 - w) * s0.d_dy + w * s1.d_dy;
+  return s;
+}
+
+void FuseCostVolumeInto(const std::vector<float>& occupancy, const std::vector<float>& route_map,
+                        double gamma, CostVolume* volume) {
+  const size_t cells = volume->spec().cells();
+  const size_t slices = volume->num_slices();
+  if (occupancy.size() != cells * slices) {
+    throw std::invalid_argument("FuseCostVolume: occupancy has " +
+                                std::to_string(occupancy.size()) + " values, expected " +
+                                std::to_string(cells * slices) + " (slices x cells)");
+  }
+  if (route_map.size() != cells) {
+    throw std::invalid_argument("FuseCostVolume: route map has " +
+                                std::to_string(route_map.size()) + " values, expected " +
+                                std::to_string(cells));
+  }
+  if (!(gamma >= 0.0 && gamma <= 1.0)) {
+    throw std::invalid_argument("FuseCostVolume: gamma must be in [0, 1], got " +
+                                std::to_string(gamma));
+  }
+  const float g = static_cast<float>(gamma);
+  const float h = static_cast<float>(1.0 - gamma);
+  const float* o = occupancy.data();
+  const float* r = route_map.data();
+  for (size_t tau = 1; tau <= slices; ++tau) {
+    float* out = volume->slice(static_cast<int>(tau));
+    const float* o_tau = o + (tau - 1) * cells;
+    for (size_t c = 0; c < cells; ++c) out[c] = g * o_tau[c] + h * r[c];
+  }
+}
+
+std::shared_ptr<const CostVolume> FuseCostVolume(const GridSpec& spec,
+                                                 const std::vector<float>& occupancy,
+                                                 int num_slices,
+                                                 const std::vector<float>& route_map, double gamma,
+                                                 double slice_dt) {
+  auto volume = std::make_shared<CostVolume>(spec, num_slices, slice_dt);
+  FuseCostVolumeInto(occupancy, route_map, gamma, volume.get());
+  return volume;
+}
+
+}  // namespace g2dp

@@ -1,0 +1,126 @@
+#include "occupancy/grid_painter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace g2dp {
+
+GridPainter::GridPainter(const GridSpec& grid, const Pose2& ego, int shift_bits)
+    : grid_(grid),
+      ego_(ego),
+      shift_bits_(shift_bits),
+      scale_(std::ldexp(1.0, shift_bits)),
+      cos_(std::cos(ego.heading)),
+      sin_(std::sin(ego.heading)) {
+  const double half_x = 0.5 * grid.size_x * grid.resolution;
+  const double half_y = 0.5 * grid.size_y * grid.resolution;
+  grid_center_global_ = ToGlobal(ego, Vec2(grid.origin_x + half_x, grid.origin_y + half_y));
+  grid_radius_ = std::hypot(half_x, half_y);
+}
+
+cv::Point2d GridPainter::ToPixel(const Vec2& global) const {
+  const double dx = global.x() - ego_.x;
+  const double dy = global.y() - ego_.y;
+  const double lx = cos_ * dx + sin_ * dy;
+  const double ly = -sin_ * dx + cos_ * dy;
+  return {(lx - grid_.origin_x) / grid_.resolution - 0.5,
+          (ly - grid_.origin_y) / grid_.resolution - 0.5};
+}
+
+cv::Point GridPainter::ToFixed(const Vec2& global) const {
+  const cv::Point2d p = ToPixel(global);
+  // Clamp far-away vertices so fixed-point coordinates cannot overflow; clipping is unaffected
+  // for the grid sizes GridSpec allows.
+  const double limit = 1 << 20;
+  return {static_cast<int>(std::lround(std::clamp(p.x, -limit, limit) * scale_)),
+          static_cast<int>(std::lround(std::clamp(p.y, -limit, limit) * scale_))};
+}
+
+bool GridPainter::MayTouch(const Vec2& center, double radius) const {
+  return (center - grid_center_global_).norm() <= grid_radius_ + radius;
+}
+
+bool GridPainter::MayTouch(const std::vector<Vec2>& points, double margin) const {
+  if (points.empty()) return false;
+  Vec2 lo = points[0], hi = points[0];
+  for (const Vec2& p : points) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vec2 c = grid_center_global_;
+  const double dx = std::max({lo.x() - c.x(), 0.0, c.x() - hi.x()});
+  const double dy = std::max({lo.y() - c.y(), 0.0, c.y() - hi.y()});
+  return std::hypot(dx, dy) <= grid_radius_ + margin;
+}
+
+void GridPainter::FillPolygon(cv::Mat& image, const Polygon& global, double value) {
+  if (global.size() < 3) return;
+  pixels_.clear();
+  for (const Vec2& p : global) pixels_.push_back(ToPixel(p));
+  FillPixelPolygon(image, pixels_, static_cast<float>(value));
+}
+
+void GridPainter::FillBox(cv::Mat& image, const OrientedBox& box, double value) {
+  pixels_.clear();
+  for (const Vec2& p : box.Corners()) pixels_.push_back(ToPixel(p));
+  FillPixelPolygon(image, pixels_, static_cast<float>(value));
+}
+
+void GridPainter::FillPixelPolygon(cv::Mat& image, const std::vector<cv::Point2d>& polygon,
+                                   float value) {
+  if (polygon.size() < 3) return;
+  double v_min = polygon[0].y, v_max = polygon[0].y;
+  for (const cv::Point2d& p : polygon) {
+    v_min = std::min(v_min, p.y);
+    v_max = std::max(v_max, p.y);
+  }
+  const int rows = image.rows, cols = image.cols;
+  const int j0 = std::max(0, static_cast<int>(std::ceil(v_min)));
+  const int j1 = std::min(rows - 1, static_cast<int>(std::ceil(v_max)) - 1);
+  const size_t n = polygon.size();
+  for (int j = j0; j <= j1; ++j) {
+    const double y = j;
+    crossings_.clear();
+    for (size_t k = 0; k < n; ++k) {
+      const cv::Point2d& a = polygon[k];
+      const cv::Point2d& b = polygon[(k + 1) % n];
+      // Half-open in v: an edge counts for rows with min(a.y, b.y) <= y < max(a.y, b.y).
+      if ((a.y <= y && y < b.y) || (b.y <= y && y < a.y)) {
+        crossings_.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
+      }
+    }
+    std::sort(crossings_.begin(), crossings_.end());
+    float* row = image.ptr<float>(j);
+    for (size_t k = 0; k + 1 < crossings_.size(); k += 2) {
+      const double lo = std::max(crossings_[k], -1.0);
+      const double hi = std::min(crossings_[k + 1], static_cast<double>(cols));
+      const int i0 = std::max(0, static_cast<int>(std::ceil(lo)));
+      const int i1 = std::min(cols, static_cast<int>(std::ceil(hi)));
+      for (int i = i0; i < i1; ++i) row[i] = value;
+    }
+  }
+}
+
+int GridPainter::ThicknessPixels(double thickness_m) const {
+  return std::max(1, static_cast<int>(std::lround(thickness_m / grid_.resolution)));
+}
+
+void GridPainter::DrawPolyline(cv::Mat& image, const std::vector<Vec2>& global, double value,
+                               double thickness_m) {
+  if (global.size() < 2) return;
+  points_.clear();
+  for (const Vec2& p : global) points_.push_back(ToFixed(p));
+  const cv::Point* pts = points_.data();
+  const int n = static_cast<int>(points_.size());
+  cv::polylines(image, &pts, &n, 1, false, cv::Scalar(value), ThicknessPixels(thickness_m),
+                cv::LINE_8, shift_bits_);
+}
+
+void GridPainter::DrawSegment(cv::Mat& image, const Vec2& a, const Vec2& b, double value,
+                              double thickness_m) {
+  cv::line(image, ToFixed(a), ToFixed(b), cv::Scalar(value), ThicknessPixels(thickness_m),
+           cv::LINE_8, shift_bits_);
+}
+
+}  // namespace g2dp

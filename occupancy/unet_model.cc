@@ -1,0 +1,86 @@
+#include "occupancy/unet_model.h"
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+namespace g2dp {
+namespace {
+
+namespace F = torch::nn::functional;
+
+torch::nn::Conv2d Conv(int in, int out, int kernel, int stride = 1) {
+  return torch::nn::Conv2d(
+      torch::nn::Conv2dOptions(in, out, kernel).stride(stride).padding(kernel / 2));
+}
+
+torch::Tensor ResizeTo(const torch::Tensor& x, const torch::Tensor& like) {
+  return F::interpolate(x, F::InterpolateFuncOptions()
+                               .size(std::vector<int64_t>{like.size(2), like.size(3)})
+                               .mode(torch::kBilinear)
+                               .align_corners(false));
+}
+
+}  // namespace
+
+bool UNetOptions::IsValid(std::string* error) const {
+  std::ostringstream why;
+  if (base_channels < 1 || base_channels > 512) {
+    why << "base_channels must be in [1, 512], got " << base_channels;
+  } else if (levels < 0 || levels > 6) {
+    why << "levels must be in [0, 6], got " << levels;
+  } else if (!(prior > 0.0 && prior < 1.0)) {
+    why << "prior must be in (0, 1), got " << prior;
+  }
+  if (why.str().empty()) return true;
+  if (error) *error = why.str();
+  return false;
+}
+
+UNetImpl::UNetImpl(int in_channels, int out_channels, const UNetOptions& options) {
+  const int c = options.base_channels;
+  stem_ = register_module("stem", Conv(in_channels, c, 3, 2));
+  for (int l = 1; l <= options.levels; ++l) {
+    encoders_.push_back(register_module("enc" + std::to_string(l), Conv(c << (l - 1), c << l, 3)));
+  }
+  for (int l = options.levels; l >= 1; --l) {
+    decoders_.push_back(register_module("dec" + std::to_string(l),
+                                        Conv((c << l) + (c << (l - 1)), c << (l - 1), 3)));
+  }
+  head_conv_ = register_module("head_conv", Conv(c, c, 3));
+  head_out_ = register_module("head_out", Conv(c, out_channels, 1));
+  if (options.input_skip) {
+    skip_ = register_module("skip", Conv(in_channels, out_channels, 1));
+    torch::NoGradGuard no_grad;
+    skip_->weight.mul_(0.1);
+    skip_->bias.zero_();
+  }
+  torch::NoGradGuard no_grad;
+  head_out_->bias.fill_(std::log(options.prior / (1.0 - options.prior)));
+}
+
+torch::Tensor UNetImpl::forward(const torch::Tensor& x) {
+  std::vector<torch::Tensor> skips;
+  torch::Tensor h = torch::relu(stem_->forward(x));
+  for (auto& enc : encoders_) {
+    skips.push_back(h);
+    h = torch::relu(enc->forward(F::max_pool2d(h, F::MaxPool2dFuncOptions(2).ceil_mode(true))));
+  }
+  for (auto& dec : decoders_) {
+    const torch::Tensor skip = skips.back();
+    skips.pop_back();
+    h = torch::relu(dec->forward(torch::cat({ResizeTo(h, skip), skip}, 1)));
+  }
+  h = head_out_->forward(torch::relu(head_conv_->forward(h)));
+  h = ResizeTo(h, x);
+  if (skip_) h = h + skip_->forward(x);
+  return h;
+}
+
+void RastersToInput(const BevRasters& rasters, float* out) {
+  std::memcpy(out, rasters.dynamic_history.data(), rasters.dynamic_history.size() * sizeof(float));
+  std::memcpy(out + rasters.dynamic_history.size(), rasters.static_map.data(),
+              rasters.static_map.size() * sizeof(float));
+}
+
+}  // namespace g2dp

@@ -1,0 +1,46 @@
+// The learned occupancy predictor's network (LibTorch; this header and unet_model.cc are the only
+// occupancy files that include torch).
+//
+// Input: [B, C_in, H, W] with C_in = C_dyn * T_hist + C_stat planes (BevRasters' dynamic history
+// then static map, in their storage order). Output: logits [B, T_occ, H, W]; O = sigmoid(logits).
+//
+// Architecture, sized for 2 CPU cores (c = base_channels, L = levels):
+//   stem   conv3x3 stride 2 (C_in -> c), ReLU                         at H/2
+//   enc_l  maxpool2, conv3x3 (c 2^(l-1) -> c 2^l), ReLU, l = 1..L      at H/2^(l+1)
+//   dec_l  bilinear x2 to the skip's size, concat skip, conv3x3 (-> c 2^(l-1)), ReLU, l = L..1
+//   head   conv3x3 (c -> c), ReLU, conv1x1 (c -> T_occ) at H/2, bilinear to H x W
+//   skip   conv1x1 (C_in -> T_occ) at full resolution, added to the logits (keeps footprints
+//          sharp; optional)
+// The head's bias starts at log(prior / (1 - prior)) so that training starts from O = prior.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <string>
+#include <vector>
+
+#include "occupancy/bev_rasterizer.h"
+#include "occupancy/unet_options.h"
+
+namespace g2dp {
+
+class UNetImpl : public torch::nn::Module {
+ public:
+  UNetImpl(int in_channels, int out_channels, const UNetOptions& options);
+  // [B, C_in, H, W] -> logits [B, T_occ, H, W].
+  torch::Tensor forward(const torch::Tensor& x);
+
+ private:
+  torch::nn::Conv2d stem_{nullptr}, head_conv_{nullptr}, head_out_{nullptr}, skip_{nullptr};
+  std::vector<torch::nn::Conv2d> encoders_, decoders_;
+};
+TORCH_MODULE(UNet);
+
+inline int UNetInputChannels(const BevRasterOptions& raster) {
+  return raster.DynamicPlanes() + kNumStaticChannels;
+}
+
+// Copies the rasters into `out` (UNetInputChannels * cells floats: dynamic planes, then static).
+void RastersToInput(const BevRasters& rasters, float* out);
+
+}  // namespace g2dp

@@ -1,0 +1,189 @@
+#include "occupancy/cost_volume.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace g2dp {
+namespace {
+
+GridSpec SmallGrid() {
+  GridSpec g;
+  g.size_x = 12;
+  g.size_y = 9;
+  g.resolution = 0.5;
+  g.origin_x = -2.0;
+  g.origin_y = -3.0;
+  return g;
+}
+
+CostVolume RandomVolume(int slices, unsigned seed) {
+  CostVolume v(SmallGrid(), slices, 0.1);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int tau = 1; tau <= slices; ++tau) {
+    for (int c = 0; c < v.spec().cells(); ++c) v.slice(tau)[c] = u(rng);
+  }
+  return v;
+}
+
+TEST(CostVolumeTest, ExactValuesAtCellCentres) {
+  const CostVolume v = RandomVolume(2, 1);
+  const GridSpec& g = v.spec();
+  for (int tau = 1; tau <= 2; ++tau) {
+    for (int j = 0; j < g.size_y; ++j) {
+      for (int i = 0; i < g.size_x; ++i) {
+        const CostSample s = v.Query(tau, g.CellCenterX(i), g.CellCenterY(j));
+        EXPECT_NEAR(s.value, v.At(tau, i, j), 1e-12) << i << "," << j;
+      }
+    }
+  }
+}
+
+TEST(CostVolumeTest, LayoutIsRowMajorWithRowsAlongY) {
+  CostVolume v(SmallGrid(), 3, 0.1);
+  v.slice(2)[4 * v.spec().size_x + 7] = 0.75f;
+  EXPECT_EQ(v.At(2, 7, 4), 0.75f);
+  EXPECT_NEAR(v.Query(2, v.spec().CellCenterX(7), v.spec().CellCenterY(4)).value, 0.75, 1e-12);
+  EXPECT_EQ(v.Query(1, v.spec().CellCenterX(7), v.spec().CellCenterY(4)).value, 0.0);
+}
+
+TEST(CostVolumeTest, BilinearReproducesAnAffineFieldWithItsGradient) {
+  CostVolume v(SmallGrid(), 1, 0.1);
+  const GridSpec& g = v.spec();
+  for (int j = 0; j < g.size_y; ++j) {
+    for (int i = 0; i < g.size_x; ++i) {
+      v.slice(1)[j * g.size_x + i] =
+          static_cast<float>(0.5 + 0.25 * g.CellCenterX(i) - 0.125 * g.CellCenterY(j));
+    }
+  }
+  const CostSample s = v.Query(1, 1.1, -0.37);
+  EXPECT_NEAR(s.value, 0.5 + 0.25 * 1.1 + 0.125 * 0.37, 1e-6);
+  EXPECT_NEAR(s.d_dx, 0.25, 1e-6);
+  EXPECT_NEAR(s.d_dy, -0.125, 1e-6);
+}
+
+TEST(CostVolumeTest, GradientMatchesFiniteDifferencesAtRandomPoints) {
+  const CostVolume v = RandomVolume(3, 7);
+  const GridSpec& g = v.spec();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(g.CellCenterX(0), g.CellCenterX(g.size_x - 1));
+  std::uniform_real_distribution<double> uy(g.CellCenterY(0), g.CellCenterY(g.size_y - 1));
+  std::uniform_real_distribution<double> ut(1.0, 3.0);
+  const double h = 1e-6;
+  int checked = 0;
+  for (int n = 0; n < 500; ++n) {
+    const double x = ux(rng), y = uy(rng), tau = ut(rng);
+    // Skip points within 2h of a cell-centre line, where the bilinear field has a kink.
+    const double fx = (x - g.origin_x) / g.resolution - 0.5;
+    const double fy = (y - g.origin_y) / g.resolution - 0.5;
+    const double kink = 2 * h / g.resolution;
+    if (std::abs(fx - std::round(fx)) < kink || std::abs(fy - std::round(fy)) < kink) continue;
+    const CostSample s = v.Query(tau, x, y);
+    const double gx = (v.Query(tau, x + h, y).value - v.Query(tau, x - h, y).value) / (2 * h);
+    const double gy = (v.Query(tau, x, y + h).value - v.Query(tau, x, y - h).value) / (2 * h);
+    EXPECT_NEAR(s.d_dx, gx, 1e-5 * (1 + std::abs(gx)));
+    EXPECT_NEAR(s.d_dy, gy, 1e-5 * (1 + std::abs(gy)));
+    ++checked;
+  }
+  EXPECT_GT(checked, 400);
+}
+
+TEST(CostVolumeTest, OutsideTheStencilCostsOneWithZeroGradient) {
+  const CostVolume v = RandomVolume(1, 5);
+  const GridSpec& g = v.spec();
+  const double x_lo = g.CellCenterX(0), x_hi = g.CellCenterX(g.size_x - 1);
+  const double y_lo = g.CellCenterY(0), y_hi = g.CellCenterY(g.size_y - 1);
+  const double ym = 0.5 * (y_lo + y_hi), xm = 0.5 * (x_lo + x_hi);
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{x_lo - 1e-9, ym},
+                                                                   {x_hi + 1e-9, ym},
+                                                                   {xm, y_lo - 1e-9},
+                                                                   {xm, y_hi + 1e-9},
+                                                                   {g.origin_x, ym},
+                                                                   {-1e6, 1e6},
+                                                                   {x_hi + 100, y_hi + 100}}) {
+    const CostSample s = v.Query(1, x, y);
+    EXPECT_EQ(s.value, 1.0) << x << "," << y;
+    EXPECT_EQ(s.d_dx, 0.0);
+    EXPECT_EQ(s.d_dy, 0.0);
+  }
+  // Exactly on the half-cell margin the stencil is inside: the value is the edge cell's.
+  EXPECT_NEAR(v.Query(1, x_hi, y_hi).value, v.At(1, g.size_x - 1, g.size_y - 1), 1e-12);
+  EXPECT_NEAR(v.Query(1, x_lo, y_lo).value, v.At(1, 0, 0), 1e-12);
+}
+
+TEST(CostVolumeTest, NonFiniteQueriesReturnNaN) {
+  const CostVolume v = RandomVolume(2, 2);
+  EXPECT_TRUE(std::isnan(v.Query(1, std::nan(""), 0.0).value));
+  EXPECT_TRUE(std::isnan(v.Query(std::nan(""), 0.0, 0.0).value));
+  EXPECT_TRUE(std::isnan(v.Query(1, 0.0, INFINITY).value));
+}
+
+TEST(CostVolumeTest, FractionalTauInterpolatesAndClamps) {
+  CostVolume v(SmallGrid(), 3, 0.1);
+  for (int tau = 1; tau <= 3; ++tau) {
+    for (int c = 0; c < v.spec().cells(); ++c) v.slice(tau)[c] = 0.1f * tau;
+  }
+  EXPECT_NEAR(v.Query(1.25, 0.0, 0.0).value, 0.75 * 0.1 + 0.25 * 0.2, 1e-6);
+  EXPECT_NEAR(v.Query(2.5, 0.0, 0.0).value, 0.25, 1e-6);
+  EXPECT_NEAR(v.Query(0.2, 0.0, 0.0).value, 0.1, 1e-6);
+  EXPECT_NEAR(v.Query(7.0, 0.0, 0.0).value, 0.3, 1e-6);
+  EXPECT_NEAR(v.QueryAtTime(0.15, 0.0, 0.0).value, 0.15, 1e-6);
+  EXPECT_NEAR(v.QueryAtTime(0.3, 0.0, 0.0).value, 0.3, 1e-6);
+  // Outside the grid the time interpolation keeps the boundary rule.
+  EXPECT_EQ(v.Query(1.5, 100.0, 0.0).value, 1.0);
+}
+
+TEST(CostVolumeTest, FusionGammaZeroAndOneReduceToRouteAndOccupancy) {
+  const GridSpec g = SmallGrid();
+  const int slices = 2;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  std::vector<float> occ(slices * g.cells()), route(g.cells());
+  for (float& x : occ) x = u(rng);
+  for (float& x : route) x = u(rng);
+  const auto only_route = FuseCostVolume(g, occ, slices, route, 0.0, 0.1);
+  const auto only_occ = FuseCostVolume(g, occ, slices, route, 1.0, 0.1);
+  const auto mixed = FuseCostVolume(g, occ, slices, route, 0.95, 0.1);
+  for (int tau = 1; tau <= slices; ++tau) {
+    for (int c = 0; c < g.cells(); ++c) {
+      const float o = occ[(tau - 1) * g.cells() + c];
+      EXPECT_EQ(only_route->slice(tau)[c], route[c]);
+      EXPECT_EQ(only_occ->slice(tau)[c], o);
+      EXPECT_NEAR(mixed->slice(tau)[c], 0.95 * o + 0.05 * route[c], 1e-6);
+    }
+  }
+  EXPECT_EQ(mixed->num_slices(), slices);
+  EXPECT_DOUBLE_EQ(mixed->slice_dt(), 0.1);
+}
+
+TEST(CostVolumeTest, FusionRejectsBadSizesAndGamma) {
+  const GridSpec g = SmallGrid();
+  std::vector<float> occ(2 * g.cells()), route(g.cells());
+  EXPECT_THROW(FuseCostVolume(g, occ, 3, route, 0.5, 0.1), std::invalid_argument);
+  EXPECT_THROW(FuseCostVolume(g, occ, 2, std::vector<float>(3), 0.5, 0.1), std::invalid_argument);
+  EXPECT_THROW(FuseCostVolume(g, occ, 2, route, 1.5, 0.1), std::invalid_argument);
+}
+
+TEST(CostVolumeTest, InvalidGridIsRejectedWithAReason) {
+  GridSpec g = SmallGrid();
+  g.resolution = 0.0;
+  std::string error;
+  EXPECT_FALSE(g.IsValid(&error));
+  EXPECT_NE(error.find("resolution"), std::string::npos);
+  EXPECT_THROW(CostVolume(g, 2, 0.1), std::invalid_argument);
+  EXPECT_THROW(CostVolume(SmallGrid(), 0, 0.1), std::invalid_argument);
+  EXPECT_THROW(CostVolume(SmallGrid(), 2, 0.0), std::invalid_argument);
+}
+
+TEST(CostVolumeTest, PaperSizeVolumeIs19Point2MB) {
+  GridSpec g;
+  g.size_x = g.size_y = 400;
+  g.resolution = 0.25;
+  CostVolume v(g, 30, 0.1);
+  EXPECT_EQ(static_cast<size_t>(v.num_slices()) * v.spec().cells() * sizeof(float), 19200000u);
+}
+
+}  // namespace
+}  // namespace g2dp
