@@ -1,0 +1,102 @@
+// Hand-built scenes for the evaluation tests (see test_scenes.h).
+#include <cmath>
+
+#include "tests/evaluation/test_scenes.h"
+
+namespace g2dp::testing {
+
+Lane StraightLane(int id, double x0, double x1, double y, int roadblock, double speed_limit) {
+  Lane lane;
+  lane.id = id;
+  std::vector<Vec2> points;
+  const int n = static_cast<int>(std::ceil((x1 - x0) / 2.0));
+  for (int k = 0; k <= n; ++k) points.emplace_back(x0 + (x1 - x0) * k / n, y);
+  lane.centerline = Polyline(points);
+  for (const Vec2& p : points) {
+    lane.left_boundary.emplace_back(p.x(), y + 0.5 * kLaneWidth);
+    lane.right_boundary.emplace_back(p.x(), y - 0.5 * kLaneWidth);
+  }
+  lane.width = kLaneWidth;
+  lane.speed_limit = speed_limit;
+  lane.roadblock_id = roadblock;
+  return lane;
+}
+
+Map StraightRoad(int num_lanes, double x0, double x1, double speed_limit, int roadblock) {
+  Map map;
+  for (int k = 0; k < num_lanes; ++k) {
+    Lane lane = StraightLane(1 + k, x0, x1, k * kLaneWidth, roadblock, speed_limit);
+    lane.left_neighbor = k + 1 < num_lanes ? 2 + k : -1;
+    lane.right_neighbor = k > 0 ? k : -1;
+    map.lanes.push_back(lane);
+  }
+  const double lo = -0.5 * kLaneWidth;
+  const double hi = (num_lanes - 0.5) * kLaneWidth;
+  map.drivable_area.push_back({{x0, lo}, {x1, lo}, {x1, hi}, {x0, hi}});
+  map.BuildIndex();
+  return map;
+}
+
+EgoState Ego(double time, double x, double y, double heading, double speed, double ax) {
+  EgoState e;
+  e.time = time;
+  e.pose = {x, y, heading};
+  e.vx = speed;
+  e.ax = ax;
+  return e;
+}
+
+double RearAxleForCenter(double center_x) {
+  return center_x - VehicleParameters{}.rear_axle_to_center();
+}
+
+TrackedObject Object(int id, AgentType type, double x, double y, double heading, double speed,
+                     double length, double width) {
+  TrackedObject o;
+  o.id = id;
+  o.type = type;
+  o.box = OrientedBox{Vec2(x, y), heading, length, width};
+  o.velocity = speed * Vec2(std::cos(heading), std::sin(heading));
+  return o;
+}
+
+MetricInput StraightDrive(const MapIndex* map, int n, double x0, double y, double speed) {
+  MetricInput in;
+  in.map = map;
+  for (int i = 0; i < n; ++i) in.ego.push_back(Ego(0.1 * i, x0 + speed * 0.1 * i, y, 0.0, speed));
+  in.objects.assign(n, {});
+  return in;
+}
+
+Scenario StraightScenario(double speed, double lead_gap, double lead_speed, int future_frames) {
+  Scenario s;
+  s.id = "straight";
+  s.type = "following_lane_with_lead";
+  s.dt = 0.1;
+  s.history_frames = 20;
+  s.num_frames = 20 + future_frames;
+  s.map = StraightRoad(2, -100.0, 400.0, 15.0);
+  for (int f = 0; f < s.num_frames; ++f) {
+    const double t = s.TimeOf(f);
+    s.expert_log.push_back(Ego(t, speed * t, 0.0, 0.0, speed));
+  }
+  s.ego_initial = s.expert_log[s.start_frame()];
+  if (lead_gap > 0.0) {
+    Agent lead;
+    lead.id = 7;
+    lead.type = AgentType::kVehicle;
+    for (int f = 0; f < s.num_frames; ++f) {
+      const double t = s.TimeOf(f);
+      AgentState st;
+      st.x = s.ego_vehicle.rear_axle_to_center() + lead_gap + lead_speed * t;
+      st.vx = lead_speed;
+      st.valid = true;
+      lead.states.push_back(st);
+    }
+    s.agents.push_back(lead);
+  }
+  s.route.lane_ids = {1};
+  return s;
+}
+
+}  // namespace g2dp::testing
