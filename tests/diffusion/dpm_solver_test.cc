@@ -1,0 +1,266 @@
+#include "diffusion/dpm_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "diffusion/gaussian_denoiser.h"
+
+namespace g2dp {
+namespace {
+
+constexpr int kPoses = 31;
+
+// Per-entry Gaussian data: pose 0 fixed at the current state, future entries N(mu, s^2).
+struct GaussianData {
+  std::vector<double> mean, stddev;
+  GaussianData() : mean(kPoses * 4), stddev(kPoses * 4) {
+    const std::array<double, 4> current = SampleRequest().current_state;
+    for (int p = 0; p < kPoses; ++p) {
+      for (int c = 0; c < 4; ++c) {
+        const int i = p * 4 + c;
+        mean[i] = p == 0 ? current[c] : 0.3 * std::sin(0.2 * p + c) - 0.1 * c;
+        stddev[i] = p == 0 ? 0.0 : 0.2 + 0.05 * ((p + c) % 5);
+      }
+    }
+  }
+};
+
+// A hook that is active at a fixed set of steps and returns a constant gradient.
+class ConstantHook : public SamplerHook {
+ public:
+  ConstantHook(std::set<int> steps, double scale, InjectionForm form, int inner)
+      : steps_(std::move(steps)), scale_(scale), form_(form), inner_(inner) {}
+  std::string_view name() const override { return "constant"; }
+  bool ActiveAt(const SamplerStep& step) const override { return steps_.count(step.step) > 0; }
+  double Scale(const SamplerStep&) const override { return scale_; }
+  InjectionForm injection() const override { return form_; }
+  int inner_steps() const override { return inner_; }
+  bool EnergyGradient(const SamplerStep& step, const double*, double* grad,
+                      double* energies) override {
+    ++calls;
+    const int n = step.num_samples * step.num_poses * 4;
+    for (int i = 0; i < n; ++i) grad[i] = (i % (4 * step.num_poses)) < 4 ? 0.0 : G(i);
+    if (energies != nullptr) {
+      for (int s = 0; s < step.num_samples; ++s) energies[s] = 1.0 + s;
+    }
+    return !fail;
+  }
+  static double G(int i) { return 0.5 - 0.01 * (i % 37); }
+  int calls = 0;
+  bool fail = false;
+
+ private:
+  std::set<int> steps_;
+  double scale_;
+  InjectionForm form_;
+  int inner_;
+};
+
+SampleRequest Request(int samples, std::uint64_t seed = 7) {
+  SampleRequest request;
+  request.num_samples = samples;
+  request.num_poses = kPoses;
+  request.seed = seed;
+  return request;
+}
+
+TEST(DpmSolverTest, ElevenEvaluationsAtTheReferenceTimes) {
+  GaussianData data;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  SamplerTrace trace;
+  const SampleResult result = sampler.Sample(denoiser, Request(2), nullptr, &trace);
+  EXPECT_EQ(result.network_evaluations, 11);
+  EXPECT_EQ(denoiser.num_calls(), 11);
+  ASSERT_EQ(trace.entries.size(), 11u);
+  for (int k = 0; k < 11; ++k) {
+    EXPECT_EQ(trace.entries[k].step.step, k);
+    EXPECT_DOUBLE_EQ(trace.entries[k].step.t, sampler.timesteps()[k]);
+  }
+  EXPECT_DOUBLE_EQ(trace.entries[10].step.t, 1e-3);
+  EXPECT_TRUE(result.finite);
+}
+
+// Largest |sample - exact ODE solution| / s over 16 samples for a given solver configuration.
+double WorstOdeError(int num_steps, int order) {
+  GaussianData data;
+  DpmSolverOptions options;
+  options.initial_noise_scale = 1.0;
+  options.num_steps = num_steps;
+  options.order = order;
+  DpmSolverSampler sampler(options);
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  SamplerTrace trace;
+  const SampleResult result = sampler.Sample(denoiser, Request(16), nullptr, &trace);
+  const std::vector<double>& x1 = trace.entries[0].x_t;
+  double worst = 0.0;
+  for (int s = 0; s < 16; ++s) {
+    for (int i = 4; i < kPoses * 4; ++i) {
+      const int j = s * kPoses * 4 + i;
+      const double exact = denoiser.Transport(i, x1[j], 1.0, 0.0);
+      worst = std::max(worst, std::abs(result.x0[j] - exact) / data.stddev[i]);
+    }
+  }
+  return worst;
+}
+
+TEST(DpmSolverTest, ConvergesToTheExactOdeSolutionForGaussianData) {
+  const double second_10 = WorstOdeError(10, 2);
+  const double second_40 = WorstOdeError(40, 2);
+  const double first_10 = WorstOdeError(10, 1);
+  RecordProperty("second_order_10", std::to_string(second_10));
+  RecordProperty("second_order_40", std::to_string(second_40));
+  RecordProperty("first_order_10", std::to_string(first_10));
+  // Measured: 0.087 s at N = 10 (order 2), 0.009 s at N = 40, 0.71 s for order 1 at N = 10.
+  EXPECT_LT(second_10, 0.12);
+  EXPECT_LT(second_40, 0.02);
+  EXPECT_LT(second_40, second_10 / 4.0);  // at least second order in h
+  EXPECT_GT(first_10, 2.0 * second_10);
+}
+
+TEST(DpmSolverTest, RecoversDataMeanAndVariance) {
+  GaussianData data;
+  constexpr int kSamples = 2000;
+  for (double noise_scale : {1.0, 0.5}) {
+    DpmSolverOptions options;
+    options.initial_noise_scale = noise_scale;
+    DpmSolverSampler sampler(options);
+    GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+    const SampleResult result = sampler.Sample(denoiser, Request(kSamples, 3), nullptr);
+    for (int i = 4; i < kPoses * 4; i += 7) {
+      double sum = 0.0, sum_sq = 0.0;
+      for (int s = 0; s < kSamples; ++s) {
+        const double v = result.x0[s * kPoses * 4 + i];
+        sum += v;
+        sum_sq += v * v;
+      }
+      const double mean = sum / kSamples;
+      const double stddev = std::sqrt(sum_sq / kSamples - mean * mean);
+      // The flow is linear for Gaussian data: a prior of std c gives samples of std c * s.
+      // Tolerances: 4 standard errors of the mean (s / sqrt(2000) ~ 0.022 s) and 8 % on the std.
+      EXPECT_NEAR(mean, data.mean[i], 4.0 * data.stddev[i] / std::sqrt(kSamples)) << i;
+      EXPECT_NEAR(stddev, noise_scale * data.stddev[i], 0.08 * noise_scale * data.stddev[i]) << i;
+    }
+  }
+}
+
+TEST(DpmSolverTest, CorrectorHoldsStateZero) {
+  GaussianData data;
+  data.mean[0] += 0.4;  // a denoiser that disagrees with the current state at pose 0
+  data.stddev[1] = 0.3;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  SampleRequest request = Request(3);
+  request.current_state = {-0.45, 0.02, 0.99, 0.1};
+  SamplerTrace trace;
+  const SampleResult result = sampler.Sample(denoiser, request, nullptr, &trace);
+  for (const SamplerTrace::Entry& entry : trace.entries) {
+    for (int s = 0; s < 3; ++s) {
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_EQ(entry.x_t[s * kPoses * 4 + c], request.current_state[c]);
+      }
+    }
+  }
+  for (int s = 0; s < 3; ++s) {
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(result.x0[s * kPoses * 4 + c], request.current_state[c]);
+  }
+}
+
+TEST(DpmSolverTest, SeedDeterminesTheSample) {
+  GaussianData data;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  const SampleResult a = sampler.Sample(denoiser, Request(2, 11));
+  const SampleResult b = sampler.Sample(denoiser, Request(2, 11));
+  const SampleResult c = sampler.Sample(denoiser, Request(2, 12));
+  EXPECT_EQ(a.x0, b.x0);
+  EXPECT_NE(a.x0, c.x0);
+}
+
+TEST(DpmSolverTest, NullHookEqualsInactiveHookBitForBit) {
+  GaussianData data;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  ConstantHook inactive({}, 0.5, InjectionForm::kX0StraightThrough, 1);
+  const SampleResult a = sampler.Sample(denoiser, Request(4), nullptr);
+  const SampleResult b = sampler.Sample(denoiser, Request(4), &inactive);
+  EXPECT_EQ(a.x0, b.x0);
+  EXPECT_EQ(inactive.calls, 0);
+  EXPECT_EQ(b.guided_evaluations, 0);
+}
+
+// x0 moves by exactly -lambda sigma^2 / alpha * g (times inner_steps for a constant g) at the
+// active steps, is untouched elsewhere, and pose 0 never moves.
+void ExpectConstantShift(InjectionForm form, int inner) {
+  GaussianData data;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  const double lambda = 0.5;
+  ConstantHook hook({7, 8}, lambda, form, inner);
+  SamplerTrace trace;
+  const SampleResult result = sampler.Sample(denoiser, Request(2), &hook, &trace);
+  EXPECT_EQ(result.guided_evaluations, 2);
+  EXPECT_EQ(hook.calls, 2 * inner);
+  ASSERT_EQ(result.energies.size(), 2u);
+  for (const SamplerTrace::Entry& entry : trace.entries) {
+    const SamplerStep& st = entry.step;
+    const bool active = st.step == 7 || st.step == 8;
+    EXPECT_EQ(entry.guided, active);
+    const double factor = lambda * st.sigma * st.sigma / st.alpha;
+    for (int j = 0; j < 2 * kPoses * 4; ++j) {
+      const int i = j % (kPoses * 4);
+      double expected = 0.0;
+      if (active && i >= 4) {
+        // backprop: the Gaussian denoiser's Jacobian is diag(alpha s^2 / (alpha^2 s^2 + sigma^2)).
+        const double var = data.stddev[i] * data.stddev[i];
+        const double jac = form == InjectionForm::kBackprop
+                               ? st.alpha * var / (st.alpha * st.alpha * var + st.sigma * st.sigma)
+                               : 1.0;
+        expected = -inner * factor * jac * ConstantHook::G(j);
+      }
+      EXPECT_NEAR(entry.x0_corrected[j] - entry.x0_raw[j], expected,
+                  1e-9 + 1e-5 * std::abs(expected))
+          << "step " << st.step << " entry " << j;
+    }
+  }
+}
+
+TEST(DpmSolverTest, ConstantGradientShiftsX0StraightThrough) {
+  ExpectConstantShift(InjectionForm::kX0StraightThrough, 1);
+}
+TEST(DpmSolverTest, InnerStepsRepeatTheCorrection) {
+  ExpectConstantShift(InjectionForm::kX0StraightThrough, 3);
+}
+TEST(DpmSolverTest, BackpropAppliesTheDenoiserJacobian) {
+  ExpectConstantShift(InjectionForm::kBackprop, 1);
+  ExpectConstantShift(InjectionForm::kBackprop, 2);
+}
+
+TEST(DpmSolverTest, FailedGradientLeavesX0UnchangedAndIsReported) {
+  GaussianData data;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  ConstantHook hook({8}, 0.5, InjectionForm::kX0StraightThrough, 1);
+  hook.fail = true;
+  SamplerTrace trace;
+  const SampleResult result = sampler.Sample(denoiser, Request(1), &hook, &trace);
+  EXPECT_EQ(result.guidance_failures, 1);
+  EXPECT_EQ(result.guided_evaluations, 0);
+  EXPECT_EQ(trace.entries[8].x0_raw, trace.entries[8].x0_corrected);
+  EXPECT_NE(result.summary.find("guidance failures"), std::string::npos);
+  EXPECT_EQ(result.x0, sampler.Sample(denoiser, Request(1)).x0);
+}
+
+TEST(DpmSolverTest, RejectsBadOptions) {
+  DpmSolverOptions options;
+  options.order = 3;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("order"), std::string::npos);
+  EXPECT_THROW(DpmSolverSampler{options}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace g2dp
