@@ -1,0 +1,19 @@
+# grid: G2DP, dense cost-volume guidance (paper section III.C): top-K (K = 15) footprint cost per
+# step on psi_tau, summed over tau, lambda = 0.5 in steps 8-9 of 10.
+# Keys: `model` names the denoiser checkpoint family (g2dp: 2 s neighbour histories; g2dp_dagger:
+# current states only, the paper's G2DP-dagger); `guidance` is parsed into GuidanceOptions
+# (guidance/guidance_strategy.h). `g2dp simulate --planner <file name>` selects a file; dotted
+# overrides edit it, e.g. guidance.scale=0.8 guidance.window=[6,9].
+# window: [first, last] 0-based SamplerStep::step values, inclusive; the paper's "steps 8-9 of 10"
+# (counted from 1) are [7, 8] = t 0.0536 and 0.0181, Diffusion Planner's 0.005 < t < 0.1.
+model: g2dp
+guidance:
+  strategy: weighted_sum
+  scale: 0.5
+  window: [7, 8]
+  injection: x0_straight_through
+  inner_steps: 1
+  terms:
+    - name: grid
+      weight: 1.0
+      options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}

@@ -1,0 +1,121 @@
+// Grid energy: lattice size, known values for topk / mean / max on a cost volume with one hot
+// square, the outside-the-grid convention, and the top-K gradient on a known slope.
+#include "guidance/grid_energy.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/guidance/guidance_test_util.h"
+
+namespace g2dp {
+namespace {
+
+// A 5 m x 2 m vehicle with the rear axle 1 m from its back: at 0.25 m the 20 x 8 lattice points
+// of a pose at the origin with heading 0 lie exactly on cell centres (x = -0.875 + 0.25 a).
+VehicleParameters SquareVehicle() {
+  VehicleParameters v;
+  v.front_length = 4.0;
+  v.rear_length = 1.0;
+  v.width = 2.0;
+  return v;
+}
+
+// Hot (1) cells: centres x in [2.1, 4.2], y in [-0.9, 0.9], i.e. the lattice columns
+// x = 2.125 .. 3.875 (8 of 20) in all 8 rows: 64 of 160 points.
+std::shared_ptr<CostVolume> HotSquare() {
+  return testing::MakeVolume(30, [](int, double x, double y) {
+    return (x > 2.1 && x < 4.2 && y > -0.9 && y < 0.9) ? 1.0 : 0.0;
+  });
+}
+
+Trajectory Stationary(int poses, double x = 0.0, double y = 0.0) {
+  Trajectory traj;
+  traj.dt = 0.1;
+  traj.poses.assign(poses, Pose2{x, y, 0.0});
+  traj.poses[0] = Pose2{};
+  return traj;
+}
+
+double EnergyOf(const GridEnergy::Options& options, const Trajectory& traj) {
+  GridEnergy energy(HotSquare(), SquareVehicle(), options);
+  double value = -1.0;
+  EXPECT_TRUE(energy.Evaluate(traj, &value, nullptr));
+  return value;
+}
+
+TEST(GridEnergyTest, PacificaLatticeHas189PointsAtQuarterMetre) {
+  GridEnergy energy(HotSquare(), VehicleParameters{}, GridEnergy::Options{});
+  EXPECT_EQ(energy.lattice().size(), 189u);  // 21 x 9 for 5.176 m x 2.297 m
+  GridEnergy::Options coarse;
+  coarse.lattice_spacing = 0.5;
+  EXPECT_EQ(GridEnergy(HotSquare(), VehicleParameters{}, coarse).lattice().size(), 50u);  // 10 x 5
+}
+
+TEST(GridEnergyTest, KnownValuesForTopKMeanAndMax) {
+  GridEnergy::Options options;
+  const Trajectory traj = Stationary(3);  // poses 1 and 2 cost, pose 0 does not
+  options.aggregation = "topk";
+  options.k = 15;
+  EXPECT_DOUBLE_EQ(EnergyOf(options, traj), 2.0);  // 15 of 64 hot points: mean 1 per pose
+  options.k = 100;
+  EXPECT_NEAR(EnergyOf(options, traj), 2.0 * 64.0 / 100.0, 1e-12);
+  options.aggregation = "mean";
+  EXPECT_NEAR(EnergyOf(options, traj), 2.0 * 64.0 / 160.0, 1e-12);
+  options.aggregation = "max";
+  EXPECT_DOUBLE_EQ(EnergyOf(options, traj), 2.0);
+  // Far from the square every sample is 0.
+  EXPECT_DOUBLE_EQ(EnergyOf(options, Stationary(3, -20.0, 10.0)), 0.0);
+}
+
+TEST(GridEnergyTest, PoseCostsAndOutsideTheGridCostOne) {
+  GridEnergy energy(HotSquare(), SquareVehicle(), GridEnergy::Options{});
+  Trajectory traj = Stationary(4);
+  traj.poses[3] = Pose2{200.0, 0.0, 0.0};  // outside the 100 m x 100 m grid: unknown, cost 1
+  double value = 0.0;
+  TrajectoryGradient grad;
+  ASSERT_TRUE(energy.Evaluate(traj, &value, &grad));
+  ASSERT_EQ(energy.last_pose_costs().size(), 4u);
+  EXPECT_DOUBLE_EQ(energy.last_pose_costs()[0], 0.0);
+  EXPECT_DOUBLE_EQ(energy.last_pose_costs()[1], 1.0);
+  EXPECT_DOUBLE_EQ(energy.last_pose_costs()[3], 1.0);
+  EXPECT_DOUBLE_EQ(value, 3.0);
+  EXPECT_EQ(grad.row(3).norm(), 0.0);
+  EXPECT_EQ(grad.row(0).norm(), 0.0);
+}
+
+TEST(GridEnergyTest, GradientOfASlopeIsItsTopKMean) {
+  // psi = 0.1 x + 0.05 y: every sample has gradient (0.1, 0.05), so dE/d(x, y) per pose is that.
+  auto volume = testing::MakeVolume(30, [](int, double x, double y) { return 0.1 * x + 0.05 * y; });
+  GridEnergy energy(volume, VehicleParameters{}, GridEnergy::Options{});
+  Trajectory traj = testing::RandomTrajectory(4);
+  double value = 0.0;
+  TrajectoryGradient grad;
+  ASSERT_TRUE(energy.Evaluate(traj, &value, &grad));
+  for (int k = 1; k < traj.size(); ++k) {
+    EXPECT_NEAR(grad(k, 0), 0.1, 1e-4) << k;
+    EXPECT_NEAR(grad(k, 1), 0.05, 1e-4) << k;
+  }
+  const GradientCheckResult check = CheckEnergyGradient(energy, traj, 1e-6, 1e-5, 1e-4);
+  EXPECT_TRUE(check.ok) << check.message;
+}
+
+TEST(GridEnergyTest, BadOptionsAndMissingVolumeThrow) {
+  GridEnergy::Options bad;
+  bad.aggregation = "median";
+  EXPECT_THROW(GridEnergy(HotSquare(), SquareVehicle(), bad), std::invalid_argument);
+  bad.aggregation = "topk";
+  bad.k = 0;
+  EXPECT_THROW(GridEnergy(HotSquare(), SquareVehicle(), bad), std::invalid_argument);
+  EXPECT_THROW(GridEnergy(nullptr, SquareVehicle(), GridEnergy::Options{}), std::invalid_argument);
+  EXPECT_EQ(StringToFootprintAggregation("max"), FootprintAggregation::kMax);
+}
+
+TEST(GridEnergyTest, NonFiniteTrajectoryFails) {
+  GridEnergy energy(HotSquare(), SquareVehicle(), GridEnergy::Options{});
+  Trajectory traj = Stationary(3);
+  traj.poses[2].heading = std::nan("");
+  double value = 0.0;
+  EXPECT_FALSE(energy.Evaluate(traj, &value, nullptr));
+}
+
+}  // namespace
+}  // namespace g2dp
