@@ -1,0 +1,150 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "occupancy/occupancy_predictor.h"
+#include "occupancy/occupancy_training.h"
+#include "occupancy/unet_model.h"
+#include "tests/occupancy/scene_util.h"
+
+namespace g2dp {
+namespace {
+
+namespace fs = std::filesystem;
+
+OccupancyModelConfig SmallModel() {
+  OccupancyModelConfig m;
+  m.raster.grid.size_x = 48;
+  m.raster.grid.size_y = 40;
+  m.raster.grid.resolution = 1.0;
+  m.raster.grid.origin_x = -16.0;
+  m.raster.grid.origin_y = -20.0;
+  m.num_slices = 10;
+  m.slice_dt = 0.2;
+  m.unet.base_channels = 8;
+  return m;
+}
+
+// A few scenarios with cars driving along both lanes at different speeds.
+std::vector<Scenario> TrafficScenarios(int count) {
+  std::vector<Scenario> out;
+  for (int k = 0; k < count; ++k) {
+    Scenario s = occupancy_test::StraightRoadScenario(60, 5.0);
+    s.id = "traffic_" + std::to_string(k);
+    for (int a = 0; a < 3; ++a) {
+      s.agents.push_back(occupancy_test::ConstantVelocityAgent(
+          s, a + 1, AgentType::kVehicle, -10.0 + 9.0 * a + 2.0 * k, (a % 2) * 3.5,
+          3.0 + 2.0 * a + k, 0.0, 0.0));
+    }
+    out.push_back(s);
+  }
+  return out;
+}
+
+TEST(UNetTest, ForwardShapesAtOddAndEvenSizes) {
+  torch::set_num_threads(2);
+  const OccupancyModelConfig m = SmallModel();
+  UNet net(UNetInputChannels(m.raster), m.num_slices, m.unet);
+  for (auto [h, w] : std::vector<std::pair<int, int>>{{40, 48}, {37, 51}}) {
+    const torch::Tensor y = net->forward(torch::zeros({2, UNetInputChannels(m.raster), h, w}));
+    EXPECT_EQ(y.sizes(), (std::vector<int64_t>{2, m.num_slices, h, w}));
+  }
+  // The output bias starts at the prior: a zero input predicts O = prior everywhere.
+  const torch::Tensor o = torch::sigmoid(net->forward(torch::zeros({1, 28, 40, 48})));
+  EXPECT_NEAR(o.mean().item<double>(), m.unet.prior, 0.01);
+  EXPECT_EQ(UNetInputChannels(m.raster), 4 * 5 + 8);
+}
+
+TEST(UNetTest, SamplesHoldRastersAndOracleLabels) {
+  const OccupancyModelConfig m = SmallModel();
+  const std::vector<Scenario> scenarios = TrafficScenarios(1);
+  const auto refs = EnumerateOccupancySamples(scenarios, m, 10);
+  // Frames 20, 30, ..., up to last frame 80 minus the 20-frame horizon.
+  ASSERT_EQ(refs.size(), 5u);
+  EXPECT_EQ(refs.back().frame, 60);
+  OccupancySampleBuilder builder(m);
+  std::vector<float> input(builder.input_planes() * builder.cells());
+  std::vector<float> label(m.num_slices * builder.cells());
+  builder.Build(scenarios[0], refs[0].frame, input.data(), label.data());
+  double current = 0.0, future = 0.0;
+  const size_t now_plane = 4;  // vehicle channel, last history raster
+  for (int c = 0; c < builder.cells(); ++c) {
+    current += input[now_plane * builder.cells() + c];
+    future += label[(m.num_slices - 1) * builder.cells() + c];
+  }
+  EXPECT_GT(current, 10.0);  // cars of 9 m^2 on a 1 m grid
+  EXPECT_GT(future, 10.0);
+}
+
+TEST(UNetTest, AFewTrainingStepsLowerTheLossAndTheRunResumes) {
+  OccupancyTrainConfig config;
+  config.model = SmallModel();
+  config.train.output = (fs::temp_directory_path() / "g2dp_occ_train_test").string();
+  fs::remove_all(config.train.output);
+  config.model.raster.grid.size_x = 32;
+  config.model.raster.grid.size_y = 24;
+  config.model.raster.grid.origin_y = -12.0;
+  config.train.epochs = 2;
+  config.train.steps_per_epoch = 10;
+  config.train.batch_size = 2;
+  config.train.frame_stride = 100;  // one sample per scenario: the steps fit one batch
+  config.train.log_every = 5;
+  config.train.learning_rate = 1e-2;
+  config.train.max_val_samples = 4;
+  const std::vector<Scenario> train = TrafficScenarios(2), val = TrafficScenarios(1);
+  std::ostringstream log;
+  const OccupancyTrainResult r = TrainOccupancyUNet(config, train, val, log);
+  EXPECT_EQ(r.epochs_done, 2);
+  EXPECT_EQ(r.steps, 20);
+  EXPECT_LT(r.last_train_loss, 0.7 * r.first_train_loss) << log.str();
+  EXPECT_NE(log.str().find("ETA"), std::string::npos);
+  for (const char* file : {"config.yaml", "model.pt", "optimizer.pt", "state.json", "metrics.json",
+                           "loss_curve.csv"}) {
+    EXPECT_TRUE(fs::exists(fs::path(config.train.output) / file)) << file;
+  }
+  // One more epoch resumes after epoch 2 instead of starting over.
+  config.train.epochs = 3;
+  std::ostringstream log2;
+  const OccupancyTrainResult resumed = TrainOccupancyUNet(config, train, val, log2);
+  EXPECT_TRUE(resumed.resumed);
+  EXPECT_EQ(resumed.epochs_done, 3);
+  EXPECT_EQ(resumed.steps, 30);
+  ASSERT_EQ(resumed.last_val_metrics.size(), 2u);  // 1 s and 2 s are within the 2 s horizon
+  EXPECT_GT(resumed.last_val_metrics[0].average_precision, 0.0);
+  std::ifstream curve(fs::path(config.train.output) / "loss_curve.csv");
+  int rows = 0;
+  for (std::string line; std::getline(curve, line);) ++rows;
+  EXPECT_EQ(rows, 1 + 3 * 2 + 3);  // header, 2 train rows and 1 val row per epoch
+
+  // The checkpoint serves as the `unet` predictor.
+  OccupancyPredictorRegistry registry("occupancy predictor");
+  RegisterBuiltinOccupancyPredictors(registry);
+  auto unet = registry.Create("unet", ConfigNode::FromString("checkpoint: " + config.train.output));
+  EXPECT_EQ(unet->grid().size_x, 32);
+  EXPECT_EQ(unet->num_slices(), 10);
+  std::vector<float> occ;
+  const PlannerInput input = [&] {
+    PlannerInput in;
+    in.frame = 30;
+    in.ego = train[0].expert_log[30];
+    in.map = &train[0].map;
+    in.route = &train[0].route;
+    return in;
+  }();
+  unet->Predict(input, &occ);
+  ASSERT_EQ(occ.size(), 10u * 32 * 24);
+  for (float p : occ) {
+    ASSERT_GE(p, 0.0f);
+    ASSERT_LE(p, 1.0f);
+  }
+  // A different model in the same folder is refused instead of silently mixing checkpoints.
+  config.model.unet.base_channels = 4;
+  std::ostringstream log3;
+  EXPECT_THROW(TrainOccupancyUNet(config, train, val, log3), std::runtime_error);
+  fs::remove_all(config.train.output);
+}
+
+}  // namespace
+}  // namespace g2dp
