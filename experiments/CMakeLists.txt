@@ -1,6 +1,6 @@
 # The composition root: command-line subcommands, planner assembly from config, rendering, tables.
 g2dp_library(experiments DEPS g2dp_diffusion g2dp_refine g2dp_scenarios g2dp_evaluation
-             g2dp_occupancy opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio CLI11::CLI11)
+             g2dp_occupancy opencv_core opencv_imgproc opencv_imgcodecs CLI11::CLI11)
 add_executable(g2dp main.cc)
 target_link_libraries(g2dp PRIVATE g2dp_experiments)
 set_target_properties(g2dp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
