@@ -1,12 +1,15 @@
 # sparse_predicted: Diffusion Planner's instance-level collision guidance against constant-velocity
 # neighbour predictions, reference_planners.md 2.6.
-# Keys: `model` names the denoiser checkpoint family (g2dp: 2 s neighbour histories; g2dp_dagger:
-# current states only, the paper's G2DP-dagger); `guidance` is parsed into GuidanceOptions
-# (guidance/guidance_strategy.h). `g2dp simulate --planner <file name>` selects a file; dotted
-# overrides edit it, e.g. guidance.scale=0.8 guidance.window=[6,9].
+# Keys (GuidedPlannerOptions, experiments/guided_planner_factory.h): `model` names the denoiser
+# checkpoint family (g2dp: 2 s neighbour histories; g2dp_dagger: current states only, the paper's
+# G2DP-dagger), `occupancy` the predictor of the cost volume (none when no term needs one),
+# `guidance` is parsed into GuidanceOptions (guidance/guidance_strategy.h). `g2dp simulate
+# --planner <file name>` selects a file; dotted overrides edit it, e.g.
+# planner.guidance.scale=0.8 planner.guidance.window=[6,9].
 # window: [first, last] 0-based SamplerStep::step values, inclusive; the paper's "steps 8-9 of 10"
 # (counted from 1) are [7, 8] = t 0.0536 and 0.0181, Diffusion Planner's 0.005 < t < 0.1.
 model: g2dp
+occupancy: none
 guidance:
   strategy: weighted_sum
   scale: 0.5
