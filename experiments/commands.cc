@@ -25,6 +25,8 @@ void AddVersionCommand(CLI::App& app) {
 std::vector<CommandAdder> BuiltinCommands() {
   return {
       AddVersionCommand,
+      AddSimulateCommand,
+      AddRenderLogCommand,
   };
 }
 

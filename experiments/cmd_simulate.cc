@@ -1,0 +1,231 @@
+// `g2dp simulate --suite PATH|NAME --planner NAME --mode nr,r [--threads N] [--out DIR]
+// [--limit N] [--config FILE] [--save-logs] [key=value ...]`: closed-loop evaluation of a planner
+// on a scenario suite in parallel workers. One CSV row per (scenario, mode) is appended as soon
+// as it finishes, so an interrupted run resumes by skipping the rows already there; a scenario
+// that throws becomes a "failed" row with its error. Overrides address the config tree
+// {planner: <planner options>, simulator: <SimulatorOptions>}, e.g. planner.idm.target_velocity=8.
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "core/provenance.h"
+#include "evaluation/simulator.h"
+#include "experiments/commands.h"
+#include "experiments/planner_registry.h"
+#include "experiments/result_table.h"
+#include "scenarios/scenario_io.h"
+
+namespace g2dp {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SimulateArgs {
+  std::string suite;
+  std::string planner;
+  std::string modes = "nr,r";
+  int threads = 0;
+  std::string out;
+  int limit = 0;
+  std::string config;
+  bool save_logs = false;
+  std::vector<std::string> overrides;
+  std::string command_line;
+};
+
+std::string ResolveSuite(const std::string& suite) {
+  if (fs::exists(suite)) return suite;
+  const std::string named = "data/suites/" + suite;
+  if (fs::exists(named)) return named;
+  throw std::invalid_argument("suite '" + suite + "' is neither a path nor a folder " + named +
+                              " (generate it with `g2dp scenarios generate --suite " + suite +
+                              "`)");
+}
+
+std::vector<SimulationMode> ParseModes(const std::string& text) {
+  std::vector<SimulationMode> modes;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) modes.push_back(StringToSimulationMode(item));
+  }
+  if (modes.empty()) throw std::invalid_argument("--mode lists no mode (use nr, r or nr,r)");
+  return modes;
+}
+
+ConfigNode BuildConfig(const SimulateArgs& args) {
+  ConfigNode root = args.config.empty() ? ConfigNode::FromString("{}", "<command line>")
+                                        : ConfigNode::FromFile(args.config);
+  root.ApplyOverrides(args.overrides);
+  const std::vector<std::string> known = {"planner", "simulator"};
+  for (const std::string& key : root.Keys()) {
+    if (key != "planner" && key != "simulator") {
+      throw ConfigError(root.Where(key) + " is not a known section" + DidYouMean(key, known) +
+                        "; known: planner, simulator");
+    }
+  }
+  return root;
+}
+
+std::string Clock(double seconds) {
+  const long s = static_cast<long>(seconds + 0.5);
+  std::ostringstream out;
+  out << s / 60 << "m" << std::setw(2) << std::setfill('0') << s % 60 << "s";
+  return out.str();
+}
+
+ResultRow FailedRow(const std::string& id, const std::string& mode, const std::string& planner,
+                    const std::string& error) {
+  ResultRow row;
+  row.scenario_id = id;
+  row.mode = mode;
+  row.planner = planner;
+  row.status = "failed";
+  row.error = error;
+  row.scores = MetricScores{};
+  row.scores.score = 0.0;
+  return row;
+}
+
+void RunSimulate(const SimulateArgs& args) {
+  const std::string suite_path = ResolveSuite(args.suite);
+  std::vector<std::string> files = ListSuiteFiles(suite_path);
+  if (args.limit > 0 && static_cast<int>(files.size()) > args.limit) files.resize(args.limit);
+  const std::vector<SimulationMode> modes = ParseModes(args.modes);
+  const ConfigNode config = BuildConfig(args);
+  const SimulatorOptions sim_options = ReadOptions<SimulatorOptions>(config.Child("simulator"));
+  const PlannerRegistry registry = BuiltinPlannerRegistry();
+  const ConfigNode planner_config = config.Child("planner");
+  registry.Create(args.planner, planner_config);  // fails early on a bad name or config
+
+  const std::string suite_name = fs::path(suite_path).filename().string();
+  const fs::path out_dir = args.out.empty()
+                               ? fs::path("results") / (suite_name + "_" + args.planner)
+                               : fs::path(args.out);
+  fs::create_directories(out_dir);
+  if (args.save_logs) fs::create_directories(out_dir / "logs");
+  const std::string csv_path = (out_dir / "results.csv").string();
+  std::set<std::pair<std::string, std::string>> done;
+  for (const ResultRow& row : ReadResultCsv(csv_path)) done.insert({row.scenario_id, row.mode});
+  const bool fresh = !fs::exists(csv_path);
+  std::ofstream csv(csv_path, std::ios::app);
+  if (!csv) throw std::runtime_error("cannot write " + csv_path);
+  if (fresh) csv << CsvHeader() << "\n" << std::flush;
+  {
+    YAML::Node resolved;
+    resolved["suite"] = suite_path;
+    resolved["planner_name"] = args.planner;
+    resolved["modes"] = args.modes;
+    resolved["planner"] = config.Child("planner").yaml();
+    resolved["simulator"] = WriteOptions(sim_options);
+    std::ofstream prov((out_dir / "provenance.json").string());
+    prov << ProvenanceJson(CurrentProvenance(args.command_line), YAML::Dump(resolved)).dump(2)
+         << "\n";
+  }
+
+  const int threads =
+      args.threads > 0 ? args.threads : std::max(1u, std::thread::hardware_concurrency());
+  std::atomic<size_t> next{0};
+  std::atomic<int> finished{0};
+  std::mutex mutex;
+  const auto t0 = std::chrono::steady_clock::now();
+  const size_t total = files.size();
+  const Simulator simulator(sim_options);
+  auto record = [&](const ResultRow& row) {
+    std::lock_guard<std::mutex> lock(mutex);
+    csv << CsvRow(row) << "\n" << std::flush;
+  };
+  auto worker = [&]() {
+    for (size_t i = next++; i < total; i = next++) {
+      const std::string stem = fs::path(files[i]).filename().string();
+      Scenario scenario;
+      std::string read_error;
+      try {
+        scenario = ReadScenario(files[i]);
+      } catch (const std::exception& e) {
+        read_error = e.what();
+      }
+      const std::string id = read_error.empty() ? scenario.id : stem;
+      for (SimulationMode mode : modes) {
+        const std::string mode_name = SimulationModeToString(mode);
+        if (done.count({id, mode_name})) continue;
+        if (!read_error.empty()) {
+          record(FailedRow(id, mode_name, args.planner, read_error));
+          continue;
+        }
+        const auto start = std::chrono::steady_clock::now();
+        try {
+          std::unique_ptr<Planner> planner = registry.Create(args.planner, planner_config);
+          const SimulationResult result = simulator.RunAndEvaluate(scenario, *planner, mode);
+          ResultRow row;
+          row.scenario_id = id;
+          row.scenario_type = scenario.type;
+          row.mode = mode_name;
+          row.planner = args.planner;
+          row.scores = result.scores;
+          row.planner_ms = 1e3 * result.log.MeanPlannerSeconds();
+          row.wall_s =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          if (args.save_logs) {
+            WriteSimulationLog(result.log,
+                               (out_dir / "logs" / (id + "_" + mode_name + ".json.gz")).string());
+          }
+          record(row);
+        } catch (const std::exception& e) {
+          ResultRow row = FailedRow(id, mode_name, args.planner, e.what());
+          row.scenario_type = scenario.type;
+          record(row);
+        }
+      }
+      const int count = ++finished;
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::lock_guard<std::mutex> lock(mutex);
+      std::cerr << "\r[" << count << "/" << total << "] " << Clock(elapsed) << " elapsed, ETA "
+                << Clock(elapsed / count * (total - count)) << "   " << std::flush;
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(threads, std::max<size_t>(1, total)); ++t)
+    pool.emplace_back(worker);
+  for (std::thread& t : pool) t.join();
+  csv.close();
+  std::cerr << "\n";
+
+  const std::vector<ResultRow> rows = ReadResultCsv(csv_path);
+  const std::string table = MarkdownScoreTable(rows, suite_name) + MarkdownBreakdown(rows);
+  std::ofstream((out_dir / "summary.md").string()) << table;
+  std::cout << table << "\nresults: " << csv_path << "\n";
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Closed-loop evaluation of a planner on a suite (nuPlan metrics, NR and R)");
+  cmd->add_option("--suite", args->suite, "suite folder / index file, or a name under data/suites")
+      ->required();
+  cmd->add_option("--planner", args->planner, "planner name (log_replay, idm, ...)")->required();
+  cmd->add_option("--mode", args->modes, "comma-separated modes: nr, r")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "parallel workers (0: all cores)");
+  cmd->add_option("--out", args->out, "output folder (default results/<suite>_<planner>)");
+  cmd->add_option("--limit", args->limit, "only the first N scenarios (0: all)");
+  cmd->add_option("--config", args->config, "YAML with planner: and simulator: sections");
+  cmd->add_flag("--save-logs", args->save_logs, "write each SimulationLog to <out>/logs");
+  cmd->add_option("overrides", args->overrides, "dotted key=value config overrides");
+  cmd->callback([args, &app] {
+    args->command_line = "g2dp simulate";
+    for (const std::string& s : app.remaining()) args->command_line += " " + s;
+    RunSimulate(*args);
+  });
+}
+
+}  // namespace g2dp

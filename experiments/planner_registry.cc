@@ -1,0 +1,31 @@
+// Planner registration (see planner_registry.h).
+#include "experiments/planner_registry.h"
+
+#include "evaluation/baseline_planners.h"
+
+namespace g2dp {
+
+void RegisterBuiltinPlanners(PlannerRegistry& registry) {
+  registry.Register(
+      "log_replay", "the expert log (privileged; the Expert row)",
+      [](const ConfigNode& config) -> std::unique_ptr<Planner> {
+        return std::make_unique<LogReplayPlanner>(ReadOptions<BaselinePlannerOptions>(config));
+      });
+  registry.Register("constant_velocity", "straight on at the current speed",
+                    [](const ConfigNode& config) -> std::unique_ptr<Planner> {
+                      return std::make_unique<ConstantVelocityPlanner>(
+                          ReadOptions<BaselinePlannerOptions>(config));
+                    });
+  registry.Register("idm", "route centreline at IDM speed, lead detection and red lights",
+                    [](const ConfigNode& config) -> std::unique_ptr<Planner> {
+                      return std::make_unique<IdmPlanner>(ReadOptions<IdmPlannerOptions>(config));
+                    });
+}
+
+PlannerRegistry BuiltinPlannerRegistry() {
+  PlannerRegistry registry("planner");
+  RegisterBuiltinPlanners(registry);
+  return registry;
+}
+
+}  // namespace g2dp
