@@ -25,6 +25,7 @@ void AddVersionCommand(CLI::App& app) {
 std::vector<CommandAdder> BuiltinCommands() {
   return {
       AddVersionCommand,
+      AddScenariosCommands,
       AddSimulateCommand,
       AddRenderLogCommand,
   };

@@ -16,6 +16,8 @@ using CommandAdder = void (*)(CLI::App& app);
 CLI::App* GroupCommand(CLI::App& app, const std::string& name, const std::string& description);
 
 void AddVersionCommand(CLI::App& app);
+// scenarios show / validate / render (cmd_scenarios.cc).
+void AddScenariosCommands(CLI::App& app);
 // simulate (cmd_simulate.cc) and render log (cmd_render_log.cc).
 void AddSimulateCommand(CLI::App& app);
 void AddRenderLogCommand(CLI::App& app);

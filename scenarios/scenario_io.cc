@@ -23,8 +23,10 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
 
 bool IsGzipPath(const std::string& path) { return EndsWith(path, ".gz"); }
 
-// The whole file; gzip-compressed content is inflated (zlib reads plain files transparently).
-std::string ReadFileBytes(const std::string& path) {
+}  // namespace
+
+// zlib reads plain files transparently.
+std::string ReadFileMaybeGzipped(const std::string& path) {
   if (!fs::is_regular_file(path)) throw ScenarioFormatError(path + ": no such file");
   gzFile file = gzopen(path.c_str(), "rb");
   if (file == nullptr) throw ScenarioFormatError(path + ": cannot open");
@@ -42,8 +44,8 @@ std::string ReadFileBytes(const std::string& path) {
   return bytes;
 }
 
-// Writes `bytes` to `path` through a temporary file in the same folder and a rename, so a reader
-// sees either the old or the new file, never a partial one.
+// Through a temporary file in the same folder and a rename, so a reader sees either the old or the
+// new file, never a partial one.
 void WriteFileAtomic(const std::string& path, const std::string& bytes) {
   static std::atomic<int> counter{0};
   const fs::path target(path);
@@ -70,6 +72,8 @@ void WriteFileAtomic(const std::string& path, const std::string& bytes) {
     throw ScenarioFormatError(path + ": cannot write the file");
   }
 }
+
+namespace {
 
 json ParseJson(const std::string& bytes, const std::string& path) {
   try {
@@ -113,7 +117,7 @@ void WriteScenario(const Scenario& scenario, const std::string& path) {
 }
 
 Scenario ReadScenario(const std::string& path) {
-  return ScenarioFromJson(ParseJson(ReadFileBytes(path), path), path);
+  return ScenarioFromJson(ParseJson(ReadFileMaybeGzipped(path), path), path);
 }
 
 std::vector<std::string> ListSuiteFiles(const std::string& folder_or_index) {
@@ -134,7 +138,7 @@ std::vector<std::string> ListSuiteFiles(const std::string& folder_or_index) {
   if (!fs::is_regular_file(path)) {
     throw ScenarioFormatError(folder_or_index + ": no such suite folder, index or scenario file");
   }
-  const json content = ParseJson(ReadFileBytes(folder_or_index), folder_or_index);
+  const json content = ParseJson(ReadFileMaybeGzipped(folder_or_index), folder_or_index);
   if (content.is_object() && content.contains("files")) {
     return ReadIndexFiles(folder_or_index, content);
   }

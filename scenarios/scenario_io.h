@@ -28,6 +28,12 @@ Scenario ScenarioFromJson(const nlohmann::json& json, const std::string& source)
 void WriteScenario(const Scenario& scenario, const std::string& path);
 Scenario ReadScenario(const std::string& path);
 
+// The bytes of a file, inflated when it is gzip-compressed (plain files are read as they are).
+// Throws ScenarioFormatError naming the path when it is missing, unreadable or corrupt gzip.
+std::string ReadFileMaybeGzipped(const std::string& path);
+// Writes `bytes` atomically (temporary file + rename), gzipped when the path ends in .gz.
+void WriteFileAtomic(const std::string& path, const std::string& bytes);
+
 // The scenario files of a suite: a folder (all *.json / *.json.gz, sorted) or an index file.
 std::vector<std::string> ListSuiteFiles(const std::string& folder_or_index);
 // Writes `index.json` in `folder` listing `files` (relative names) with the suite name and seed.

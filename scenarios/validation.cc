@@ -20,6 +20,12 @@ std::string AgentName(const Agent& agent) {
   return std::string(AgentTypeToString(agent.type)) + " " + std::to_string(agent.id);
 }
 
+// Records a problem; it involves the ego when its message starts with "ego".
+void Add(std::vector<ScenarioProblem>* out, ProblemKind kind, std::string message) {
+  const bool ego = message.rfind("ego", 0) == 0;
+  out->push_back(ScenarioProblem{kind, ego, std::move(message)});
+}
+
 bool BoxesOverlap(const OrientedBox& a, const OrientedBox& b, double tolerance) {
   const double reach = 0.5 * (std::hypot(a.length, a.width) + std::hypot(b.length, b.width));
   if ((a.center - b.center).norm() > reach) return false;
@@ -32,7 +38,8 @@ bool InAnyArea(const std::vector<Area>& areas, const Vec2& p) {
                      [&](const Area& area) { return Contains(area.polygon, p); });
 }
 
-void CheckOverlaps(const Scenario& s, const ValidationOptions& o, std::vector<std::string>* out) {
+void CheckOverlaps(const Scenario& s, const ValidationOptions& o,
+                   std::vector<ScenarioProblem>* out) {
   const int frame = s.start_frame();
   const OrientedBox ego = s.ego_vehicle.BoxAt(s.ego_initial.pose);
   std::vector<const Agent*> present;
@@ -42,7 +49,8 @@ void CheckOverlaps(const Scenario& s, const ValidationOptions& o, std::vector<st
   for (size_t i = 0; i < present.size(); ++i) {
     const OrientedBox box = present[i]->BoxAt(frame);
     if (BoxesOverlap(ego, box, o.overlap_tolerance)) {
-      out->push_back("ego overlaps " + AgentName(*present[i]) + " at the start frame");
+      Add(out, ProblemKind::kOverlap,
+          "ego overlaps " + AgentName(*present[i]) + " at the start frame");
     }
     for (size_t j = i + 1; j < present.size(); ++j) {
       if (present[i]->type == AgentType::kPedestrian &&
@@ -50,20 +58,21 @@ void CheckOverlaps(const Scenario& s, const ValidationOptions& o, std::vector<st
         continue;
       }
       if (BoxesOverlap(box, present[j]->BoxAt(frame), o.overlap_tolerance)) {
-        out->push_back(AgentName(*present[i]) + " overlaps " + AgentName(*present[j]) +
-                       " at the start frame");
+        Add(out, ProblemKind::kOverlap,
+            AgentName(*present[i]) + " overlaps " + AgentName(*present[j]) + " at the start frame");
       }
     }
   }
 }
 
-void CheckOnRoad(const Scenario& s, std::vector<std::string>* out) {
+void CheckOnRoad(const Scenario& s, std::vector<ScenarioProblem>* out) {
   const Map& map = s.map;
   const int frame = s.start_frame();
   const Vec2 ego = s.ego_vehicle.BoxAt(s.ego_initial.pose).center;
   if (!map.InDrivableArea(ego)) {
-    out->push_back("ego is off the drivable area at the start (" +
-                   Fmt(map.DistanceToDrivableArea(ego)) + " m away)");
+    Add(out, ProblemKind::kOffRoad,
+        "ego is off the drivable area at the start (" + Fmt(map.DistanceToDrivableArea(ego)) +
+            " m away)");
   }
   for (const Agent& agent : s.agents) {
     if (!agent.ValidAt(frame) || agent.type == AgentType::kStaticObject) continue;
@@ -74,8 +83,9 @@ void CheckOnRoad(const Scenario& s, std::vector<std::string>* out) {
       continue;
     }
     if (agent.type == AgentType::kBicycle && on_walkway) continue;
-    out->push_back(AgentName(agent) + " is off the drivable area at the start (" +
-                   Fmt(map.DistanceToDrivableArea(p)) + " m away)");
+    Add(out, ProblemKind::kOffRoad,
+        AgentName(agent) + " is off the drivable area at the start (" +
+            Fmt(map.DistanceToDrivableArea(p)) + " m away)");
   }
 }
 
@@ -84,54 +94,60 @@ bool Connected(const Lane& from, int to) {
          from.left_neighbor == to || from.right_neighbor == to;
 }
 
-void CheckRoute(const Scenario& s, const ValidationOptions& o, std::vector<std::string>* out) {
+void CheckRoute(const Scenario& s, const ValidationOptions& o, std::vector<ScenarioProblem>* out) {
   const std::vector<int>& ids = s.route.lane_ids;
   if (ids.empty()) {
-    out->push_back("route is empty");
+    Add(out, ProblemKind::kRoute, "route is empty");
     return;
   }
   std::set<int> seen;
   for (size_t i = 0; i < ids.size(); ++i) {
     const Lane* lane = s.map.FindLane(ids[i]);
     if (lane == nullptr) {
-      out->push_back("route lane " + std::to_string(ids[i]) + " is not in the map");
+      Add(out, ProblemKind::kRoute, "route lane " + std::to_string(ids[i]) + " is not in the map");
       return;
     }
     if (!seen.insert(ids[i]).second) {
-      out->push_back("route names lane " + std::to_string(ids[i]) + " twice");
+      Add(out, ProblemKind::kRoute, "route names lane " + std::to_string(ids[i]) + " twice");
     }
     if (i > 0 && !Connected(*s.map.FindLane(ids[i - 1]), ids[i])) {
-      out->push_back("route lanes " + std::to_string(ids[i - 1]) + " -> " + std::to_string(ids[i]) +
-                     " are not connected (not a successor or neighbour)");
+      Add(out, ProblemKind::kRoute,
+          "route lanes " + std::to_string(ids[i - 1]) + " -> " + std::to_string(ids[i]) +
+              " are not connected (not a successor or neighbour)");
     }
   }
   const Lane* first = s.map.FindLane(ids.front());
   const Vec2 start = s.ego_initial.pose.position();
   const double offset = std::abs(first->centerline.Project(start).lateral_offset);
   if (offset > o.max_start_offset_from_route) {
-    out->push_back("ego start is " + Fmt(offset) + " m from the first route lane " +
-                   std::to_string(ids.front()));
+    Add(out, ProblemKind::kRoute,
+        "ego start is " + Fmt(offset) + " m from the first route lane " +
+            std::to_string(ids.front()));
   }
 }
 
-void CheckExpertLog(const Scenario& s, const ValidationOptions& o, std::vector<std::string>* out) {
+void CheckExpertLog(const Scenario& s, const ValidationOptions& o,
+                    std::vector<ScenarioProblem>* out) {
   if (!s.has_expert_log()) return;
   if (static_cast<int>(s.expert_log.size()) != s.num_frames) {
-    out->push_back("expert log has " + std::to_string(s.expert_log.size()) +
-                   " states, expected num_frames = " + std::to_string(s.num_frames));
+    Add(out, ProblemKind::kExpertLog,
+        "expert log has " + std::to_string(s.expert_log.size()) +
+            " states, expected num_frames = " + std::to_string(s.num_frames));
     return;
   }
   const EgoState& start = s.expert_log[s.start_frame()];
   const double gap = (start.pose.position() - s.ego_initial.pose.position()).norm();
   if (gap > o.log_tolerance ||
       std::abs(WrapAngle(start.pose.heading - s.ego_initial.pose.heading)) > o.log_tolerance) {
-    out->push_back("expert log at the start frame differs from ego_initial (" + Fmt(gap) + " m)");
+    Add(out, ProblemKind::kExpertLog,
+        "expert log at the start frame differs from ego_initial (" + Fmt(gap) + " m)");
   }
   for (int k = 0; k < s.num_frames; ++k) {
     if (std::abs(s.expert_log[k].time - s.TimeOf(k)) >
         o.log_tolerance + 1e-9 * std::abs(s.TimeOf(k))) {
-      out->push_back("expert log time at frame " + std::to_string(k) + " is " +
-                     Fmt(s.expert_log[k].time) + " s, expected " + Fmt(s.TimeOf(k)) + " s");
+      Add(out, ProblemKind::kExpertLog,
+          "expert log time at frame " + std::to_string(k) + " is " + Fmt(s.expert_log[k].time) +
+              " s, expected " + Fmt(s.TimeOf(k)) + " s");
       return;
     }
   }
@@ -149,9 +165,18 @@ bool ValidationOptions::IsValid(std::string* error) const {
 
 std::vector<std::string> ValidateScenario(const Scenario& scenario,
                                           const ValidationOptions& options) {
-  std::vector<std::string> problems;
+  std::vector<std::string> messages;
+  for (ScenarioProblem& p : FindScenarioProblems(scenario, options)) {
+    messages.push_back(std::move(p.message));
+  }
+  return messages;
+}
+
+std::vector<ScenarioProblem> FindScenarioProblems(const Scenario& scenario,
+                                                  const ValidationOptions& options) {
+  std::vector<ScenarioProblem> problems;
   if (scenario.num_frames <= scenario.history_frames) {
-    problems.push_back("num_frames must exceed history_frames");
+    Add(&problems, ProblemKind::kExpertLog, "num_frames must exceed history_frames");
     return problems;
   }
   CheckOverlaps(scenario, options, &problems);

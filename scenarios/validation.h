@@ -43,4 +43,15 @@ struct ValidationOptions {
 std::vector<std::string> ValidateScenario(const Scenario& scenario,
                                           const ValidationOptions& options = {});
 
+// The same checks with each problem's kind and whether it involves the ego, so that importers can
+// filter invalid initial states (ego in collision or off the road) but keep recorded noise.
+enum class ProblemKind { kOverlap, kOffRoad, kRoute, kExpertLog };
+struct ScenarioProblem {
+  ProblemKind kind = ProblemKind::kOverlap;
+  bool involves_ego = false;
+  std::string message;
+};
+std::vector<ScenarioProblem> FindScenarioProblems(const Scenario& scenario,
+                                                  const ValidationOptions& options = {});
+
 }  // namespace g2dp

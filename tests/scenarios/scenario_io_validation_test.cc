@@ -87,6 +87,20 @@ TEST(ScenarioValidationTest, ExpertLogConsistency) {
   EXPECT_TRUE(OneProblem(ValidateScenario(s), "expert log time at frame 12"));
 }
 
+TEST(ScenarioValidationTest, ProblemsCarryKindAndEgoInvolvement) {
+  Scenario s = MakeRichScenario();
+  s.agents[0].states[s.start_frame()].x = 12.0;
+  s.agents[0].states[s.start_frame()].y = -2.0;   // on the ego
+  s.agents[1].states[s.start_frame()].y = -30.0;  // pedestrian off everything
+  const std::vector<ScenarioProblem> problems = FindScenarioProblems(s);
+  ASSERT_EQ(problems.size(), 2u);
+  EXPECT_EQ(problems[0].kind, ProblemKind::kOverlap);
+  EXPECT_TRUE(problems[0].involves_ego);
+  EXPECT_EQ(problems[1].kind, ProblemKind::kOffRoad);
+  EXPECT_FALSE(problems[1].involves_ego);
+  EXPECT_EQ(ValidateScenario(s).size(), 2u);
+}
+
 TEST(ScenarioValidationTest, OptionsValidation) {
   ValidationOptions options;
   std::string error;

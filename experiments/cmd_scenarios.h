@@ -1,0 +1,25 @@
+// `g2dp scenarios show | validate | render`: the functions behind the subcommands, callable from
+// tests (AddScenariosCommands, in commands.h, wires them to the command line). Each writes its
+// report to `out`; bad files are reported and the rest still processed.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+namespace g2dp {
+
+// Prints a summary of one scenario file: id, type, tags, frames and duration, map counts, agents
+// by type, ego start, expert-log speeds, route. Throws ScenarioFormatError on a bad file.
+void ShowScenarioFile(const std::string& path, std::ostream& out);
+
+// Reads and validates every file of a suite (a folder, an index or one scenario file): format
+// errors and ValidateScenario problems are printed per file. Returns the number of files with
+// problems (0 = all good).
+int ValidateScenarioFiles(const std::string& path, std::ostream& out);
+
+// Renders every scenario of a suite (or one file) at `frame` (-1 = start) as
+// `<out_dir>/<scenario id>.png`. Returns the number of files that could not be rendered.
+int RenderScenarioFiles(const std::string& path, const std::string& out_dir, int frame,
+                        std::ostream& out);
+
+}  // namespace g2dp
