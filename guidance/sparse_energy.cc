@@ -25,16 +25,26 @@ const std::array<double, kTaps>& GaussianTaps() {
   return taps;
 }
 
-// Half extent of a box projected on the unit axis n.
-double HalfExtent(const OrientedBox& box, const Vec2& n) {
-  return 0.5 * box.length * std::abs(box.Forward().dot(n)) +
-         0.5 * box.width * std::abs(box.Left().dot(n));
+// Half extent of a box with unit axes (f, l) and half sizes (hl, hw) projected on the unit n.
+double HalfExtent(const SatBox& box, const Vec2& n) {
+  return box.half_length * std::abs(box.forward.dot(n)) +
+         box.half_width * std::abs(box.left.dot(n));
 }
 
 }  // namespace
 
-double SatDistance(const OrientedBox& a, const OrientedBox& b, bool max_axis, Vec2* d_dcenter_a) {
-  const std::array<Vec2, 4> axes = {a.Forward(), a.Left(), b.Forward(), b.Left()};
+SatBox SatBox::From(const OrientedBox& box) {
+  SatBox out;
+  out.center = box.center;
+  out.forward = box.Forward();
+  out.left = box.Left();
+  out.half_length = 0.5 * box.length;
+  out.half_width = 0.5 * box.width;
+  return out;
+}
+
+double SatDistance(const SatBox& a, const SatBox& b, bool max_axis, Vec2* d_dcenter_a) {
+  const std::array<Vec2, 4> axes = {a.forward, a.left, b.forward, b.left};
   double best_max = -1e300, best_min_positive = 1e300;
   Vec2 grad_max = Vec2::Zero(), grad_min_positive = Vec2::Zero();
   bool any_non_negative = false;
@@ -62,6 +72,10 @@ double SatDistance(const OrientedBox& a, const OrientedBox& b, bool max_axis, Ve
   const bool use_max = max_axis || !any_non_negative;
   if (d_dcenter_a != nullptr) *d_dcenter_a = use_max ? grad_max : grad_min_positive;
   return use_max ? best_max : best_min_positive;
+}
+
+double SatDistance(const OrientedBox& a, const OrientedBox& b, bool max_axis, Vec2* d_dcenter_a) {
+  return SatDistance(SatBox::From(a), SatBox::From(b), max_axis, d_dcenter_a);
 }
 
 bool SparseCollisionEnergy::Options::IsValid(std::string* error) const {
@@ -94,6 +108,17 @@ SparseCollisionEnergy::SparseCollisionEnergy(const EnergyContext& context, const
     throw std::invalid_argument("sparse energy: the context has no " + options.neighbours +
                                 " neighbour futures");
   }
+  // Inflated neighbour boxes with their axes, per future step (invalid steps stay empty).
+  for (const NeighbourFuture& future : *futures_) {
+    for (int tau = 0; tau < static_cast<int>(future.boxes.size()); ++tau) {
+      if (tau >= static_cast<int>(boxes_.size())) boxes_.emplace_back();
+      if (!future.valid[tau]) continue;
+      OrientedBox inflated = future.boxes[tau];
+      inflated.length += options.inflation;
+      inflated.width += options.inflation;
+      boxes_[tau].push_back(SatBox::From(inflated));
+    }
+  }
 }
 
 double SparseCollisionEnergy::CollisionCost(const Trajectory& x,
@@ -105,17 +130,14 @@ double SparseCollisionEnergy::CollisionCost(const Trajectory& x,
   for (int k = 1; k < x.size(); ++k) {
     const Pose2& pose = x.poses[k];
     const int tau = static_cast<int>(std::lround(k * frames_per_pose));
-    OrientedBox ego;
-    ego.center = Vec2(pose.x + options_.center_offset * std::cos(pose.heading),
-                      pose.y + options_.center_offset * std::sin(pose.heading));
-    ego.heading = pose.heading;
-    ego.length = ego_length_;
-    ego.width = ego_width_;
-    for (const NeighbourFuture& future : *futures_) {
-      if (tau >= static_cast<int>(future.boxes.size()) || !future.valid[tau]) continue;
-      OrientedBox other = future.boxes[tau];
-      other.length += options_.inflation;
-      other.width += options_.inflation;
+    if (tau >= static_cast<int>(boxes_.size()) || boxes_[tau].empty()) continue;
+    SatBox ego;
+    ego.forward = Vec2(std::cos(pose.heading), std::sin(pose.heading));
+    ego.left = Vec2(-ego.forward.y(), ego.forward.x());
+    ego.center = pose.position() + options_.center_offset * ego.forward;
+    ego.half_length = 0.5 * ego_length_;
+    ego.half_width = 0.5 * ego_width_;
+    for (const SatBox& other : boxes_[tau]) {
       Vec2 dd_dc;
       const double d = SatDistance(ego, other, max_axis_, &dd_dc);
       const double c = 1.0 - d / options_.clip_distance;

@@ -40,8 +40,19 @@
 
 namespace g2dp {
 
+// A box prepared for the separating-axis test: centre, unit axes and half sizes.
+struct SatBox {
+  Vec2 center = Vec2::Zero();
+  Vec2 forward = Vec2::UnitX();
+  Vec2 left = Vec2::UnitY();
+  double half_length = 0.0;
+  double half_width = 0.0;
+  static SatBox From(const OrientedBox& box);
+};
+
 // SAT distance between two boxes and, when d_dcenter_a is not null, its derivative with respect
 // to a's centre (headings and sizes fixed). `max_axis` selects core SignedDistance's convention.
+double SatDistance(const SatBox& a, const SatBox& b, bool max_axis, Vec2* d_dcenter_a);
 double SatDistance(const OrientedBox& a, const OrientedBox& b, bool max_axis, Vec2* d_dcenter_a);
 
 class SparseCollisionEnergy : public EnergyTerm, public SurrogateGradientTerm {
@@ -91,6 +102,7 @@ class SparseCollisionEnergy : public EnergyTerm, public SurrogateGradientTerm {
   void Surrogate(const Trajectory& x, const TrajectoryGradient& raw, TrajectoryGradient* out) const;
 
   std::shared_ptr<const std::vector<NeighbourFuture>> futures_;
+  std::vector<std::vector<SatBox>> boxes_;  // inflated neighbour boxes valid at each step tau
   double futures_dt_;
   double ego_length_, ego_width_;
   Options options_;
