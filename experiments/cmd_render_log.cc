@@ -22,6 +22,128 @@ struct RenderLogArgs {
   double width_m = 80.0;
   double height_m = 60.0;
   double meters_per_pixel = 0.1;
+  std::string gif;
+  int gif_stride = 2;
+};
+
+// A minimal GIF89a writer: a fixed 6 x 7 x 6 colour cube as the global palette, LZW-coded
+// frames (variable code size 9..12 bits with a clear code when the table is full), looping.
+class GifWriter {
+ public:
+  GifWriter(const std::string& path, int width, int height, int delay_cs)
+      : out_(path, std::ios::binary), width_(width), height_(height), delay_(delay_cs) {
+    if (!out_) throw std::runtime_error("cannot write " + path);
+    out_.write("GIF89a", 6);
+    Word(width);
+    Word(height);
+    out_.put(static_cast<char>(0xF7));  // global table, 8-bit colour, 256 entries
+    out_.put(0);
+    out_.put(0);
+    for (int i = 0; i < 256; ++i) {
+      const int r = i / 42, g = (i / 6) % 7, b = i % 6;
+      out_.put(static_cast<char>(i < 252 ? r * 51 : 0));
+      out_.put(static_cast<char>(i < 252 ? g * 255 / 6 : 0));
+      out_.put(static_cast<char>(i < 252 ? b * 51 : 0));
+    }
+    const unsigned char loop[] = {0x21, 0xFF, 0x0B, 'N', 'E',  'T',  'S',  'C',  'A', 'P',
+                                  'E',  '2',  '.',  '0', 0x03, 0x01, 0x00, 0x00, 0x00};
+    out_.write(reinterpret_cast<const char*>(loop), sizeof(loop));
+  }
+  ~GifWriter() { out_.put(0x3B); }
+
+  // `bgr` must be width x height, 8-bit BGR.
+  void AddFrame(const cv::Mat& bgr) {
+    const unsigned char gce[] = {0x21,
+                                 0xF9,
+                                 0x04,
+                                 0x04,
+                                 static_cast<unsigned char>(delay_ & 0xFF),
+                                 static_cast<unsigned char>(delay_ >> 8),
+                                 0x00,
+                                 0x00};
+    out_.write(reinterpret_cast<const char*>(gce), sizeof(gce));
+    out_.put(0x2C);
+    Word(0);
+    Word(0);
+    Word(width_);
+    Word(height_);
+    out_.put(0);
+    out_.put(8);  // LZW minimum code size
+    std::vector<std::uint8_t> pixels;
+    pixels.reserve(static_cast<size_t>(width_) * height_);
+    for (int y = 0; y < height_; ++y) {
+      const cv::Vec3b* row = bgr.ptr<cv::Vec3b>(y);
+      for (int x = 0; x < width_; ++x) {
+        const int b = (row[x][0] * 5 + 127) / 255, g = (row[x][1] * 6 + 127) / 255,
+                  r = (row[x][2] * 5 + 127) / 255;
+        pixels.push_back(static_cast<std::uint8_t>(r * 42 + g * 6 + b));
+      }
+    }
+    Lzw(pixels);
+  }
+
+ private:
+  void Word(int v) {
+    out_.put(static_cast<char>(v & 0xFF));
+    out_.put(static_cast<char>((v >> 8) & 0xFF));
+  }
+  void Code(int code, int size) {
+    bits_ |= static_cast<std::uint32_t>(code) << bit_count_;
+    bit_count_ += size;
+    while (bit_count_ >= 8) {
+      block_.push_back(static_cast<char>(bits_ & 0xFF));
+      bits_ >>= 8;
+      bit_count_ -= 8;
+      if (block_.size() == 255) FlushBlock();
+    }
+  }
+  void FlushBlock() {
+    if (block_.empty()) return;
+    out_.put(static_cast<char>(block_.size()));
+    out_.write(block_.data(), block_.size());
+    block_.clear();
+  }
+  void Lzw(const std::vector<std::uint8_t>& pixels) {
+    constexpr int kClear = 256;
+    std::vector<std::uint16_t> next(4096 * 256, 0);  // (prefix code, byte) -> code
+    int size = 9, max_code = kClear + 1;
+    Code(kClear, size);
+    int current = pixels.empty() ? 0 : pixels[0];
+    for (size_t i = 1; i < pixels.size(); ++i) {
+      const int value = pixels[i];
+      std::uint16_t& entry = next[current * 256 + value];
+      if (entry) {
+        current = entry;
+        continue;
+      }
+      Code(current, size);
+      entry = static_cast<std::uint16_t>(++max_code);
+      if (max_code >= (1 << size)) ++size;
+      if (max_code == 4095) {
+        Code(kClear, size);
+        std::fill(next.begin(), next.end(), 0);
+        size = 9;
+        max_code = kClear + 1;
+      }
+      current = value;
+    }
+    Code(current, size);
+    Code(kClear, size);
+    Code(kClear + 1, 9);
+    if (bit_count_ > 0) {
+      block_.push_back(static_cast<char>(bits_ & 0xFF));
+      bits_ = 0;
+      bit_count_ = 0;
+    }
+    FlushBlock();
+    out_.put(0);
+  }
+
+  std::ofstream out_;
+  int width_, height_, delay_;
+  std::uint32_t bits_ = 0;
+  int bit_count_ = 0;
+  std::vector<char> block_;
 };
 
 Color ColorOf(AgentType type) {
@@ -105,6 +227,16 @@ void RunRenderLog(const RenderLogArgs& args) {
   cv::hconcat(panels, strip);
   if (!cv::imwrite(args.out, strip)) throw std::runtime_error("cannot write " + args.out);
   std::cout << "wrote " << args.out << " (" << panels.size() << " panels)\n";
+  if (args.gif.empty()) return;
+  if (args.gif_stride < 1) throw std::invalid_argument("--gif-stride must be >= 1");
+  const cv::Mat first = Panel(scenario, log, 0, args);
+  GifWriter gif(args.gif, first.cols, first.rows,
+                static_cast<int>(std::lround(100.0 * 0.1 * args.gif_stride)));
+  int frames = 0;
+  for (size_t step = 0; step < log.steps.size(); step += args.gif_stride, ++frames) {
+    gif.AddFrame(step == 0 ? first : Panel(scenario, log, static_cast<int>(step), args));
+  }
+  std::cout << "wrote " << args.gif << " (" << frames << " frames)\n";
 }
 
 }  // namespace
@@ -120,6 +252,9 @@ void AddRenderLogCommand(CLI::App& app) {
   cmd->add_option("--width", args->width_m, "panel width (m)")->capture_default_str();
   cmd->add_option("--height", args->height_m, "panel height (m)")->capture_default_str();
   cmd->add_option("--resolution", args->meters_per_pixel, "m per pixel")->capture_default_str();
+  cmd->add_option("--gif", args->gif, "also write an animated GIF of every stride-th step");
+  cmd->add_option("--gif-stride", args->gif_stride, "steps between GIF frames")
+      ->capture_default_str();
   cmd->callback([args] { RunRenderLog(*args); });
 }
 
