@@ -1,0 +1,98 @@
+// Per-call cost of the refiners on 31-pose horizons (issue 8 targets: ipopt <= 20 ms,
+// nlopt <= 20 ms, pdm <= 30 ms median), on two scenes: a clean straight sample (nothing to fix)
+// and the same sample driving through a static obstacle. Counters record the solver comparison:
+// objective reached, constraint violation, and the fraction of calls that came back refined.
+//
+//   build-<name>/bench/refine_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "refine/clearance.h"
+#include "refine/refiner.h"
+
+namespace g2dp {
+namespace {
+
+struct BenchScene {
+  VehicleParameters vehicle;
+  PlannerInput input;
+  Trajectory sample;
+};
+
+std::unique_ptr<BenchScene> MakeScene(bool obstacle) {
+  auto scene = std::make_unique<BenchScene>();
+  const double speed = 8.0, dt = 0.1;
+  scene->input.ego.pose = Pose2{100.0, 50.0, 0.3};
+  scene->input.ego.vx = speed;
+  scene->input.vehicle = &scene->vehicle;
+  scene->sample.dt = dt;
+  for (int k = 0; k < 31; ++k) {
+    scene->sample.poses.push_back(AdvanceAlongHeading(scene->input.ego.pose, speed * dt * k));
+  }
+  if (obstacle) {
+    ObservedAgent agent;
+    agent.id = 1;
+    agent.type = AgentType::kStaticObject;
+    agent.length = 4.5;
+    agent.width = 2.0;
+    const Vec2 c = ToGlobal(scene->input.ego.pose, Vec2(15.0, 0.4));
+    AgentState state;
+    state.x = c.x();
+    state.y = c.y();
+    state.heading = 0.3;
+    state.valid = true;
+    agent.history = {state};
+    scene->input.agents.push_back(agent);
+  }
+  return scene;
+}
+
+void RunRefiner(benchmark::State& state, const std::string& yaml, bool obstacle) {
+  const RefinerRegistry registry = MakeRefinerRegistry();
+  std::unique_ptr<Refiner> refiner = CreateRefiner(registry, ConfigNode::FromString(yaml));
+  auto scene = MakeScene(obstacle);
+  RefineRequest request;
+  request.sample = &scene->sample;
+  request.input = &scene->input;
+  double objective = 0.0, violation = 0.0, refined = 0.0, time_ms = 0.0;
+  int calls = 0;
+  for (auto _ : state) {
+    RefineResult result = refiner->Refine(request);
+    benchmark::DoNotOptimize(result.trajectory.poses.data());
+    objective += result.summary.objective_after;
+    violation = std::max(violation, result.summary.constraint_violation);
+    refined += result.summary.returned_input ? 0.0 : 1.0;
+    time_ms += result.summary.time_ms;
+    ++calls;
+  }
+  state.counters["objective"] = objective / std::max(calls, 1);
+  state.counters["max_violation"] = violation;
+  state.counters["refined_fraction"] = refined / std::max(calls, 1);
+  state.counters["summary_ms"] = time_ms / std::max(calls, 1);
+}
+
+constexpr const char* kIpopt = "type: ipopt";
+constexpr const char* kNloptSlsqp = "type: nlopt";
+constexpr const char* kNloptPenalty = "type: nlopt\nnlopt: {algorithm: lbfgs_penalty}";
+
+void BM_IpoptClean(benchmark::State& s) { RunRefiner(s, kIpopt, false); }
+void BM_IpoptObstacle(benchmark::State& s) { RunRefiner(s, kIpopt, true); }
+void BM_NloptSlsqpClean(benchmark::State& s) { RunRefiner(s, kNloptSlsqp, false); }
+void BM_NloptSlsqpObstacle(benchmark::State& s) { RunRefiner(s, kNloptSlsqp, true); }
+void BM_NloptPenaltyClean(benchmark::State& s) { RunRefiner(s, kNloptPenalty, false); }
+void BM_NloptPenaltyObstacle(benchmark::State& s) { RunRefiner(s, kNloptPenalty, true); }
+
+BENCHMARK(BM_IpoptClean)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IpoptObstacle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NloptSlsqpClean)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NloptSlsqpObstacle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NloptPenaltyClean)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NloptPenaltyObstacle)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace g2dp
+
+BENCHMARK_MAIN();

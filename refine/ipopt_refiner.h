@@ -1,0 +1,75 @@
+// The `ipopt` refiner: the trajectory NLP (refine/trajectory_nlp.h) solved by Ipopt's interior
+// point method with exact first derivatives and either the analytic Lagrangian Hessian (exact for
+// everything except the energy terms, which provide first derivatives only and add no curvature)
+// or a limited-memory (L-BFGS) approximation, warm-started from the sample. Ipopt stays behind a
+// pointer to implementation: this header does not include it.
+//
+// Budget: max_iter iterations and max_time_ms wall time (Ipopt's max_cpu_time plus a wall-clock
+// check in the iteration callback). A budget hit returns the best feasible iterate; no feasible
+// point returns the input with kFailed. `derivative_test = first-order` runs Ipopt's derivative
+// checker at the warm start; the number of errors it reports lands in the summary.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "refine/refiner.h"
+#include "refine/trajectory_nlp.h"
+
+namespace g2dp {
+
+struct IpoptRefinerOptions {
+  TrajectoryNlpOptions nlp;
+  int max_iter = 100;
+  double max_time_ms = 50.0;
+  double tol = 1e-4;                 // Ipopt's tol (scaled NLP error)
+  double acceptable_tol = 1e-2;      // Ipopt's acceptable_tol
+  std::string hessian = "analytic";  // analytic | limited-memory
+  int limited_memory_history = 6;    // L-BFGS pairs
+  std::string mu_strategy = "monotone";
+  double mu_init = 1e-2;     // small: the warm start is usually close to the solution
+  double bound_push = 1e-6;  // Ipopt's bound_push and bound_frac
+  std::string linear_solver = "mumps";
+  std::string derivative_test = "none";  // none | first-order
+  double derivative_test_tol = 1e-4;
+  double derivative_test_perturbation = 1e-7;
+  int print_level = 0;
+
+  template <typename V>
+  void Visit(V& v) {
+    v("nlp", nlp, "the trajectory NLP");
+    v("max_iter", max_iter, "Ipopt iteration budget");
+    v("max_time_ms", max_time_ms, "wall-time budget per call (ms)");
+    v("tol", tol, "Ipopt convergence tolerance");
+    v("acceptable_tol", acceptable_tol, "Ipopt acceptable tolerance");
+    v("hessian", hessian,
+      "analytic (exact except the energy terms' curvature) | limited-memory (L-BFGS)");
+    v("limited_memory_history", limited_memory_history, "L-BFGS history length");
+    v("mu_strategy", mu_strategy, "adaptive | monotone");
+    v("mu_init", mu_init, "initial barrier parameter");
+    v("bound_push", bound_push, "how far Ipopt pushes the warm start into the bounds");
+    v("linear_solver", linear_solver, "Ipopt linear solver (mumps in Debian's build)");
+    v("derivative_test", derivative_test, "none | first-order: Ipopt's derivative checker");
+    v("derivative_test_tol", derivative_test_tol, "relative error flagged by the checker");
+    v("derivative_test_perturbation", derivative_test_perturbation, "finite-difference step");
+    v("print_level", print_level, "Ipopt console verbosity 0..12");
+  }
+  bool IsValid(std::string* error) const;
+};
+
+class IpoptRefiner : public Refiner {
+ public:
+  // Throws std::invalid_argument when the options are invalid or Ipopt fails to initialise.
+  explicit IpoptRefiner(const IpoptRefinerOptions& options);
+  ~IpoptRefiner() override;
+  std::string_view name() const override { return "ipopt"; }
+  RefineResult Refine(const RefineRequest& request) override;
+  const IpoptRefinerOptions& options() const { return options_; }
+
+ private:
+  class Impl;
+  IpoptRefinerOptions options_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace g2dp

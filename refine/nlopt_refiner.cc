@@ -1,0 +1,286 @@
+// The NLopt refiner: the trajectory NLP over its free variables through NLopt's C API, as SLSQP
+// with constraints or L-BFGS on a quadratic penalty (see nlopt_refiner.h).
+#include "refine/nlopt_refiner.h"
+
+#include <nlopt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "refine/nlp_refine.h"
+
+namespace g2dp {
+namespace {
+
+// The NLP in condensed (single-shooting) form: the controls are the variables, the states follow
+// by rolling the dynamics out (dynamics rows exactly 0), and every other row and the speed
+// bounds become inequalities c(u) <= 0 with gradients J_u + J_s S (S = ds/du).
+class CondensedProblem {
+ public:
+  explicit CondensedProblem(TrajectoryNlp* nlp) : nlp_(nlp), full_(nlp->initial_guess()) {
+    const NlpLayout& l = nlp->layout();
+    nu_ = 2 * l.intervals();
+    full_to_free_.assign(nlp->num_variables(), -1);
+    for (int j = 0; j < nu_; ++j) full_to_free_[l.control_offset + j] = j;
+    const auto& glo = nlp->constraint_lower();
+    const auto& ghi = nlp->constraint_upper();
+    for (int r = 0; r < nlp->num_constraints(); ++r) {
+      if (glo[r] == ghi[r]) continue;  // dynamics: satisfied by the rollout
+      if (ghi[r] < TrajectoryNlp::kInfinity) rows_.push_back({r, true});
+      if (glo[r] > -TrajectoryNlp::kInfinity) rows_.push_back({r, false});
+    }
+    for (int i = 0; i < l.control_offset; ++i) {  // bounded free states (speeds)
+      if (nlp->variable_lower()[i] == nlp->variable_upper()[i]) continue;
+      if (nlp->variable_upper()[i] < TrajectoryNlp::kInfinity) state_rows_.push_back({i, true});
+      if (nlp->variable_lower()[i] > -TrajectoryNlp::kInfinity) state_rows_.push_back({i, false});
+    }
+    entries_of_row_.resize(nlp->num_constraints());
+    for (int e = 0; e < nlp->jacobian_nonzeros(); ++e) {
+      entries_of_row_[nlp->jacobian_rows()[e]].push_back(e);
+    }
+  }
+
+  int n() const { return nu_; }
+  int num_ineq() const { return static_cast<int>(rows_.size() + state_rows_.size()); }
+
+  void Bounds(std::vector<double>* lo, std::vector<double>* hi, std::vector<double>* x0) const {
+    const int offset = nlp_->layout().control_offset;
+    for (int j = 0; j < nu_; ++j) {
+      lo->push_back(nlp_->variable_lower()[offset + j]);
+      hi->push_back(nlp_->variable_upper()[offset + j]);
+      x0->push_back(nlp_->initial_guess()[offset + j]);
+    }
+  }
+  // The full, rolled-out variable vector of controls u.
+  const std::vector<double>& Full(const double* u) {
+    std::copy(u, u + nu_, full_.begin() + nlp_->layout().control_offset);
+    nlp_->RolloutStates(full_.data());
+    return full_;
+  }
+  // Evaluates at u; refreshes S when the point changed.
+  bool Evaluate(const double* u) {
+    const int before = nlp_->evaluations();
+    const bool ok = nlp_->Evaluate(Full(u).data());
+    if (ok && (nlp_->evaluations() != before || sensitivity_.empty())) {
+      nlp_->StateSensitivity(&sensitivity_);
+    }
+    return ok;
+  }
+
+  double Objective(const double* u, double* grad) {
+    if (!Evaluate(u)) return HUGE_VAL;
+    if (grad) ReducedGradient(nlp_->gradient().data(), grad);
+    return nlp_->objective();
+  }
+
+  // Inequalities c(u) <= 0, dense row-major Jacobian.
+  void Rows(double* result, const double* u, double* grad) {
+    const bool ok = Evaluate(u);
+    if (grad) std::fill(grad, grad + static_cast<size_t>(num_ineq()) * nu_, 0.0);
+    const auto& g = nlp_->constraints();
+    int i = 0;
+    for (const Row& row : rows_) {
+      const int r = row.index;
+      const double bound = row.upper ? nlp_->constraint_upper()[r] : nlp_->constraint_lower()[r];
+      result[i] = !ok ? HUGE_VAL : (row.upper ? g[r] - bound : bound - g[r]);
+      if (grad && ok) {
+        double* out = grad + static_cast<size_t>(i) * nu_;
+        const double sign = row.upper ? 1.0 : -1.0;
+        for (int e : entries_of_row_[r])
+          AddColumn(nlp_->jacobian_cols()[e], sign * nlp_->jacobian_values()[e], out);
+      }
+      ++i;
+    }
+    for (const Row& row : state_rows_) {
+      const int v = row.index;
+      const double bound = row.upper ? nlp_->variable_upper()[v] : nlp_->variable_lower()[v];
+      result[i] = row.upper ? full_[v] - bound : bound - full_[v];
+      if (grad && ok) AddColumn(v, row.upper ? 1.0 : -1.0, grad + static_cast<size_t>(i) * nu_);
+      ++i;
+    }
+  }
+
+  // P(u) = J + rho/2 sum e^2 over the inequalities (e = max(0, c)).
+  double Penalty(const double* u, double* grad, double rho) {
+    if (!Evaluate(u)) return HUGE_VAL;
+    values_.resize(num_ineq());
+    jac_.resize(static_cast<size_t>(num_ineq()) * nu_);
+    Rows(values_.data(), u, grad ? jac_.data() : nullptr);
+    double p = nlp_->objective();
+    if (grad) ReducedGradient(nlp_->gradient().data(), grad);
+    for (int i = 0; i < num_ineq(); ++i) {
+      const double e = std::max(0.0, values_[i]);
+      p += 0.5 * rho * e * e;
+      if (grad && e > 0.0) {
+        for (int j = 0; j < nu_; ++j) grad[j] += rho * e * jac_[static_cast<size_t>(i) * nu_ + j];
+      }
+    }
+    return p;
+  }
+
+ private:
+  struct Row {
+    int index;
+    bool upper;
+  };
+  // out += value * d(variable col)/du.
+  void AddColumn(int col, double value, double* out) const {
+    const int j = full_to_free_[col];
+    if (j >= 0) {
+      out[j] += value;
+      return;
+    }
+    const double* s = &sensitivity_[static_cast<size_t>(col) * nu_];
+    for (int c = 0; c < nu_; ++c) out[c] += value * s[c];
+  }
+  void ReducedGradient(const double* full_grad, double* grad) const {
+    std::fill(grad, grad + nu_, 0.0);
+    for (int i = 0; i < nlp_->num_variables(); ++i) {
+      if (full_grad[i] != 0.0) AddColumn(i, full_grad[i], grad);
+    }
+  }
+
+  TrajectoryNlp* nlp_;
+  std::vector<double> full_;
+  int nu_ = 0;
+  std::vector<int> full_to_free_;
+  std::vector<Row> rows_, state_rows_;
+  std::vector<std::vector<int>> entries_of_row_;
+  std::vector<double> sensitivity_, values_, jac_;
+};
+
+struct PenaltyData {
+  CondensedProblem* problem;
+  double rho;
+};
+
+double ObjectiveCallback(unsigned, const double* x, double* grad, void* data) {
+  return static_cast<CondensedProblem*>(data)->Objective(x, grad);
+}
+void InequalityCallback(unsigned, double* result, unsigned, const double* x, double* grad,
+                        void* data) {
+  static_cast<CondensedProblem*>(data)->Rows(result, x, grad);
+}
+double PenaltyCallback(unsigned, const double* x, double* grad, void* data) {
+  auto* d = static_cast<PenaltyData*>(data);
+  return d->problem->Penalty(x, grad, d->rho);
+}
+
+NlpSolveOutcome::End EndOf(nlopt_result r) {
+  switch (r) {
+    case NLOPT_SUCCESS:
+    case NLOPT_STOPVAL_REACHED:
+    case NLOPT_FTOL_REACHED:
+    case NLOPT_XTOL_REACHED:
+      return NlpSolveOutcome::End::kConverged;
+    case NLOPT_MAXEVAL_REACHED:
+    case NLOPT_MAXTIME_REACHED:
+      return NlpSolveOutcome::End::kBudget;
+    case NLOPT_ROUNDOFF_LIMITED:
+      return NlpSolveOutcome::End::kAcceptable;
+    default:
+      return NlpSolveOutcome::End::kFailed;
+  }
+}
+
+// One NLopt run of `algorithm` from x; returns NLopt's code.
+nlopt_result RunNlopt(nlopt_algorithm algorithm, CondensedProblem* problem, nlopt_func objective,
+                      void* objective_data, bool with_rows, const NloptRefinerOptions& o,
+                      int max_eval, double max_time_s, std::vector<double>* x) {
+  std::vector<double> lo, hi, x0;
+  problem->Bounds(&lo, &hi, &x0);
+  nlopt_opt opt = nlopt_create(algorithm, problem->n());
+  nlopt_set_lower_bounds(opt, lo.data());
+  nlopt_set_upper_bounds(opt, hi.data());
+  nlopt_set_min_objective(opt, objective, objective_data);
+  if (with_rows) {
+    const double tol = 0.1 * o.nlp.feasibility_tol;
+    std::vector<double> ineq_tol(problem->num_ineq(), tol);
+    nlopt_add_inequality_mconstraint(opt, problem->num_ineq(), InequalityCallback, problem,
+                                     ineq_tol.data());
+  }
+  nlopt_set_ftol_rel(opt, o.ftol_rel);
+  nlopt_set_xtol_rel(opt, o.xtol_rel);
+  nlopt_set_maxeval(opt, std::max(1, max_eval));
+  nlopt_set_maxtime(opt, std::max(1e-4, max_time_s));
+  for (size_t j = 0; j < x->size(); ++j) (*x)[j] = std::clamp((*x)[j], lo[j], hi[j]);
+  double f = 0.0;
+  const nlopt_result r = nlopt_optimize(opt, x->data(), &f);
+  nlopt_destroy(opt);
+  return r;
+}
+
+const char* ResultName(nlopt_result r) {
+  const char* name = nlopt_result_to_string(r);
+  return name ? name : "NLOPT_UNKNOWN";
+}
+
+}  // namespace
+
+bool NloptRefinerOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (!nlp.IsValid(error)) return false;
+  if (algorithm != "slsqp" && algorithm != "lbfgs_penalty") {
+    return fail("algorithm must be slsqp or lbfgs_penalty, not '" + algorithm + "'");
+  }
+  if (max_eval < 1) return fail("max_eval must be >= 1");
+  if (!(max_time_ms > 0.0)) return fail("max_time_ms must be > 0");
+  if (!(ftol_rel >= 0.0 && xtol_rel >= 0.0)) return fail("ftol_rel and xtol_rel must be >= 0");
+  if (!(penalty_initial > 0.0 && penalty_growth >= 1.0) || penalty_rounds < 1) {
+    return fail("need penalty_initial > 0, penalty_growth >= 1, penalty_rounds >= 1");
+  }
+  return true;
+}
+
+NloptRefiner::NloptRefiner(const NloptRefinerOptions& options) : options_(options) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument("nlopt refiner: " + error);
+}
+
+RefineResult NloptRefiner::Refine(const RefineRequest& request) {
+  const double start = SteadyNowMs();
+  RefineResult result;
+  if (!ValidateRequest(request, name(), &result)) return result;
+  TrajectoryNlp nlp(options_.nlp, MakeNlpScene(request, options_.nlp));
+  if (!nlp.Evaluate(nlp.initial_guess().data())) {
+    result = ReturnInput(request, name(), RefineStatus::kInvalidInput,
+                         "objective not finite at the sample");
+    result.summary.time_ms = SteadyNowMs() - start;
+    return result;
+  }
+  const double objective_before = nlp.objective();
+  CondensedProblem problem(&nlp);
+  std::vector<double> lo, hi, x;
+  problem.Bounds(&lo, &hi, &x);
+  const double deadline = start + options_.max_time_ms;
+  nlopt_result code = NLOPT_FAILURE;
+  if (options_.algorithm == "slsqp") {
+    code = RunNlopt(NLOPT_LD_SLSQP, &problem, ObjectiveCallback, &problem, true, options_,
+                    options_.max_eval, (deadline - SteadyNowMs()) / 1000.0, &x);
+  } else {
+    PenaltyData data{&problem, options_.penalty_initial};
+    const int per_round = std::max(1, options_.max_eval / options_.penalty_rounds);
+    for (int round = 0; round < options_.penalty_rounds; ++round) {
+      code = RunNlopt(NLOPT_LD_LBFGS, &problem, PenaltyCallback, &data, false, options_, per_round,
+                      (deadline - SteadyNowMs()) / 1000.0, &x);
+      const bool failed = code < 0 && code != NLOPT_ROUNDOFF_LIMITED;
+      if (code == NLOPT_MAXTIME_REACHED || failed || SteadyNowMs() >= deadline) break;
+      data.rho *= options_.penalty_growth;
+    }
+  }
+  NlpSolveOutcome outcome;
+  outcome.end = EndOf(code);
+  outcome.solver_status = ResultName(code);
+  outcome.x = problem.Full(x.data());
+  outcome.iterations = nlp.evaluations();
+  result = FinishNlpRefine(request, name(), nlp, outcome, objective_before,
+                           options_.nlp.feasibility_tol);
+  result.summary.time_ms = SteadyNowMs() - start;
+  return result;
+}
+
+}  // namespace g2dp

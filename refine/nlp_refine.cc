@@ -1,0 +1,102 @@
+// Solver-neutral finishing of an NLP refinement (see nlp_refine.h).
+#include "refine/nlp_refine.h"
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+namespace g2dp {
+namespace {
+
+RefineStatus StatusOfEnd(NlpSolveOutcome::End end) {
+  switch (end) {
+    case NlpSolveOutcome::End::kConverged:
+      return RefineStatus::kSuccess;
+    case NlpSolveOutcome::End::kAcceptable:
+      return RefineStatus::kApproximate;
+    case NlpSolveOutcome::End::kBudget:
+      return RefineStatus::kBudgetExceeded;
+    case NlpSolveOutcome::End::kFailed:
+      return RefineStatus::kApproximate;  // failed to converge, but the point is feasible
+  }
+  return RefineStatus::kApproximate;
+}
+
+std::string EnergyBreakdown(const std::vector<WeightedEnergy>& energies, const Trajectory& ego) {
+  std::ostringstream out;
+  for (const WeightedEnergy& e : energies) {
+    double value = 0.0;
+    if (!e.term->Evaluate(ego, &value, nullptr)) value = NAN;
+    out << (out.tellp() > 0 ? " " : "") << e.term->name() << '=' << value << '*' << e.weight;
+  }
+  return out.str();
+}
+
+}  // namespace
+
+double SteadyNowMs() {
+  using namespace std::chrono;
+  return duration<double, std::milli>(steady_clock::now().time_since_epoch()).count();
+}
+
+Trajectory AttachTail(const Trajectory& refined_ego, const Trajectory& sample,
+                      const Pose2& origin) {
+  Trajectory out = refined_ego.ToGlobalFrom(origin);
+  for (Pose2& p : out.poses) p.heading = WrapAngle(p.heading);
+  const int n = refined_ego.size();
+  if (sample.size() <= n) return out;
+  const Pose2 old_end = sample.poses[n - 1];
+  const Pose2 new_end = out.poses.back();
+  for (int k = n; k < sample.size(); ++k) {
+    Pose2 p = ToGlobal(new_end, ToLocal(old_end, sample.poses[k]));
+    p.heading = WrapAngle(p.heading);
+    out.poses.push_back(p);
+  }
+  return out;
+}
+
+RefineResult FinishNlpRefine(const RefineRequest& request, std::string_view refiner,
+                             TrajectoryNlp& nlp, const NlpSolveOutcome& outcome,
+                             double objective_before, double feasibility_tol) {
+  const std::vector<double>* chosen = nullptr;
+  RefineStatus status = RefineStatus::kFailed;
+  double violation = 0.0;
+  if (!outcome.x.empty() && nlp.Evaluate(outcome.x.data()) &&
+      (violation = nlp.Violation()) <= feasibility_tol) {
+    chosen = &outcome.x;
+    status = StatusOfEnd(outcome.end);
+  } else if (!nlp.best_feasible().empty()) {
+    chosen = &nlp.best_feasible();
+    status = outcome.end == NlpSolveOutcome::End::kBudget ? RefineStatus::kBudgetExceeded
+                                                          : RefineStatus::kApproximate;
+  }
+  RefineResult result;
+  if (!chosen) {
+    char reason[160];
+    std::snprintf(reason, sizeof(reason), "no feasible point (%s, violation %.3g)",
+                  outcome.solver_status.c_str(), violation);
+    result = ReturnInput(request, refiner, RefineStatus::kFailed, reason);
+    result.summary.objective_after = objective_before;
+    result.summary.constraint_violation = violation;
+  } else {
+    const std::vector<double> x = *chosen;  // a copy: Evaluate may replace best_feasible()
+    nlp.Evaluate(x.data());
+    const Trajectory ego = nlp.ToTrajectory(x.data());
+    result.trajectory = AttachTail(ego, *request.sample, request.input->ego.pose);
+    result.summary.refiner = std::string(refiner);
+    result.summary.status = status;
+    result.summary.objective_after = nlp.objective();
+    result.summary.constraint_violation = nlp.Violation();
+    result.summary.energy_breakdown = EnergyBreakdown(request.energies, ego);
+  }
+  result.summary.solver_status = outcome.solver_status;
+  result.summary.iterations = outcome.iterations;
+  result.summary.evaluations = nlp.evaluations();
+  result.summary.objective_before = objective_before;
+  result.summary.derivative_check_errors = outcome.derivative_check_errors;
+  result.summary.num_candidates =
+      request.candidates ? static_cast<int>(request.candidates->size()) : 0;
+  return result;
+}
+
+}  // namespace g2dp

@@ -1,0 +1,93 @@
+// The nlopt refiner on the same problems as ipopt: SLSQP avoids a static obstacle feasibly and
+// returns the sample when nothing needs fixing; the penalty form reports its violation; infeasible
+// bounds return the input with kFailed.
+#include "refine/nlopt_refiner.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/refine/refine_test_util.h"
+
+namespace g2dp {
+namespace {
+
+using testing::AddStaticObstacle;
+using testing::MakeStraightScene;
+
+RefineRequest RequestOf(const testing::RefineScene& scene) {
+  RefineRequest request;
+  request.sample = &scene.sample;
+  request.input = &scene.input;
+  return request;
+}
+
+TEST(NloptRefinerTest, NothingToFixReturnsTheSample) {
+  auto scene = MakeStraightScene(8.0);
+  NloptRefinerOptions options;
+  options.max_time_ms = 20000.0;
+  NloptRefiner refiner(options);
+  const RefineResult result = refiner.Refine(RequestOf(*scene));
+  ASSERT_TRUE(result.summary.ok()) << result.summary.BriefReport();
+  ASSERT_EQ(result.trajectory.size(), scene->sample.size());
+  for (int k = 0; k < scene->sample.size(); ++k) {
+    EXPECT_LT((result.trajectory.poses[k].position() - scene->sample.poses[k].position()).norm(),
+              0.05);
+  }
+}
+
+TEST(NloptRefinerTest, SlsqpAvoidsAStaticObstacleOnThePath) {
+  auto scene = MakeStraightScene(8.0);
+  AddStaticObstacle(scene.get(), 15.0, 0.4);
+  const auto obstacles = testing::EgoFrameObstacles(*scene);
+  NloptRefinerOptions options;
+  options.max_time_ms = 20000.0;  // generous: CI machines may be loaded
+  options.max_eval = 2000;
+  NloptRefiner refiner(options);
+  const RefineResult result = refiner.Refine(RequestOf(*scene));
+  ASSERT_TRUE(result.summary.ok()) << result.summary.BriefReport();
+  EXPECT_FALSE(result.summary.returned_input);
+  const Trajectory ego = result.trajectory.InFrame(scene->input.ego.pose);
+  EXPECT_GT(MinClearance(ego, scene->vehicle, obstacles), 0.0);
+  EXPECT_LT(result.summary.constraint_violation, 1e-4);
+  EXPECT_LT(testing::MaxAbsAccel(result.trajectory), 5.5);
+}
+
+TEST(NloptRefinerTest, PenaltyFormEitherSatisfiesTheRowsOrSaysSo) {
+  auto scene = MakeStraightScene(8.0);
+  AddStaticObstacle(scene.get(), 15.0, 0.4);
+  NloptRefinerOptions options;
+  options.algorithm = "lbfgs_penalty";
+  options.max_time_ms = 3000.0;
+  options.max_eval = 4000;
+  NloptRefiner refiner(options);
+  const RefineResult result = refiner.Refine(RequestOf(*scene));
+  if (result.summary.returned_input) {
+    EXPECT_EQ(result.summary.status, RefineStatus::kFailed);
+    EXPECT_GT(result.summary.constraint_violation, options.nlp.feasibility_tol);
+  } else {
+    EXPECT_LE(result.summary.constraint_violation, options.nlp.feasibility_tol);
+    const Trajectory ego = result.trajectory.InFrame(scene->input.ego.pose);
+    EXPECT_GT(MinClearance(ego, scene->vehicle, testing::EgoFrameObstacles(*scene)), 0.0);
+  }
+}
+
+TEST(NloptRefinerTest, InfeasibleBoundsReturnTheInputWithFailure) {
+  auto scene = MakeStraightScene(2.0);
+  NloptRefinerOptions options;
+  options.nlp.min_speed = 10.0;
+  options.nlp.max_speed = 20.0;
+  NloptRefiner refiner(options);
+  const RefineResult result = refiner.Refine(RequestOf(*scene));
+  EXPECT_EQ(result.summary.status, RefineStatus::kFailed) << result.summary.BriefReport();
+  EXPECT_TRUE(result.summary.returned_input);
+  ASSERT_EQ(result.trajectory.size(), scene->sample.size());
+  EXPECT_EQ(result.trajectory.poses.back().x, scene->sample.poses.back().x);
+}
+
+TEST(NloptRefinerTest, UnknownAlgorithmThrowsAtConstruction) {
+  NloptRefinerOptions options;
+  options.algorithm = "cobyla";
+  EXPECT_THROW(NloptRefiner{options}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace g2dp

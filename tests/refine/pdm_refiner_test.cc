@@ -1,0 +1,142 @@
+// The pdm refiner on a straight one-lane road: the STR proposal set (sample + 3 sample paths x 5
+// speeds + centreline x 5 speeds), a sample through a static obstacle loses to a collision-free
+// IDM proposal, a clean sample keeps its score, and an unavoidable collision triggers the brake.
+#include "refine/pdm_refiner.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/refine/refine_test_util.h"
+
+namespace g2dp {
+namespace {
+
+// One straight lane along +x from (0, 0) to (300, 0), 4 m wide, with its drivable area.
+struct RoadScene {
+  Map map;
+  Route route;
+  VehicleParameters vehicle;
+  PlannerInput input;
+  Trajectory sample;
+};
+
+std::unique_ptr<RoadScene> MakeRoad(double speed, double speed_limit) {
+  auto scene = std::make_unique<RoadScene>();
+  Lane lane;
+  lane.id = 1;
+  lane.width = 4.0;
+  lane.speed_limit = speed_limit;
+  lane.roadblock_id = 10;
+  std::vector<Vec2> center, left, right;
+  for (int i = 0; i <= 30; ++i) {
+    center.emplace_back(10.0 * i, 0.0);
+    left.emplace_back(10.0 * i, 2.0);
+    right.emplace_back(10.0 * i, -2.0);
+  }
+  lane.centerline = Polyline(center);
+  lane.left_boundary = left;
+  lane.right_boundary = right;
+  scene->map.lanes.push_back(lane);
+  scene->map.drivable_area.push_back(scene->map.lanes[0].AsPolygon());
+  scene->map.BuildIndex();
+  scene->route.lane_ids = {1};
+  scene->input.map = &scene->map;
+  scene->input.route = &scene->route;
+  scene->input.vehicle = &scene->vehicle;
+  scene->input.ego.pose = Pose2{20.0, 0.0, 0.0};
+  scene->input.ego.vx = speed;
+  scene->sample = testing::RolloutSample(scene->input.ego.pose, speed, 0.0, 0.0, 31, 0.1);
+  return scene;
+}
+
+void AddAgent(RoadScene* scene, double x, double y, double vx, AgentType type) {
+  ObservedAgent agent;
+  agent.id = static_cast<int>(scene->input.agents.size()) + 1;
+  agent.type = type;
+  agent.length = 4.5;
+  agent.width = 2.0;
+  AgentState state;
+  state.x = x;
+  state.y = y;
+  state.heading = vx < 0.0 ? kPi : 0.0;
+  state.vx = vx;
+  state.valid = true;
+  agent.history = {state};
+  scene->input.agents.push_back(agent);
+}
+
+RefineRequest RequestOf(const RoadScene& scene) {
+  RefineRequest request;
+  request.sample = &scene.sample;
+  request.input = &scene.input;
+  return request;
+}
+
+TEST(PdmRefinerTest, ProposalSetMatchesStrClosed) {
+  auto scene = MakeRoad(8.0, 10.0);
+  PdmRefiner refiner(PdmRefinerOptions{});
+  const RefineResult result = refiner.Refine(RequestOf(*scene));
+  ASSERT_EQ(result.summary.status, RefineStatus::kSuccess) << result.summary.BriefReport();
+  EXPECT_EQ(result.summary.num_candidates, 1 + 5 + 15);
+  ASSERT_EQ(refiner.last_scores().size(), 21u);
+  EXPECT_EQ(refiner.last_scores()[0].name, "sample");
+  for (const PdmProposalScore& s : refiner.last_scores()) {
+    EXPECT_GE(s.score, 0.0);
+    EXPECT_LE(s.score, 1.0 + 1e-12);
+  }
+  // The clean sample drives in its lane without collisions.
+  EXPECT_EQ(refiner.last_scores()[0].multiplier, 1.0);
+  EXPECT_GE(result.summary.objective_after, result.summary.objective_before);
+  EXPECT_EQ(result.trajectory.size(), 31);
+}
+
+TEST(PdmRefinerTest, SampleThroughAnObstacleLosesToACollisionFreeProposal) {
+  auto scene = MakeRoad(8.0, 10.0);
+  AddAgent(scene.get(), 42.0, 0.0, 0.0, AgentType::kStaticObject);
+  PdmRefiner refiner(PdmRefinerOptions{});
+  const RefineResult result = refiner.Refine(RequestOf(*scene));
+  ASSERT_EQ(result.summary.status, RefineStatus::kSuccess);
+  EXPECT_LT(refiner.last_scores()[0].multiplier, 1.0);  // the sample collides
+  EXPECT_NE(result.summary.winner_name, "sample");
+  EXPECT_FALSE(result.summary.returned_input);
+  const OrientedBox obstacle{Vec2(42.0, 0.0), 0.0, 4.5, 2.0};
+  for (const Pose2& pose : result.trajectory.poses) {
+    EXPECT_GT(SignedDistance(scene->vehicle.BoxAt(pose), obstacle), 0.0);
+  }
+  EXPECT_NEAR(result.trajectory.poses[0].x, 20.0, 1e-9);
+  EXPECT_GT(result.summary.objective_after, result.summary.objective_before);
+}
+
+TEST(PdmRefinerTest, UnavoidableCollisionTriggersTheEmergencyBrake) {
+  auto scene = MakeRoad(3.0, 10.0);
+  AddAgent(scene.get(), 32.0, 0.0, -8.0, AgentType::kVehicle);  // oncoming in the lane
+  PdmRefinerOptions options;
+  PdmRefiner refiner(options);
+  const RefineResult result = refiner.Refine(RequestOf(*scene));
+  EXPECT_EQ(result.summary.winner_name.rfind("emergency_brake", 0), 0u)
+      << result.summary.BriefReport();
+  const std::vector<double> speeds = result.trajectory.Speeds();
+  EXPECT_LT(speeds[15], 3.0);
+  options.emergency_brake = false;
+  PdmRefiner no_brake(options);
+  EXPECT_EQ(no_brake.Refine(RequestOf(*scene)).summary.winner_name.find("emergency_brake"),
+            std::string::npos);
+}
+
+TEST(PdmRefinerTest, CandidatesCompeteAsRawTrajectoriesAndPaths) {
+  auto scene = MakeRoad(8.0, 10.0);
+  std::vector<Trajectory> candidates = {scene->sample, scene->sample};
+  RefineRequest request = RequestOf(*scene);
+  request.candidates = &candidates;
+  PdmRefiner refiner(PdmRefinerOptions{});
+  const RefineResult result = refiner.Refine(request);
+  EXPECT_EQ(result.summary.num_candidates, 21 + 2 * 5 + 2);
+}
+
+TEST(PdmRefinerTest, InvalidOptionsThrow) {
+  PdmRefinerOptions options;
+  options.speed_fractions = {0.5, -1.0};
+  EXPECT_THROW(PdmRefiner{options}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace g2dp
