@@ -6,7 +6,7 @@
 namespace g2dp {
 
 struct UNetOptions {
-  int base_channels = 16;
+  int base_channels = 8;
   int levels = 2;
   bool input_skip = true;
   double prior = 0.01;

@@ -1,0 +1,197 @@
+// Occupancy-layer timings: cost-volume build from the constant-velocity predictor, its parts, the
+// BEV rasterizer and the U-Net forward pass, at the default grid (200 x 200 at 0.5 m) and the
+// paper's (400 x 400 at 0.25 m). The scene: a four-way crossing of two 4-lane roads (lanes every
+// 5 m of centreline points, 3.5 m wide), 24 moving vehicles and 6 pedestrians within the grid.
+#include <benchmark/benchmark.h>
+#include <torch/torch.h>
+
+#include <cmath>
+#include <random>
+
+#include "occupancy/bev_rasterizer.h"
+#include "occupancy/constant_velocity_predictor.h"
+#include "occupancy/cost_volume_builder.h"
+#include "occupancy/route_progress.h"
+#include "occupancy/unet_model.h"
+
+namespace g2dp {
+namespace {
+
+GridSpec Grid(int paper) {
+  GridSpec g;
+  if (paper) {
+    g.size_x = g.size_y = 400;
+    g.resolution = 0.25;
+  }
+  return g;
+}
+
+struct Scene {
+  Map map;
+  Route route;
+  PlannerInput input;
+};
+
+Scene& BenchScene() {
+  static Scene scene = [] {
+    Scene s;
+    int id = 1;
+    for (int axis = 0; axis < 2; ++axis) {
+      for (int k = 0; k < 4; ++k) {
+        Lane lane;
+        lane.id = id++;
+        const double offset = -5.25 + 3.5 * k;
+        const bool forward = k >= 2;
+        std::vector<Vec2> c, l, r;
+        for (int n = 0; n <= 60; ++n) {
+          const double t = forward ? -150.0 + 5.0 * n : 150.0 - 5.0 * n;
+          const double side = forward ? 1.0 : -1.0;
+          auto at = [&](double lateral) {
+            return axis == 0 ? Vec2(t, offset + lateral * side) : Vec2(offset - lateral * side, t);
+          };
+          c.push_back(at(0.0));
+          l.push_back(at(1.75));
+          r.push_back(at(-1.75));
+        }
+        lane.centerline = Polyline(c);
+        lane.left_boundary = l;
+        lane.right_boundary = r;
+        s.map.lanes.push_back(lane);
+      }
+    }
+    s.map.crosswalks.push_back({1, {Vec2(-12, -8), Vec2(-9, -8), Vec2(-9, 8), Vec2(-12, 8)}});
+    s.map.BuildIndex();
+    s.route.lane_ids = {3};
+    s.input.map = &s.map;
+    s.input.route = &s.route;
+    s.input.ego.pose = Pose2{-20.0, -1.75, 0.0};
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(-45.0, 45.0);
+    for (int a = 0; a < 30; ++a) {
+      ObservedAgent agent;
+      agent.id = a;
+      const bool ped = a >= 24;
+      agent.type = ped ? AgentType::kPedestrian : AgentType::kVehicle;
+      agent.length = ped ? 0.6 : 4.6;
+      agent.width = ped ? 0.6 : 1.9;
+      const double heading = (a % 4) * kPi / 2, speed = ped ? 1.3 : 4.0 + a % 7;
+      const double x = s.input.ego.pose.x + u(rng), y = u(rng);
+      for (int k = 20; k >= 0; --k) {
+        const double t = -0.1 * k;
+        agent.history.push_back(
+            AgentState{x + speed * std::cos(heading) * t, y + speed * std::sin(heading) * t,
+                       heading, speed * std::cos(heading), speed * std::sin(heading), true});
+      }
+      s.input.agents.push_back(agent);
+    }
+    return s;
+  }();
+  return scene;
+}
+
+void BM_CostVolumeFromConstantVelocity(benchmark::State& state) {
+  ConstantVelocityOptions options;
+  options.grid.grid = Grid(state.range(0));
+  ConstantVelocityPredictor predictor(options);
+  CostVolumeBuilder builder(&predictor, CostVolumeOptions{});
+  const PlannerInput& input = BenchScene().input;
+  for (auto _ : state) benchmark::DoNotOptimize(builder.Build(input).get());
+}
+BENCHMARK(BM_CostVolumeFromConstantVelocity)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_ConstantVelocityPredict(benchmark::State& state) {
+  ConstantVelocityOptions options;
+  options.grid.grid = Grid(state.range(0));
+  ConstantVelocityPredictor predictor(options);
+  std::vector<float> occ;
+  for (auto _ : state) {
+    predictor.Predict(BenchScene().input, &occ);
+    benchmark::DoNotOptimize(occ.data());
+  }
+}
+BENCHMARK(BM_ConstantVelocityPredict)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_RouteProgressMap(benchmark::State& state) {
+  RouteProgressMap map(Grid(state.range(0)), RouteProgressOptions{});
+  std::vector<float> r;
+  for (auto _ : state) {
+    map.Compute(BenchScene().input, &r);
+    benchmark::DoNotOptimize(r.data());
+  }
+}
+BENCHMARK(BM_RouteProgressMap)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_FuseCostVolume(benchmark::State& state) {
+  const GridSpec g = Grid(state.range(0));
+  std::vector<float> occ(30 * g.cells(), 0.3f), route(g.cells(), 0.5f);
+  CostVolume volume(g, 30, 0.1);
+  for (auto _ : state) {
+    FuseCostVolumeInto(occ, route, 0.95, &volume);
+    benchmark::DoNotOptimize(volume.slice(1));
+  }
+}
+BENCHMARK(BM_FuseCostVolume)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+void BM_CostVolumeQuery(benchmark::State& state) {
+  const GridSpec g = Grid(0);
+  CostVolume volume(g, 30, 0.1);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int tau = 1; tau <= 30; ++tau) {
+    for (int c = 0; c < g.cells(); ++c) volume.slice(tau)[c] = u(rng);
+  }
+  std::uniform_real_distribution<double> p(-40.0, 40.0), t(1.0, 30.0);
+  std::vector<std::array<double, 3>> queries(4096);
+  for (auto& q : queries) q = {t(rng), p(rng), p(rng)};
+  size_t k = 0;
+  for (auto _ : state) {
+    const auto& q = queries[k++ & 4095];
+    benchmark::DoNotOptimize(volume.Query(q[0], q[1], q[2]));
+  }
+}
+BENCHMARK(BM_CostVolumeQuery);
+
+void BM_RasterizeBev(benchmark::State& state) {
+  BevRasterOptions options;
+  options.grid = Grid(state.range(0));
+  BevRasterizer rasterizer(options);
+  BevRasters rasters;
+  for (auto _ : state) {
+    rasterizer.Rasterize(BenchScene().input, &rasters);
+    benchmark::DoNotOptimize(rasters.static_map.data());
+  }
+}
+BENCHMARK(BM_RasterizeBev)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// U-Net forward, batch 1, 2 intra-op threads (random weights). Args: paper grid, base channels
+// (0 = the default), input skip.
+void BM_UNetForward(benchmark::State& state) {
+  torch::set_num_threads(2);
+  BevRasterOptions raster;
+  raster.grid = Grid(state.range(0));
+  UNetOptions options;
+  if (state.range(1) > 0) options.base_channels = static_cast<int>(state.range(1));
+  options.input_skip = state.range(2) != 0;
+  UNet net(UNetInputChannels(raster), 30, options);
+  net->eval();
+  torch::InferenceMode guard;
+  const torch::Tensor x =
+      torch::rand({1, UNetInputChannels(raster), raster.grid.size_y, raster.grid.size_x});
+  for (auto _ : state) {
+    const torch::Tensor o = torch::sigmoid(net->forward(x));
+    benchmark::DoNotOptimize(o.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_UNetForward)
+    ->Args({0, 0, 1})
+    ->Args({1, 0, 1})
+    ->Args({0, 16, 1})
+    ->Args({0, 8, 0})
+    ->Args({0, 16, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
+
+}  // namespace
+}  // namespace g2dp
+
+BENCHMARK_MAIN();
