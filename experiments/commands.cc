@@ -26,6 +26,9 @@ std::vector<CommandAdder> BuiltinCommands() {
   return {
       AddVersionCommand,
       AddScenariosCommands,
+      AddTrainOccupancyCommand,
+      AddEvalOccupancyCommand,
+      AddRenderCostVolumeCommand,
       AddSimulateCommand,
       AddRenderLogCommand,
   };

@@ -21,6 +21,10 @@ void AddScenariosCommands(CLI::App& app);
 // simulate (cmd_simulate.cc) and render log (cmd_render_log.cc).
 void AddSimulateCommand(CLI::App& app);
 void AddRenderLogCommand(CLI::App& app);
+// `train occupancy`, `eval occupancy`, `render cost-volume` (occupancy layer).
+void AddTrainOccupancyCommand(CLI::App& app);
+void AddEvalOccupancyCommand(CLI::App& app);
+void AddRenderCostVolumeCommand(CLI::App& app);
 
 // Every built-in subcommand group, in --help order.
 std::vector<CommandAdder> BuiltinCommands();
