@@ -1,0 +1,62 @@
+// What the importers of recorded data (CommonRoad, INTERACTION / Lanelet2) share: lanes built
+// from left/right bounds, routes searched on the lane graph, the XML error location, and the
+// filter for invalid initial states with its counts.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/scenario.h"
+
+namespace g2dp {
+
+// What an import of many files produced: scenarios kept, files that failed (reported and
+// skipped) and scenarios filtered out because their initial state is invalid.
+struct ImportReport {
+  int files_read = 0;
+  int scenarios_kept = 0;
+  int scenarios_filtered = 0;
+  std::vector<std::string> file_errors;  // "<file>: <message>", one per skipped file
+  std::vector<std::string> filtered;     // "<scenario id>: <reason>"
+
+  void Merge(const ImportReport& other);
+  std::string Summary() const;  // "N files read, K scenarios kept, F filtered, E files failed"
+};
+
+// A lane from its left and right bounds (same direction of travel). When their point counts
+// differ both are resampled to the larger count by arc length. Centreline c_i = (l_i + r_i) / 2
+// (repeated points dropped), width = mean_i |l_i - r_i|. Returns false when the bounds are
+// degenerate (fewer than 2 distinct centreline points).
+bool LaneFromBounds(int id, std::vector<Vec2> left, std::vector<Vec2> right, Lane* lane);
+
+// Groups lanes joined by left/right neighbour links into roadblocks: roadblock_id = the smallest
+// lane id of the group. Call after the neighbour links are set.
+void AssignRoadblocks(Map* map);
+
+// The drivable area as one polygon per lane (their union is drivable).
+void SetDrivableAreaFromLanes(Map* map);
+
+// Shortest route from `start` to any lane in `goals` on the lane graph: an edge to a successor
+// costs the current lane's length, an edge to a same-direction neighbour costs
+// `lane_change_cost_m`. Empty when no goal is reachable.
+std::vector<int> FindRoute(const Map& map, int start, const std::set<int>& goals,
+                           double lane_change_cost_m);
+
+// Follows successors from `start` (choosing the one whose initial heading turns least) until the
+// route is at least `min_length_m` long or no successor remains.
+std::vector<int> FollowLanes(const Map& map, int start, double min_length_m);
+
+// The lane for a pose: a lane whose polygon contains the point with the heading closest to the
+// pose's, else Map::NearestLane within `max_distance`; -1 when none.
+int LaneForPose(const Map& map, const Pose2& pose, double max_distance = 5.0);
+
+// True when the scenario's initial state is usable: no ego overlap with an agent and the ego
+// on the drivable area at the start frame (ValidateScenario's ego problems). Otherwise counts it
+// in `report` with the reason.
+bool KeepImportedScenario(const Scenario& scenario, ImportReport* report);
+
+// 1-based line number of byte `offset` in `text`.
+int LineOfOffset(const std::string& text, std::ptrdiff_t offset);
+
+}  // namespace g2dp

@@ -1,0 +1,177 @@
+// INTERACTION-format importer: projection, Lanelet2 map, CSV tracks by header, TAF-BW scenes
+// (read in place from ../shared/data), and bad-input errors naming file and line.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "scenarios/interaction_importer.h"
+#include "scenarios/scenario_io.h"
+#include "scenarios/validation.h"
+
+namespace g2dp {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kFixture = std::string(G2DP_SHARED_DATA_DIR) + "/interaction-fixture/";
+const std::string kTafBw = std::string(G2DP_SHARED_DATA_DIR) + "/taf-bw";
+
+TEST(InteractionImportTest, ScaledSphericalMercator) {
+  const Vec2 origin = ProjectLatLon(49.0, 8.4, 49.0, 8.4);
+  EXPECT_NEAR(origin.norm(), 0.0, 1e-9);
+  const double s = std::cos(49.0 * kPi / 180.0);
+  const Vec2 east = ProjectLatLon(49.0, 8.401, 49.0, 8.4);
+  EXPECT_NEAR(east.x(), s * 6378137.0 * 0.001 * kPi / 180.0, 1e-6);
+  EXPECT_NEAR(east.y(), 0.0, 1e-9);
+  // North: scaled Mercator y ~ R dphi for small steps (within 0.1 %).
+  const Vec2 north = ProjectLatLon(49.001, 8.4, 49.0, 8.4);
+  EXPECT_NEAR(north.y(), 6378137.0 * 0.001 * kPi / 180.0, 0.2);
+  EXPECT_NEAR(ProjectLatLon(0.0, 0.0009064, 0.0, 0.0).x(), 100.9, 0.1);
+}
+
+TEST(InteractionImportTest, FixtureMapAndTracks) {
+  const Map map = ReadLanelet2Map(kFixture + "maps/.TestScenarioForScripts.osm", RecordingInfo{});
+  ASSERT_EQ(map.lanes.size(), 2u);
+  // Lanelet 20 (left way 11 at y ~ 4, right way 10 at y ~ 1) runs +x; lanelet 21 shares way 11
+  // as its left bound, so it runs -x and is no neighbour.
+  EXPECT_NEAR(map.lanes[0].centerline.HeadingAt(1.0), 0.0, 1e-3);
+  EXPECT_NEAR(std::abs(map.lanes[1].centerline.HeadingAt(1.0)), kPi, 1e-3);
+  EXPECT_NEAR(map.lanes[0].centerline.points()[0].y(), 2.51, 0.02);
+  EXPECT_NEAR(map.lanes[0].width, 3.0, 0.02);
+  EXPECT_EQ(map.lanes[0].left_neighbor, -1);
+  EXPECT_EQ(map.lanes[1].left_neighbor, -1);
+
+  InteractionImportOptions options;
+  options.history_frames = 10;
+  options.min_ego_future_s = 3.0;
+  const std::vector<Scenario> scenes = ImportInteractionTracks(
+      kFixture + "recorded_trackfiles/.TestScenarioForScripts/vehicle_tracks_000.csv", map,
+      RecordingInfo{}, "fixture", options);
+  ASSERT_FALSE(scenes.empty());
+  const Scenario& s = scenes[0];
+  EXPECT_EQ(s.id, "fixture_000_ego1_0");
+  EXPECT_EQ(s.history_frames, 10);
+  ASSERT_EQ(static_cast<int>(s.expert_log.size()), s.num_frames);
+  // Track 1: x = frame, y = 2.5, 10 m/s; the start frame is its 11th state (x = 11).
+  const double back = s.ego_vehicle.rear_axle_to_center();
+  EXPECT_NEAR(s.ego_initial.pose.x, 11.0 - back, 1e-9);
+  EXPECT_NEAR(s.ego_initial.pose.y, 2.5, 1e-9);
+  EXPECT_NEAR(s.ego_initial.vx, 10.0, 1e-9);
+  EXPECT_NEAR(s.ego_vehicle.length(), 4.0, 1e-9);  // the recorded box
+  EXPECT_NEAR(s.ego_vehicle.width, 1.8, 1e-9);
+  EXPECT_EQ(s.route.lane_ids, std::vector<int>{1});
+  EXPECT_EQ(ValidateScenario(s), std::vector<std::string>{});
+}
+
+TEST(InteractionImportTest, TafBwScenesLineUpWithTheMap) {
+  ImportReport report;
+  const std::vector<Scenario> scenes = ImportInteractionDataset(kTafBw, {}, &report);
+  EXPECT_EQ(report.files_read, 26);
+  EXPECT_TRUE(report.file_errors.empty()) << report.file_errors[0];
+  EXPECT_GE(scenes.size(), 10u);
+  EXPECT_EQ(report.scenarios_kept, static_cast<int>(scenes.size()));
+  int on = 0, total = 0, aligned = 0, samples = 0;
+  for (const Scenario& s : scenes) {
+    EXPECT_TRUE(s.map.InDrivableArea(s.ego_vehicle.BoxAt(s.ego_initial.pose).center)) << s.id;
+    EXPECT_FALSE(s.route.lane_ids.empty()) << s.id;
+    for (const Agent& a : s.agents) {
+      if (a.type != AgentType::kVehicle || !a.ValidAt(s.start_frame())) continue;
+      ++total;
+      on += s.map.InDrivableArea(a.states[s.start_frame()].position());
+    }
+    // The expert drives along its lanes: heading within 30 degrees of the nearest lane.
+    for (size_t k = s.start_frame(); k < s.expert_log.size(); k += 10) {
+      const Pose2& p = s.expert_log[k].pose;
+      if (std::abs(s.expert_log[k].vx) < 2.0) continue;
+      const int lane = s.map.NearestLane(p.position(), p.heading, 3.0);
+      ++samples;
+      if (lane == -1) continue;
+      const Polyline& c = s.map.FindLane(lane)->centerline;
+      aligned += std::abs(WrapAngle(c.HeadingAt(c.Project(p.position()).arc_length) - p.heading)) <
+                 kPi / 6;
+    }
+  }
+  EXPECT_GE(on, 0.85 * total) << on << " of " << total;
+  EXPECT_GE(aligned, 0.85 * samples) << aligned << " of " << samples;
+}
+
+class InteractionBadInputTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("g2dp_ia_bad_" + std::to_string(getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    map_ = ReadLanelet2Map(kFixture + "maps/.TestScenarioForScripts.osm", RecordingInfo{});
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string ErrorOf(const std::string& csv) {
+    const std::string path = (dir_ / "vehicle_tracks_000.csv").string();
+    std::ofstream(path) << csv;
+    try {
+      ImportInteractionTracks(path, map_, RecordingInfo{}, "bad");
+    } catch (const ScenarioFormatError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  fs::path dir_;
+  Map map_;
+};
+
+TEST_F(InteractionBadInputTest, ErrorsNameFileLineAndColumn) {
+  const std::string header = "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy\n";
+  EXPECT_NE(ErrorOf("track_id,frame_id,timestamp_ms,agent_type,x,vx,vy\n1,1,100,car,1,2,3\n")
+                .find("vehicle_tracks_000.csv:1: has no column 'y'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(header + "1,1,100,car,1,2,3,0\n1,2,200,car,x1,2,3,0\n")
+                .find("vehicle_tracks_000.csv:3: column 'x': not a finite number 'x1'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(header + "1,1,100,tram,1,2,3,0\n").find(":2: unknown agent_type 'tram'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(header + "1,1,100,car,1,2,3,0\n1,2,250,car,1,2,3,0\n")
+                .find(":3: timestamp 250 ms is not on the 10"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(header + "1,1,100,car,1,2,3\n").find(":2: has 7 fields, the header 8"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(header + "1,2,200,car,1,2,3,0\n1,1,100,car,1,2,3,0\n").find("back in time"),
+            std::string::npos);
+  // Psi, length and width are optional (pedestrian files have none).
+  EXPECT_EQ(ErrorOf(header + "1,1,100,pedestrian,1,2,0,1\n"), "no error");
+}
+
+TEST_F(InteractionBadInputTest, MalformedMapAndDatasetSkipsBadFiles) {
+  const fs::path root = dir_ / "set";
+  fs::create_directories(root / "maps");
+  fs::create_directories(root / "recorded_trackfiles" / "rec");
+  fs::copy_file(kFixture + "maps/.TestScenarioForScripts.osm", root / "maps" / "rec.osm");
+  fs::copy_file(kFixture + "recorded_trackfiles/.TestScenarioForScripts/vehicle_tracks_000.csv",
+                root / "recorded_trackfiles" / "rec" / "vehicle_tracks_000.csv");
+  std::ofstream(root / "recorded_trackfiles" / "rec" / "vehicle_tracks_001.csv")
+      << "track_id,frame_id\n1,1\n";
+  InteractionImportOptions options;
+  options.history_frames = 10;
+  options.min_ego_future_s = 3.0;
+  ImportReport report;
+  const std::vector<Scenario> scenes = ImportInteractionDataset(root.string(), options, &report);
+  EXPECT_EQ(report.files_read, 2);
+  ASSERT_EQ(report.file_errors.size(), 1u);
+  EXPECT_NE(report.file_errors[0].find("vehicle_tracks_001.csv:1: has no column"),
+            std::string::npos);
+  EXPECT_FALSE(scenes.empty());
+
+  std::ofstream(root / "maps" / "broken.osm") << "<osm><node id='1' lat='0' lon='0'/><way id='2'>";
+  try {
+    ReadLanelet2Map((root / "maps" / "broken.osm").string(), RecordingInfo{});
+    ADD_FAILURE() << "malformed OSM read";
+  } catch (const ScenarioFormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.osm:1: malformed XML"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace g2dp
