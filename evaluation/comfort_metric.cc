@@ -32,14 +32,14 @@ double MeanDt(const std::vector<EgoState>& ego) {
 }
 
 std::vector<double> SmoothAccel(const std::vector<double>& raw) {
-  std::vector<double> out = SavitzkyGolay(raw, kAccelWindow, 2, 0, 1.0);
+  std::vector<double> out = SavitzkyGolayFilter(raw, kAccelWindow, 2, 0, 1.0);
   for (double& v : out) v = Round8(v);
   return out;
 }
 
 std::vector<double> Derivative(const std::vector<double>& y, int window, int order, int deriv,
                                double dt) {
-  std::vector<double> out = SavitzkyGolay(y, window, order, deriv, dt);
+  std::vector<double> out = SavitzkyGolayFilter(y, window, order, deriv, dt);
   for (double& v : out) v = Round8(v);
   return out;
 }
@@ -53,9 +53,9 @@ bool Inside(const std::vector<double>& series, const Bound& bound) {
 
 }  // namespace
 
-ComfortSeries ComputeComfortSeries(const std::vector<EgoState>& ego,
-                                   const VehicleParameters& vehicle) {
-  ComfortSeries s;
+EgoComfortSeries ComputeComfortSeries(const std::vector<EgoState>& ego,
+                                      const VehicleParameters& vehicle) {
+  EgoComfortSeries s;
   if (ego.empty()) return s;
   const double d = vehicle.rear_axle_to_center();
   const size_t n = ego.size();
@@ -81,7 +81,7 @@ ComfortSeries ComputeComfortSeries(const std::vector<EgoState>& ego,
 
 ComfortResult EgoIsComfortable(const std::vector<EgoState>& ego, const VehicleParameters& vehicle) {
   ComfortResult result;
-  const ComfortSeries s = ComputeComfortSeries(ego, vehicle);
+  const EgoComfortSeries s = ComputeComfortSeries(ego, vehicle);
   const std::pair<const std::vector<double>*, Bound> checks[] = {
       {&s.lon_acceleration, kLonAccel}, {&s.lat_acceleration, kLatAccel},
       {&s.lon_jerk, kLonJerk},          {&s.jerk, kJerk},

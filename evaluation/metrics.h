@@ -153,12 +153,12 @@ SpeedLimitResult SpeedLimitCompliance(const MapIndex& map, const EgoGeometry& ge
                                       const MetricOptions& options = {});
 
 // The six comfort series of 2.8 (rounded to 8 decimals) and their bounds.
-struct ComfortSeries {
+struct EgoComfortSeries {
   std::vector<double> lon_acceleration, lat_acceleration, lon_jerk, jerk, yaw_rate,
       yaw_acceleration;
 };
-ComfortSeries ComputeComfortSeries(const std::vector<EgoState>& ego,
-                                   const VehicleParameters& vehicle);
+EgoComfortSeries ComputeComfortSeries(const std::vector<EgoState>& ego,
+                                      const VehicleParameters& vehicle);
 struct ComfortResult {
   double score = 1.0;
   std::string first_violation;  // name of the first series out of bounds, "" when comfortable

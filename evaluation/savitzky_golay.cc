@@ -63,8 +63,8 @@ double Dot(const Eigen::MatrixXd& rows, int row, const double* x) {
 
 }  // namespace
 
-void SavitzkyGolay(const double* x, int n, int window, int order, int deriv, double delta,
-                   double* out) {
+void SavitzkyGolayFilter(const double* x, int n, int window, int order, int deriv, double delta,
+                         double* out) {
   if (n <= 0) return;
   window = std::min(window, n);
   order = std::min(order, window - 1);
@@ -83,10 +83,11 @@ void SavitzkyGolay(const double* x, int n, int window, int order, int deriv, dou
   }
 }
 
-std::vector<double> SavitzkyGolay(const std::vector<double>& x, int window, int order, int deriv,
-                                  double delta) {
+std::vector<double> SavitzkyGolayFilter(const std::vector<double>& x, int window, int order,
+                                        int deriv, double delta) {
   std::vector<double> out(x.size());
-  SavitzkyGolay(x.data(), static_cast<int>(x.size()), window, order, deriv, delta, out.data());
+  SavitzkyGolayFilter(x.data(), static_cast<int>(x.size()), window, order, deriv, delta,
+                      out.data());
   return out;
 }
 

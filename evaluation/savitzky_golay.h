@@ -14,10 +14,10 @@
 namespace g2dp {
 
 // out must hold n values; x and out may not alias.
-void SavitzkyGolay(const double* x, int n, int window, int order, int deriv, double delta,
-                   double* out);
-std::vector<double> SavitzkyGolay(const std::vector<double>& x, int window, int order,
-                                  int deriv = 0, double delta = 1.0);
+void SavitzkyGolayFilter(const double* x, int n, int window, int order, int deriv, double delta,
+                         double* out);
+std::vector<double> SavitzkyGolayFilter(const std::vector<double>& x, int window, int order,
+                                        int deriv = 0, double delta = 1.0);
 
 // numpy's round(x, 8): rint(x * 1e8) / 1e8 (ties to even).
 double Round8(double x);

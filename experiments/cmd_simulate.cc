@@ -135,6 +135,7 @@ void RunSimulate(const SimulateArgs& args) {
   std::atomic<size_t> next{0};
   std::atomic<int> finished{0};
   std::mutex mutex;
+  std::mutex create_mutex;
   const auto t0 = std::chrono::steady_clock::now();
   const size_t total = files.size();
   const Simulator simulator(sim_options);
@@ -162,7 +163,11 @@ void RunSimulate(const SimulateArgs& args) {
         }
         const auto start = std::chrono::steady_clock::now();
         try {
-          std::unique_ptr<Planner> planner = registry.Create(args.planner, planner_config);
+          std::unique_ptr<Planner> planner;
+          {  // yaml-cpp nodes are not safe to read from several threads at once
+            std::lock_guard<std::mutex> lock(create_mutex);
+            planner = registry.Create(args.planner, planner_config);
+          }
           const SimulationResult result = simulator.RunAndEvaluate(scenario, *planner, mode);
           ResultRow row;
           row.scenario_id = id;

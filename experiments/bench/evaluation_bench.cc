@@ -3,7 +3,7 @@
 // scenario. Goal: <= 30 ms of one core for log replay NR + metrics.
 //
 // The scene: a three-lane road of 20 chained 30 m lane segments per lane (60 lanes, 20
-// roadblocks), 20 vehicles, the expert at 12 m/s changing lanes once. Set G2DP_BENCH_SCENARIO to
+// roadblocks), 15 vehicles, the expert at 12 m/s changing lanes once. Set G2DP_BENCH_SCENARIO to
 // a scenario file to measure that one instead.
 #include <benchmark/benchmark.h>
 
@@ -86,6 +86,7 @@ Scenario SyntheticScenario() {
       agent.states.push_back(st);
     }
     if (lane == 0 && x0 < 30.0 && x0 > -10.0) continue;  // keep the ego's start clear
+    if (lane == 1 && x0 < 100.0) continue;               // and its lane change
     s.agents.push_back(agent);
   }
   return s;

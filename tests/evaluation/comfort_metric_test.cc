@@ -54,7 +54,7 @@ TEST(ComfortTest, CentreShiftAddsYawTerms) {
     e->yaw_rate = 0.5;
     e->yaw_acceleration = 0.2;
   });
-  const ComfortSeries s = ComputeComfortSeries(ego, kVehicle);
+  const EgoComfortSeries s = ComputeComfortSeries(ego, kVehicle);
   EXPECT_NEAR(s.lon_acceleration[10], 1.0 + 1.461 * 0.25 + 1.461 * 0.2, 1e-8);
 }
 
@@ -83,7 +83,7 @@ TEST(ComfortTest, LongitudinalJerkBounds) {
 TEST(ComfortTest, InteriorJerkOfARampIsItsSlope) {
   // 40 samples of ax = 0.5 t: where the jerk window only sees interior smoothed values, the
   // smoothed ramp is the ramp shifted by half a sample, so the jerk is exactly the slope.
-  const ComfortSeries s =
+  const EgoComfortSeries s =
       ComputeComfortSeries(Series(40, [](double t, EgoState* e) { e->ax = 0.5 * t; }), kVehicle);
   for (int i = 11; i <= 28; ++i) EXPECT_NEAR(s.lon_jerk[i], 0.5, 1e-7) << i;
 }
@@ -105,7 +105,7 @@ TEST(ComfortTest, YawRateBounds) {
     return EgoIsComfortable(Series(30, [w](double t, EgoState* e) { e->pose.heading = w * t; }),
                             kVehicle);
   };
-  const ComfortSeries s = ComputeComfortSeries(
+  const EgoComfortSeries s = ComputeComfortSeries(
       Series(30, [](double t, EgoState* e) { e->pose.heading = 0.94 * t; }), kVehicle);
   EXPECT_NEAR(s.yaw_rate[0], 0.94, 1e-8);
   EXPECT_NEAR(s.yaw_rate[15], 0.94, 1e-8);

@@ -22,8 +22,8 @@ TEST(SavitzkyGolayTest, QuadraticIsExactForOddWindows) {
   const double delta = 0.1;
   auto f = [](double t) { return 1.0 - 2.0 * t + 3.0 * t * t; };
   const std::vector<double> x = Sample(40, delta, f);
-  const std::vector<double> d1 = SavitzkyGolay(x, 15, 2, 1, delta);
-  const std::vector<double> d1w5 = SavitzkyGolay(x, 5, 2, 1, delta);
+  const std::vector<double> d1 = SavitzkyGolayFilter(x, 15, 2, 1, delta);
+  const std::vector<double> d1w5 = SavitzkyGolayFilter(x, 5, 2, 1, delta);
   for (int i = 0; i < 40; ++i) {
     EXPECT_NEAR(d1[i], -2.0 + 6.0 * i * delta, 1e-9) << i;
     EXPECT_NEAR(d1w5[i], -2.0 + 6.0 * i * delta, 1e-9) << i;
@@ -33,14 +33,14 @@ TEST(SavitzkyGolayTest, QuadraticIsExactForOddWindows) {
 TEST(SavitzkyGolayTest, CubicSecondDerivativeIsExact) {
   const double delta = 0.1;
   auto f = [](double t) { return 0.5 * t * t * t - t * t + 4.0; };
-  const std::vector<double> d2 = SavitzkyGolay(Sample(30, delta, f), 5, 3, 2, delta);
+  const std::vector<double> d2 = SavitzkyGolayFilter(Sample(30, delta, f), 5, 3, 2, delta);
   for (int i = 0; i < 30; ++i) EXPECT_NEAR(d2[i], 3.0 * i * delta - 2.0, 1e-8) << i;
 }
 
 TEST(SavitzkyGolayTest, FivePointSmoothingCoefficients) {
   std::vector<double> impulse(21, 0.0);
   impulse[10] = 1.0;
-  const std::vector<double> y = SavitzkyGolay(impulse, 5, 2);
+  const std::vector<double> y = SavitzkyGolayFilter(impulse, 5, 2);
   EXPECT_NEAR(y[10], 17.0 / 35.0, 1e-14);
   EXPECT_NEAR(y[9], 12.0 / 35.0, 1e-14);
   EXPECT_NEAR(y[11], 12.0 / 35.0, 1e-14);
@@ -54,7 +54,7 @@ TEST(SavitzkyGolayTest, EvenWindowShiftsInteriorByHalfASample) {
   const int n = 20;
   std::vector<double> x(n);
   for (int i = 0; i < n; ++i) x[i] = 2.0 * i + 1.0;
-  const std::vector<double> y = SavitzkyGolay(x, 8, 2);
+  const std::vector<double> y = SavitzkyGolayFilter(x, 8, 2);
   for (int i = 0; i < n; ++i) {
     const bool interior = i >= 4 && i <= n - 5;
     EXPECT_NEAR(y[i], 2.0 * (i + (interior ? 0.5 : 0.0)) + 1.0, 1e-11) << i;
@@ -64,7 +64,7 @@ TEST(SavitzkyGolayTest, EvenWindowShiftsInteriorByHalfASample) {
 TEST(SavitzkyGolayTest, WindowClampedToLength) {
   // n = 6 < 8: every output comes from the single polyfit over all samples (quadratic exact).
   std::vector<double> x = {1, 4, 9, 16, 25, 36};
-  const std::vector<double> y = SavitzkyGolay(x, 8, 2);
+  const std::vector<double> y = SavitzkyGolayFilter(x, 8, 2);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(y[i], x[i], 1e-11);
 }
 
