@@ -1,0 +1,121 @@
+// Road layouts, signal plans, lane paths and the Savitzky-Golay filter: known answers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "scenarios/lane_path.h"
+#include "scenarios/road_layout.h"
+#include "scenarios/scenario_checks.h"
+
+namespace g2dp {
+namespace {
+
+TEST(RoadLayout, StraightRoadLanesAndTopology) {
+  RoadOptions o;
+  o.lanes_forward = 3;
+  o.lanes_backward = 2;
+  o.length = 240.0;
+  o.section_length = 80.0;
+  o.lane_drop_section = 1;
+  o.crosswalks = {100.0};
+  const RoadLayout layout = BuildRoad(o);
+  ASSERT_EQ(layout.forward.size(), 3u);
+  EXPECT_EQ(layout.forward[0].size(), 3u);
+  EXPECT_EQ(layout.forward[2].size(), 2u);  // the outer lane ended after section 1
+  ASSERT_EQ(layout.dead_end_lanes.size(), 1u);
+  EXPECT_EQ(layout.dead_end_lanes[0], layout.forward[1][2]);
+  const Lane* l = layout.map.FindLane(layout.forward[0][1]);
+  EXPECT_EQ(l->left_neighbor, layout.forward[0][0]);
+  EXPECT_EQ(l->right_neighbor, layout.forward[0][2]);
+  EXPECT_EQ(l->successors, std::vector<int>{layout.forward[1][1]});
+  // Forward lane 0 centre at y = -1.75 (right of the reference line), backward lane 0 at +1.75.
+  EXPECT_NEAR(l->centerline.points().front().y(), -5.25, 1e-9);
+  EXPECT_NEAR(layout.map.FindLane(layout.backward[0][0])->centerline.points().front().y(), 1.75,
+              1e-9);
+  EXPECT_EQ(layout.map.crosswalks.size(), 1u);
+  EXPECT_EQ(layout.crossings.size(), 1u);
+  EXPECT_TRUE(layout.map.InDrivableArea({50.0, -10.0}));
+  EXPECT_FALSE(layout.map.InDrivableArea({50.0, -12.0}));
+}
+
+TEST(RoadLayout, CurvedRoadHeadingFollowsCurvature) {
+  RoadOptions o;
+  o.length = 400.0;
+  o.curves = {{100.0, 100.0, 0.01, 20.0}};
+  const RoadLayout layout = BuildRoad(o);
+  // Heading gained = kappa x (held length + transition): 0.01 x (100 + 20) = 1.2 rad.
+  EXPECT_NEAR(layout.RoadHeading(390.0), 1.2, 0.01);
+}
+
+TEST(RoadLayout, IntersectionConnectorsAndLights) {
+  IntersectionOptions o;
+  o.arms = 3;
+  o.lanes_in = {2, 2, 2};
+  o.lanes_out = {1, 1, 1};
+  SignalPlan plan;
+  plan.green = {10.0, 10.0, 10.0};
+  RoadLayout layout = BuildIntersection(o, plan);
+  layout.FillLightStates(171, 20, 0.1);
+  int connectors = 0;
+  for (const Lane& lane : layout.map.lanes) {
+    if (!lane.is_connector) continue;
+    ++connectors;
+    EXPECT_EQ(lane.intersection_id, 1);
+    EXPECT_EQ(lane.predecessors.size(), 1u);
+    EXPECT_EQ(lane.successors.size(), 1u);
+  }
+  // Arm 0 (east): straight x2 + right; arm 1 (north): left + right; arm 2 (west): straight x2 +
+  // left.
+  EXPECT_EQ(connectors, 8);  // 3 + 2 + 3
+  EXPECT_NE(layout.FindMovement(1, Turn::kLeft), nullptr);
+  EXPECT_EQ(layout.FindMovement(1, Turn::kStraight), nullptr);
+  ASSERT_FALSE(layout.map.traffic_lights.empty());
+  for (const TrafficLight& light : layout.map.traffic_lights) EXPECT_EQ(light.states.size(), 171u);
+}
+
+TEST(SignalPlan, SplitPhases) {
+  SignalPlan plan;
+  plan.green = {10.0, 8.0};
+  plan.offset = 0.0;
+  EXPECT_DOUBLE_EQ(plan.Cycle(), 10.0 + 8.0 + 2 * 4.5);
+  EXPECT_EQ(plan.StateOf(0, 5.0), TrafficLightState::kGreen);
+  EXPECT_EQ(plan.StateOf(0, 11.0), TrafficLightState::kYellow);
+  EXPECT_EQ(plan.StateOf(0, 13.6), TrafficLightState::kRed);
+  EXPECT_EQ(plan.StateOf(1, 5.0), TrafficLightState::kRed);
+  EXPECT_EQ(plan.StateOf(1, 15.0), TrafficLightState::kGreen);
+  EXPECT_NEAR(plan.NextGreen(1, 0.0), 14.5, 0.06);
+}
+
+TEST(LateralProfile, MinimumJerkRamp) {
+  LateralProfile p;
+  p.Reset(0.5);
+  p.AddRamp(10.0, 20.0, 3.0);
+  EXPECT_DOUBLE_EQ(p.Offset(0.0), 0.5);
+  EXPECT_DOUBLE_EQ(p.Offset(20.0), 2.0);  // half way: q(0.5) = 0.5
+  EXPECT_DOUBLE_EQ(p.Offset(40.0), 3.5);
+  EXPECT_NEAR(p.Slope(20.0), 3.0 * 1.875 / 20.0, 1e-12);  // q'(0.5) = 1.875
+  EXPECT_TRUE(p.Active(15.0));
+  EXPECT_FALSE(p.Active(31.0));
+  p.Compact(100.0);
+  EXPECT_TRUE(p.ramps().empty());
+  EXPECT_DOUBLE_EQ(p.Offset(0.0), 3.5);
+}
+
+TEST(SavitzkyGolay, ReproducesPolynomialsAndDerivatives) {
+  std::vector<double> x;
+  for (int i = 0; i < 40; ++i) x.push_back(0.5 * i * i - 3.0 * i + 2.0);
+  for (int window : {5, 8, 15}) {
+    const std::vector<double> smooth = SavitzkyGolay(x, window, 2, 0, 1.0);
+    const std::vector<double> deriv = SavitzkyGolay(x, window, 2, 1, 0.1);
+    for (int i = 0; i < 40; ++i) {
+      // Even windows evaluate half a sample later in the interior (scipy's convention).
+      const bool shifted = window % 2 == 0 && i >= window / 2 && i < 40 - window / 2;
+      const double t = shifted ? i + 0.5 : i;
+      EXPECT_NEAR(smooth[i], 0.5 * t * t - 3.0 * t + 2.0, 1e-8) << window << " " << i;
+      EXPECT_NEAR(deriv[i], (t - 3.0) / 0.1, 1e-7) << window << " " << i;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace g2dp
