@@ -1,0 +1,214 @@
+#include "diffusion/denoiser_trainer.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/provenance.h"
+#include "core/rng.h"
+#include "diffusion/network_denoiser.h"
+#include "scenarios/scenario_io.h"
+
+namespace g2dp {
+namespace {
+
+torch::Tensor NormalisedTarget(const Trajectory& target, const Pose2& origin) {
+  const EgoCentricStates states = target.ToEgoCentric(origin);
+  torch::Tensor out = torch::empty({1, states.rows(), 4}, torch::kFloat32);
+  float* p = out.data_ptr<float>();
+  for (int r = 0; r < states.rows(); ++r) {
+    for (int c = 0; c < 4; ++c) {
+      p[r * 4 + c] =
+          static_cast<float>((states(r, c) - NormalisedState::kMean[c]) / NormalisedState::kStd[c]);
+    }
+  }
+  return out;
+}
+
+void CopyParameters(DenoiserNet& from, DenoiserNet& to) {
+  torch::NoGradGuard no_grad;
+  auto src = from->parameters();
+  auto dst = to->parameters();
+  for (size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
+}
+
+}  // namespace
+
+bool DenoiserTrainerOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (epochs < 1 || batch_size < 1 || frame_stride < 1 || threads < 1 || log_every < 1) {
+    return fail("epochs, batch_size, frame_stride, threads and log_every must be >= 1");
+  }
+  if (!(learning_rate > 0.0) || weight_decay < 0.0 || !(grad_clip > 0.0) || warmup_steps < 0) {
+    return fail("need learning_rate > 0, weight_decay >= 0, grad_clip > 0, warmup_steps >= 0");
+  }
+  if (!(ema_decay >= 0.0 && ema_decay < 1.0)) return fail("ema_decay must be in [0, 1)");
+  if (max_val_samples < 0 || time_budget_s < 0.0) return fail("negative limit");
+  return model.IsValid(error) && augmentation.IsValid(error) && sampler.IsValid(error);
+}
+
+std::vector<Scenario> DenoiserTrainer::LoadSuite(const std::string& suite) {
+  std::vector<Scenario> scenarios;
+  for (const std::string& file : ListSuiteFiles(suite)) scenarios.push_back(ReadScenario(file));
+  if (scenarios.empty()) throw std::runtime_error(suite + ": suite holds no scenarios");
+  return scenarios;
+}
+
+DenoiserTrainer::DenoiserTrainer(const DenoiserTrainerOptions& options, std::vector<Scenario> train,
+                                 std::vector<Scenario> val)
+    : options_(options),
+      train_(std::move(train)),
+      val_(std::move(val)),
+      net_(nullptr),
+      ema_(nullptr),
+      features_(options.model.features()),
+      schedule_(options.sampler.schedule) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument("DenoiserTrainerOptions: " + error);
+  torch::set_num_threads(options_.threads);
+  torch::manual_seed(options_.seed);
+  net_ = DenoiserNet(options_.model);
+  ema_ = DenoiserNet(options_.model);
+  CopyParameters(net_, ema_);
+  const int future = options_.model.features().future_poses;
+  for (int s = 0; s < static_cast<int>(train_.size()); ++s) {
+    const std::vector<int> frames = SampleFrames(train_[s], future);
+    for (size_t i = 0; i < frames.size(); i += options_.frame_stride) {
+      train_index_.push_back({s, frames[i]});
+    }
+  }
+  std::vector<SampleRef> all_val;
+  for (int s = 0; s < static_cast<int>(val_.size()); ++s) {
+    for (int f : SampleFrames(val_[s], future)) all_val.push_back({s, f});
+  }
+  const size_t keep = std::min<size_t>(all_val.size(), options_.max_val_samples);
+  for (size_t i = 0; i < keep; ++i) val_index_.push_back(all_val[i * all_val.size() / keep]);
+  if (train_index_.empty()) throw std::runtime_error("DenoiserTrainer: no training samples");
+  optimizer_ = std::make_unique<torch::optim::AdamW>(
+      net_->parameters(),
+      torch::optim::AdamWOptions(options_.learning_rate).weight_decay(options_.weight_decay));
+}
+
+DenoiserTrainer::Batch DenoiserTrainer::MakeBatch(const std::vector<Scenario>& scenarios,
+                                                  const std::vector<SampleRef>& index,
+                                                  const std::vector<int>& indices,
+                                                  std::uint64_t seed, bool augment) {
+  const FeatureOptions& f = options_.model.features();
+  std::vector<SceneFeatures> items;
+  std::vector<torch::Tensor> targets;
+  PlannerInput input;
+  for (int i : indices) {
+    const Scenario& scenario = scenarios[index[i].scenario];
+    const int frame = index[i].frame;
+    ExpertInputAt(scenario, frame, f.history_frames, &input);
+    Trajectory target = ExpertFuture(scenario, frame, f.future_poses);
+    if (augment) {
+      Rng rng(DeriveSeed(seed, scenario.id, frame));
+      PerturbSample(options_.augmentation, rng, &input, &target);
+    }
+    items.push_back(features_.Build(input).Clone());
+    targets.push_back(NormalisedTarget(target, input.ego.pose));
+  }
+  return {SceneFeatures::Stack(items), torch::cat(targets, 0)};
+}
+
+torch::Tensor DenoiserTrainer::Loss(DenoiserNet& net, const Batch& batch, std::uint64_t seed) {
+  torch::manual_seed(seed);
+  const int64_t b = batch.x0.size(0);
+  const double b0 = options_.sampler.schedule.beta_min, b1 = options_.sampler.schedule.beta_max;
+  const torch::Tensor t = torch::rand({b}) * (1.0 - 1e-3) + 1e-3;
+  const torch::Tensor log_alpha = -0.25 * t * t * (b1 - b0) - 0.5 * t * b0;
+  const torch::Tensor alpha = log_alpha.exp().view({b, 1, 1});
+  const torch::Tensor sigma = (1.0 - alpha * alpha).sqrt();
+  const torch::Tensor future = batch.x0.slice(1, 1);
+  const torch::Tensor noisy = alpha * future + sigma * torch::randn_like(future);
+  const torch::Tensor x_t = torch::cat({batch.x0.slice(1, 0, 1), noisy}, 1);
+  const torch::Tensor pred = net->forward(x_t, t, batch.features);
+  return torch::mse_loss(pred.slice(1, 1), future);
+}
+
+void DenoiserTrainer::UpdateEma() {
+  torch::NoGradGuard no_grad;
+  auto src = net_->parameters();
+  auto dst = ema_->parameters();
+  const double d = options_.ema_decay;
+  for (size_t i = 0; i < src.size(); ++i) dst[i].mul_(d).add_(src[i], 1.0 - d);
+}
+
+double DenoiserTrainer::Step(const std::vector<int>& indices, std::uint64_t step_seed) {
+  net_->train();
+  const Batch batch = MakeBatch(train_, train_index_, indices, step_seed, true);
+  const double warm = options_.warmup_steps > 0
+                          ? std::min(1.0, static_cast<double>(step_) / options_.warmup_steps)
+                          : 1.0;
+  for (auto& group : optimizer_->param_groups()) {
+    static_cast<torch::optim::AdamWOptions&>(group.options())
+        .lr(options_.learning_rate * (0.1 + 0.9 * warm));
+  }
+  optimizer_->zero_grad();
+  torch::Tensor loss = Loss(net_, batch, step_seed);
+  loss.backward();
+  torch::nn::utils::clip_grad_norm_(net_->parameters(), options_.grad_clip);
+  optimizer_->step();
+  UpdateEma();
+  ++step_;
+  return loss.item<double>();
+}
+
+EpochMetrics DenoiserTrainer::Validate(DenoiserNet& net) {
+  EpochMetrics m;
+  if (val_index_.empty()) return m;
+  torch::NoGradGuard no_grad;
+  net->eval();
+  double loss_sum = 0.0;
+  int batches = 0;
+  const int n = static_cast<int>(val_index_.size());
+  for (int start = 0; start < n; start += 64) {
+    std::vector<int> indices;
+    for (int i = start; i < std::min(n, start + 64); ++i) indices.push_back(i);
+    const Batch batch = MakeBatch(val_, val_index_, indices, options_.seed, false);
+    loss_sum += Loss(net, batch, DeriveSeed(options_.seed, "val", start)).item<double>();
+    ++batches;
+  }
+  m.val_loss = loss_sum / batches;
+  NetworkDenoiser denoiser(net);
+  DpmSolverSampler sampler(options_.sampler);
+  const FeatureOptions& f = options_.model.features();
+  PlannerInput input;
+  SampleResult result;
+  double ade = 0.0, fde = 0.0;
+  for (const SampleRef& ref : val_index_) {
+    const Scenario& scenario = val_[ref.scenario];
+    ExpertInputAt(scenario, ref.frame, f.history_frames, &input);
+    denoiser.Condition(features_.Build(input));
+    SampleRequest request;
+    request.num_poses = f.num_poses();
+    request.seed = DeriveSeed(options_.seed, scenario.id, ref.frame);
+    sampler.Sample(denoiser, request, nullptr, &result);
+    const EgoCentricStates expert =
+        ExpertFuture(scenario, ref.frame, f.future_poses).ToEgoCentric(input.ego.pose);
+    double sum = 0.0, last = 0.0;
+    for (int p = 1; p < f.num_poses(); ++p) {
+      const double x = result.x0[p * 4] * NormalisedState::kStd[0] + NormalisedState::kMean[0];
+      const double y = result.x0[p * 4 + 1] * NormalisedState::kStd[1];
+      last = std::hypot(x - expert(p, 0), y - expert(p, 1));
+      sum += last;
+    }
+    ade += sum / f.future_poses;
+    fde += last;
+  }
+  m.val_ade = ade / n;
+  m.val_fde = fde / n;
+  return m;
+}
+
+}  // namespace g2dp

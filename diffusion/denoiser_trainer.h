@@ -1,0 +1,123 @@
+// Trains the denoiser on expert logs (paper III.D / reference_planners.md 2.1 and 2.7): every
+// usable frame of every scenario of the train suite, with state-perturbation augmentation; x_t =
+// alpha_t x0 + sigma_t z on the future poses only (pose 0 clean), t ~ U[1e-3, 1]; loss = mean over
+// future poses and the 4 channels of (x0_hat - x0)^2; AdamW with linear warm-up then constant
+// rate, gradient-norm clipping and an EMA of the weights. After every epoch the EMA model is
+// validated on the val suite (loss and open-loop ADE / FDE in metres of the sampled plan against
+// the expert) and saved; training resumes from the last finished epoch. Deterministic for a given
+// seed and thread count.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/scenario.h"
+#include "diffusion/denoiser_net.h"
+#include "diffusion/dpm_solver.h"
+#include "diffusion/expert_samples.h"
+
+namespace g2dp {
+
+struct DenoiserTrainerOptions {
+  DenoiserNetOptions model;
+  AugmentationOptions augmentation;
+  DpmSolverOptions sampler;  // validation sampling
+  std::string train_suite = "data/suites/train";
+  std::string val_suite = "data/suites/val";
+  std::string output_dir = "checkpoints/denoiser";
+  int epochs = 8;
+  int batch_size = 128;
+  double learning_rate = 5e-4;
+  double weight_decay = 1e-2;
+  int warmup_steps = 200;
+  double grad_clip = 5.0;
+  double ema_decay = 0.999;
+  int seed = 3407;
+  int threads = 2;
+  int frame_stride = 1;        // use every k-th frame of each log
+  int max_val_samples = 256;   // val samples for loss / ADE / FDE (evenly spread)
+  int log_every = 50;          // steps between progress lines
+  double time_budget_s = 0.0;  // stop after the epoch that passes it (0 = none)
+
+  template <typename V>
+  void Visit(V& v) {
+    v("model", model, "network");
+    v("augmentation", augmentation, "state perturbation");
+    v("sampler", sampler, "sampler used for validation ADE / FDE");
+    v("train_suite", train_suite, "folder or index of the training scenarios");
+    v("val_suite", val_suite, "folder or index of the validation scenarios");
+    v("output_dir", output_dir, "checkpoint directory");
+    v("epochs", epochs, "passes over the training samples");
+    v("batch_size", batch_size, "samples per step");
+    v("learning_rate", learning_rate, "AdamW learning rate after warm-up");
+    v("weight_decay", weight_decay, "AdamW weight decay");
+    v("warmup_steps", warmup_steps, "linear warm-up from 0.1 x learning_rate");
+    v("grad_clip", grad_clip, "max gradient norm");
+    v("ema_decay", ema_decay, "EMA decay of the weights");
+    v("seed", seed, "seed for shuffling, augmentation, t and noise");
+    v("threads", threads, "LibTorch intra-op threads");
+    v("frame_stride", frame_stride, "use every k-th frame of each log");
+    v("max_val_samples", max_val_samples, "validation samples per epoch");
+    v("log_every", log_every, "steps between progress lines");
+    v("time_budget_s", time_budget_s, "stop after the epoch that exceeds this (0 = none)");
+  }
+  bool IsValid(std::string* error) const;
+};
+
+struct EpochMetrics {
+  int epoch = 0;
+  double train_loss = 0.0;
+  double val_loss = 0.0;
+  double val_ade = 0.0;  // m
+  double val_fde = 0.0;  // m
+  double samples_per_second = 0.0;
+  double wall_s = 0.0;  // since the start of training (including resumed time)
+};
+
+class DenoiserTrainer {
+ public:
+  // Scenarios are given directly (tests) or read from the suites by Run's caller.
+  DenoiserTrainer(const DenoiserTrainerOptions& options, std::vector<Scenario> train,
+                  std::vector<Scenario> val);
+
+  // Trains (resuming from output_dir when it holds a trainer state), writing model.pt / .yaml,
+  // loss.csv, val.csv, state files and metrics.json. Returns the metrics of every epoch run.
+  std::vector<EpochMetrics> Run(const std::string& resolved_config_yaml = "");
+  // One optimisation step on the given sample indices; returns the batch loss (tests).
+  double Step(const std::vector<int>& indices, std::uint64_t step_seed);
+  // Validation loss, ADE and FDE of `net` on the val samples.
+  EpochMetrics Validate(DenoiserNet& net);
+
+  int num_train_samples() const { return static_cast<int>(train_index_.size()); }
+  DenoiserNet& net() { return net_; }
+  DenoiserNet& ema() { return ema_; }
+
+  // Loads every scenario of a suite (folder or index), throwing naming the suite when empty.
+  static std::vector<Scenario> LoadSuite(const std::string& suite);
+
+ private:
+  struct SampleRef {
+    int scenario;
+    int frame;
+  };
+  struct Batch {
+    SceneFeatures features;
+    torch::Tensor x0;  // [B, P, 4] normalised target
+  };
+  Batch MakeBatch(const std::vector<Scenario>& scenarios, const std::vector<SampleRef>& index,
+                  const std::vector<int>& indices, std::uint64_t seed, bool augment);
+  torch::Tensor Loss(DenoiserNet& net, const Batch& batch, std::uint64_t seed);
+  void UpdateEma();
+
+  DenoiserTrainerOptions options_;
+  std::vector<Scenario> train_, val_;
+  std::vector<SampleRef> train_index_, val_index_;
+  DenoiserNet net_, ema_;
+  std::unique_ptr<torch::optim::AdamW> optimizer_;
+  FeatureBuilder features_;
+  NoiseSchedule schedule_;
+  int64_t step_ = 0;
+};
+
+}  // namespace g2dp

@@ -1,0 +1,149 @@
+#include "diffusion/diffusion_planner.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/rng.h"
+#include "diffusion/network_denoiser.h"
+
+namespace g2dp {
+namespace {
+
+double MsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
+}
+
+}  // namespace
+
+bool DiffusionPlannerOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& message) {
+    if (error) *error = message;
+    return false;
+  };
+  if (num_samples < 1) return fail("num_samples must be >= 1");
+  if (select != "first" && select != "lowest_energy" && select != "medoid") {
+    return fail("select must be first, lowest_energy or medoid, got '" + select + "'");
+  }
+  if (!checkpoint.empty() && !torchscript.empty()) {
+    return fail("name either checkpoint or torchscript, not both");
+  }
+  if (threads < 0) return fail("threads must be >= 0");
+  return sampler.IsValid(error) && features.IsValid(error);
+}
+
+DiffusionPlanner::DiffusionPlanner(const DiffusionPlannerOptions& options,
+                                   std::unique_ptr<SceneDenoiser> denoiser)
+    : options_(options),
+      denoiser_(std::move(denoiser)),
+      features_(denoiser_->feature_options()),
+      sampler_(options.sampler) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw std::invalid_argument("DiffusionPlannerOptions: " + error);
+  if (options_.threads > 0) torch::set_num_threads(options_.threads);
+}
+
+std::unique_ptr<DiffusionPlanner> DiffusionPlanner::FromOptions(
+    const DiffusionPlannerOptions& options) {
+  std::unique_ptr<SceneDenoiser> denoiser;
+  if (!options.checkpoint.empty()) {
+    denoiser = std::make_unique<NetworkDenoiser>(LoadDenoiserCheckpoint(options.checkpoint));
+  } else if (!options.torchscript.empty()) {
+    denoiser = std::make_unique<TorchScriptDenoiser>(options.torchscript, options.features);
+  } else {
+    throw std::runtime_error("diffusion planner: set `checkpoint` or `torchscript`");
+  }
+  return std::make_unique<DiffusionPlanner>(options, std::move(denoiser));
+}
+
+Trajectory DiffusionPlanner::Plan(const PlannerInput& input, PlannerReport* report) {
+  auto start = std::chrono::steady_clock::now();
+  denoiser_->Condition(features_.Build(input));
+  timings_.features_ms = MsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  SampleRequest request;
+  request.num_samples = options_.num_samples;
+  request.num_poses = features_.options().num_poses();
+  request.seed = DeriveSeed(static_cast<std::uint64_t>(options_.seed), scenario_id_, input.frame);
+  SamplerHook* hook = hook_provider_ ? hook_provider_(input) : nullptr;
+  sampler_.Sample(*denoiser_, request, hook, &result_);
+  timings_.sampling_ms = MsSince(start);
+
+  start = std::chrono::steady_clock::now();
+  Trajectory plan;
+  if (result_.finite) {
+    selected_ = Select();
+    plan = Candidate(selected_, input);
+  } else {
+    // A non-finite sample: hold the current pose rather than pass NaNs to the controller.
+    selected_ = -1;
+    plan.dt = 0.1;
+    plan.start_time = input.time;
+    plan.poses.assign(request.num_poses, input.ego.pose);
+  }
+  timings_.conversion_ms = MsSince(start);
+  if (report != nullptr) {
+    std::ostringstream summary;
+    summary << "diffusion: " << result_.summary << ", sample " << selected_ << "/"
+            << options_.num_samples << (result_.finite ? "" : " (held the current pose)");
+    report->summary = summary.str();
+  }
+  return plan;
+}
+
+Trajectory DiffusionPlanner::Candidate(int s, const PlannerInput& input) const {
+  const int p_count = features_.options().num_poses();
+  EgoCentricStates states(p_count, 4);
+  const double* x = result_.x0.data() + static_cast<size_t>(s) * p_count * 4;
+  for (int p = 0; p < p_count; ++p) {
+    for (int c = 0; c < 4; ++c) {
+      states(p, c) = x[p * 4 + c] * NormalisedState::kStd[c] + NormalisedState::kMean[c];
+    }
+  }
+  return Trajectory::FromEgoCentric(states, input.ego.pose, 0.1, input.time);
+}
+
+int DiffusionPlanner::Select() const {
+  const int count = options_.num_samples;
+  if (count == 1 || options_.select == "first") return 0;
+  if (options_.select == "lowest_energy") {
+    if (result_.energies.size() != static_cast<size_t>(count)) return 0;
+    int best = 0;
+    for (int s = 1; s < count; ++s) {
+      if (result_.energies[s] < result_.energies[best]) best = s;
+    }
+    return best;
+  }
+  const size_t n = result_.x0.size() / count;
+  int best = 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < count; ++a) {
+    double cost = 0.0;
+    for (int b = 0; b < count; ++b) {
+      for (size_t i = 0; i < n; ++i) {
+        const double d = result_.x0[a * n + i] - result_.x0[b * n + i];
+        cost += d * d;
+      }
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best = a;
+    }
+  }
+  return best;
+}
+
+std::unique_ptr<Planner> MakeDiffusionPlanner(const ConfigNode& config) {
+  return DiffusionPlanner::FromOptions(ReadOptions<DiffusionPlannerOptions>(config));
+}
+
+void RegisterDiffusionPlanners(Registry<Planner, const ConfigNode&>& registry) {
+  registry.Register("diffusion", "DPM-Solver++ diffusion planner (unguided unless a hook is set)",
+                    MakeDiffusionPlanner);
+}
+
+}  // namespace g2dp

@@ -1,0 +1,34 @@
+# g2dp train denoiser --config experiments/configs/denoiser.yaml [key=value ...]
+# The shipped G2DP denoiser (neighbour histories), sized for 2 CPU cores: ~0.6 M parameters,
+# one planning call (features + 11 NFE) well under 15 ms on one thread.
+train_suite: data/suites/train
+val_suite: data/suites/val
+output_dir: checkpoints/denoiser_g2dp
+epochs: 8
+batch_size: 128
+learning_rate: 5.0e-4
+weight_decay: 1.0e-2
+warmup_steps: 200
+grad_clip: 5.0
+ema_decay: 0.999
+seed: 3407
+threads: 2
+frame_stride: 2
+max_val_samples: 256
+time_budget_s: 6600   # stop after the epoch that passes 1 h 50 min
+model:
+  hidden: 128
+  heads: 4
+  encoder_layers: 1
+  decoder_layers: 2
+  mlp_ratio: 4
+  poses_per_token: 5
+  features:
+    neighbour_history: true
+    ego_dynamics: false
+    future_poses: 30
+augmentation:
+  probability: 0.5
+  min_speed: 2.0
+  max_lateral: 0.75
+  max_yaw: 0.35
