@@ -26,6 +26,7 @@ std::vector<CommandAdder> BuiltinCommands() {
   return {
       AddVersionCommand,
       AddScenariosCommands,
+      AddScenarioGenerateCommands,
       AddTrainOccupancyCommand,
       AddEvalOccupancyCommand,
       AddRenderCostVolumeCommand,

@@ -18,6 +18,7 @@ CLI::App* GroupCommand(CLI::App& app, const std::string& name, const std::string
 void AddVersionCommand(CLI::App& app);
 // scenarios show / validate / render (cmd_scenarios.cc).
 void AddScenariosCommands(CLI::App& app);
+void AddScenarioGenerateCommands(CLI::App& app);
 // simulate (cmd_simulate.cc) and render log (cmd_render_log.cc).
 void AddSimulateCommand(CLI::App& app);
 void AddRenderLogCommand(CLI::App& app);
