@@ -1,7 +1,9 @@
 // Planner registration (see planner_registry.h).
 #include "experiments/planner_registry.h"
 
+#include "diffusion/diffusion_planner.h"
 #include "evaluation/baseline_planners.h"
+#include "experiments/guided_planner_factory.h"
 
 namespace g2dp {
 
@@ -25,6 +27,8 @@ void RegisterBuiltinPlanners(PlannerRegistry& registry) {
 PlannerRegistry BuiltinPlannerRegistry() {
   PlannerRegistry registry("planner");
   RegisterBuiltinPlanners(registry);
+  RegisterDiffusionPlanners(registry);
+  RegisterGuidedPlanners(registry);
   return registry;
 }
 
