@@ -33,4 +33,14 @@ Trajectory RefinedPlanner::Plan(const PlannerInput& input, PlannerReport* report
   return std::move(result.trajectory);
 }
 
+std::unique_ptr<Planner> WrapWithRefiner(std::unique_ptr<Planner> planner,
+                                         const ConfigNode& refiner_node,
+                                         RefineEnergyFactory energies) {
+  const RefinerRegistry registry = MakeRefinerRegistry();
+  std::unique_ptr<Refiner> refiner = CreateRefiner(registry, refiner_node);
+  if (refiner->name() == "none") return planner;
+  return std::make_unique<RefinedPlanner>(std::move(planner), std::move(refiner),
+                                          std::move(energies));
+}
+
 }  // namespace g2dp

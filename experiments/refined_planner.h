@@ -50,4 +50,11 @@ class RefinedPlanner : public Planner {
   RefineSummary last_summary_;
 };
 
+// The composition root's `--refiner` step: `planner` wrapped in a RefinedPlanner with the refiner
+// the `refiner` config node names (refine/refiner.h CreateRefiner), or `planner` itself when the
+// type is none (or absent). Throws like CreateRefiner on bad config.
+std::unique_ptr<Planner> WrapWithRefiner(std::unique_ptr<Planner> planner,
+                                         const ConfigNode& refiner_node,
+                                         RefineEnergyFactory energies = nullptr);
+
 }  // namespace g2dp

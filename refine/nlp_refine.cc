@@ -65,6 +65,10 @@ RefineResult FinishNlpRefine(const RefineRequest& request, std::string_view refi
       (violation = nlp.Violation()) <= feasibility_tol) {
     chosen = &outcome.x;
     status = StatusOfEnd(outcome.end);
+    // A budget can stop a solver mid line search: keep the best feasible iterate if it is lower.
+    if (!nlp.best_feasible().empty() && nlp.best_feasible_objective() < nlp.objective()) {
+      chosen = &nlp.best_feasible();
+    }
   } else if (!nlp.best_feasible().empty()) {
     chosen = &nlp.best_feasible();
     status = outcome.end == NlpSolveOutcome::End::kBudget ? RefineStatus::kBudgetExceeded

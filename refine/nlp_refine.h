@@ -23,7 +23,8 @@ struct NlpSolveOutcome {
 };
 
 // Chooses the returned point: the final x when its violation <= feasibility_tol (status from
-// `outcome.end`: kSuccess, kApproximate, kBudgetExceeded), else the best feasible iterate seen
+// `outcome.end`: kSuccess, kApproximate, kBudgetExceeded; the best feasible iterate seen instead
+// when that one's objective is lower), else the best feasible iterate seen
 // (kApproximate / kBudgetExceeded), else the input (kFailed with the reason). Fills the summary
 // (objective before = at the warm start; time from `time_ms`).
 RefineResult FinishNlpRefine(const RefineRequest& request, std::string_view refiner,

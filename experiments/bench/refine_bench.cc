@@ -3,6 +3,8 @@
 // and the same sample driving through a static obstacle. Counters record the solver comparison:
 // objective reached, constraint violation, and the fraction of calls that came back refined.
 //
+// The pdm scene adds a straight lane under the ego (its centreline and drivable area).
+//
 //   build-<name>/bench/refine_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only
 #include <benchmark/benchmark.h>
 
@@ -17,10 +19,36 @@ namespace g2dp {
 namespace {
 
 struct BenchScene {
+  Map map;
+  Route route;
   VehicleParameters vehicle;
   PlannerInput input;
   Trajectory sample;
 };
+
+// A straight 4 m lane along the ego heading (for pdm's centreline proposals and map metrics).
+void AddRoad(BenchScene* scene) {
+  Lane lane;
+  lane.id = 1;
+  lane.width = 4.0;
+  lane.speed_limit = 10.0;
+  lane.roadblock_id = 10;
+  std::vector<Vec2> center, left, right;
+  for (int i = -2; i <= 30; ++i) {
+    center.push_back(ToGlobal(scene->input.ego.pose, Vec2(10.0 * i, 0.0)));
+    left.push_back(ToGlobal(scene->input.ego.pose, Vec2(10.0 * i, 2.0)));
+    right.push_back(ToGlobal(scene->input.ego.pose, Vec2(10.0 * i, -2.0)));
+  }
+  lane.centerline = Polyline(center);
+  lane.left_boundary = left;
+  lane.right_boundary = right;
+  scene->map.lanes.push_back(lane);
+  scene->map.drivable_area.push_back(scene->map.lanes[0].AsPolygon());
+  scene->map.BuildIndex();
+  scene->route.lane_ids = {1};
+  scene->input.map = &scene->map;
+  scene->input.route = &scene->route;
+}
 
 std::unique_ptr<BenchScene> MakeScene(bool obstacle) {
   auto scene = std::make_unique<BenchScene>();
@@ -47,6 +75,7 @@ std::unique_ptr<BenchScene> MakeScene(bool obstacle) {
     agent.history = {state};
     scene->input.agents.push_back(agent);
   }
+  AddRoad(scene.get());
   return scene;
 }
 
@@ -74,9 +103,12 @@ void RunRefiner(benchmark::State& state, const std::string& yaml, bool obstacle)
   state.counters["summary_ms"] = time_ms / std::max(calls, 1);
 }
 
-constexpr const char* kIpopt = "type: ipopt";
-constexpr const char* kNloptSlsqp = "type: nlopt";
-constexpr const char* kNloptPenalty = "type: nlopt\nnlopt: {algorithm: lbfgs_penalty}";
+// Wall-time budgets are lifted (1 s) so that the figures measure the solve, not the budget.
+constexpr const char* kIpopt = "type: ipopt\nipopt: {max_time_ms: 1000}";
+constexpr const char* kNloptSlsqp = "type: nlopt\nnlopt: {max_time_ms: 1000}";
+constexpr const char* kPdm = "type: pdm";
+constexpr const char* kNloptPenalty =
+    "type: nlopt\nnlopt: {algorithm: lbfgs_penalty, max_time_ms: 1000}";
 
 void BM_IpoptClean(benchmark::State& s) { RunRefiner(s, kIpopt, false); }
 void BM_IpoptObstacle(benchmark::State& s) { RunRefiner(s, kIpopt, true); }
@@ -85,6 +117,11 @@ void BM_NloptSlsqpObstacle(benchmark::State& s) { RunRefiner(s, kNloptSlsqp, tru
 void BM_NloptPenaltyClean(benchmark::State& s) { RunRefiner(s, kNloptPenalty, false); }
 void BM_NloptPenaltyObstacle(benchmark::State& s) { RunRefiner(s, kNloptPenalty, true); }
 
+void BM_PdmClean(benchmark::State& s) { RunRefiner(s, kPdm, false); }
+void BM_PdmObstacle(benchmark::State& s) { RunRefiner(s, kPdm, true); }
+
+BENCHMARK(BM_PdmClean)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PdmObstacle)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IpoptClean)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IpoptObstacle)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NloptSlsqpClean)->Unit(benchmark::kMillisecond);

@@ -63,6 +63,17 @@ TEST(RefinerRegistryTest, UnknownTypeAndKeysNameTheNearMiss) {
       ConfigError);
 }
 
+TEST(RefinerRegistryTest, ShippedConfigsCreateTheirRefiners) {
+  const RefinerRegistry registry = MakeRefinerRegistry();
+  for (const char* name : {"ipopt", "nlopt", "pdm"}) {
+    const std::string path =
+        std::string(G2DP_SOURCE_DIR) + "/experiments/configs/refine_" + name + ".yaml";
+    const ConfigNode config = ConfigNode::FromFile(path);
+    std::unique_ptr<Refiner> refiner = CreateRefiner(registry, config.Child("refiner"));
+    EXPECT_EQ(refiner->name(), name) << path;
+  }
+}
+
 TEST(NoneRefinerTest, ReturnsTheSampleUnchanged) {
   auto scene = testing::MakeStraightScene(5.0);
   RefineRequest request;
