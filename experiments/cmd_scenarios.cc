@@ -180,6 +180,7 @@ void AddScenariosCommands(CLI::App& app) {
       throw CLI::RuntimeError(1);
     }
   });
+  AddScenariosImportCommand(group);
 }
 
 }  // namespace g2dp

@@ -3,6 +3,7 @@
 // report to `out`; bad files are reported and the rest still processed.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <ostream>
 #include <string>
 
@@ -21,5 +22,15 @@ int ValidateScenarioFiles(const std::string& path, std::ostream& out);
 // `<out_dir>/<scenario id>.png`. Returns the number of files that could not be rendered.
 int RenderScenarioFiles(const std::string& path, const std::string& out_dir, int frame,
                         std::ostream& out);
+
+// Imports recorded data (`format` "commonroad" or "interaction") from `in` into `out_dir`: one
+// `<id>.json.gz` per scene plus index.json. Bad files are reported and skipped, filtered scenes
+// counted. Returns the number of scenes written. Throws std::invalid_argument on an unknown
+// format (cmd_import.cc).
+int ImportScenarioFiles(const std::string& format, const std::string& in,
+                        const std::string& out_dir, std::ostream& out);
+
+// Adds `import` to the `scenarios` group (called by AddScenariosCommands; cmd_import.cc).
+void AddScenariosImportCommand(CLI::App* group);
 
 }  // namespace g2dp

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -163,7 +164,11 @@ void DrawTitle(BevCanvas& canvas, const Scenario& s, int frame) {
   line.precision(1);
   line << std::fixed << s.id << "  [" << (s.type.empty() ? "untyped" : s.type) << "]  frame "
        << frame << "  t = " << s.TimeOf(frame) << " s";
-  canvas.DrawTextAtPixel({10, 22}, line.str(), kInk, 0.55, true);
+  int baseline = 0;
+  const double width =
+      cv::getTextSize(line.str(), cv::FONT_HERSHEY_SIMPLEX, 0.55, 1, &baseline).width;
+  const double scale = 0.55 * std::min(1.0, (canvas.width_px() - 20) / width);
+  canvas.DrawTextAtPixel({10, 22}, line.str(), kInk, scale, true);
   if (!s.has_expert_log() && frame != s.start_frame()) {
     canvas.DrawTextAtPixel({10, 44}, "no expert log: ego shown at its start", kInk, 0.45, true);
   }

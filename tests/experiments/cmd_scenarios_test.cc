@@ -137,10 +137,24 @@ TEST_F(CmdScenariosTest, CommandLineExitCodesAndHelp) {
   }
   EXPECT_NO_THROW(parse({"scenarios", "render", Path("suite/a.json"), "--out", Path("cli")}));
   EXPECT_TRUE(fs::exists(Path("cli/good_a.png")));
-  for (const std::string sub : {"show", "validate", "render"}) {
+  for (const std::string sub : {"show", "validate", "render", "import"}) {
     EXPECT_THROW(parse({"scenarios", sub, "--help"}), CLI::CallForHelp) << sub;
   }
   EXPECT_THROW(parse({"scenarios", "render", Path("suite/a.json")}), CLI::RequiredError);
+}
+
+TEST_F(CmdScenariosTest, ImportWritesASuiteOfRecordedScenes) {
+  std::ostringstream out;
+  const std::string fixtures =
+      std::string(G2DP_SHARED_DATA_DIR) + "/commonroad-io-fixtures/tests/test_scenarios";
+  EXPECT_EQ(ImportScenarioFiles("commonroad", fixtures, Path("imported"), out), 4);
+  EXPECT_NE(out.str().find("4 files read, 4 scenarios kept"), std::string::npos) << out.str();
+  const std::vector<std::string> files = ListSuiteFiles(Path("imported"));
+  ASSERT_EQ(files.size(), 4u);
+  EXPECT_EQ(ReadScenario(files[0]).id, "USA_Lanker-1_1_T-1");
+  std::ostringstream report;
+  EXPECT_EQ(ValidateScenarioFiles(Path("imported"), report), 0) << report.str();
+  EXPECT_THROW(ImportScenarioFiles("lidar", fixtures, Path("x"), out), std::invalid_argument);
 }
 
 TEST(BuiltinCommandsTest, ScenariosGroupIsRegistered) {
@@ -148,7 +162,7 @@ TEST(BuiltinCommandsTest, ScenariosGroupIsRegistered) {
   for (CommandAdder add : BuiltinCommands()) add(app);
   CLI::App* group = app.get_subcommand("scenarios");
   ASSERT_NE(group, nullptr);
-  for (const std::string sub : {"show", "validate", "render"}) {
+  for (const std::string sub : {"show", "validate", "render", "import"}) {
     EXPECT_NE(group->get_subcommand(sub), nullptr) << sub;
   }
 }
