@@ -145,6 +145,12 @@ void DenoiserTrainer::UpdateEma() {
 }
 
 double DenoiserTrainer::Step(const std::vector<int>& indices, std::uint64_t step_seed) {
+  for (int i : indices) {
+    if (i < 0 || i >= num_train_samples()) {
+      throw std::out_of_range("DenoiserTrainer::Step: sample " + std::to_string(i) + " of " +
+                              std::to_string(num_train_samples()));
+    }
+  }
   net_->train();
   const Batch batch = MakeBatch(train_, train_index_, indices, step_seed, true);
   const double warm = options_.warmup_steps > 0

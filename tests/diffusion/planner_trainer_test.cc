@@ -1,0 +1,162 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "diffusion/denoiser_trainer.h"
+#include "diffusion/diffusion_planner.h"
+#include "diffusion/network_denoiser.h"
+#include "scenarios/scenario_generator.h"
+
+namespace g2dp {
+namespace {
+
+// Two short simulated scenarios (one generator attempt each, deterministic from the seed).
+const std::vector<Scenario>& Scenarios() {
+  static const std::vector<Scenario> scenarios = [] {
+    GeneratorOptions options;
+    options.duration = 5.0;
+    std::vector<Scenario> out;
+    out.push_back(SimulateScenario(options, "high_magnitude_speed", "diff_a", 11).scenario);
+    out.push_back(SimulateScenario(options, "stopping_with_lead", "diff_b", 12).scenario);
+    return out;
+  }();
+  return scenarios;
+}
+
+DenoiserNetOptions TinyNet() {
+  DenoiserNetOptions options;
+  options.hidden(32).heads(2).encoder_layers(1).decoder_layers(1);
+  return options;
+}
+
+TEST(ExpertSamplesTest, InputAndTargetComeFromTheLog) {
+  const Scenario& s = Scenarios()[0];
+  const std::vector<int> frames = SampleFrames(s, 30);
+  ASSERT_FALSE(frames.empty());
+  EXPECT_EQ(frames.front(), s.start_frame());
+  EXPECT_EQ(frames.back() + 30, static_cast<int>(s.expert_log.size()) - 1);
+  PlannerInput input;
+  ExpertInputAt(s, frames[5], 21, &input);
+  EXPECT_EQ(input.ego.pose.x, s.expert_log[frames[5]].pose.x);
+  EXPECT_EQ(input.ego_history.size(), 21u);
+  for (const ObservedAgent& a : input.agents) {
+    ASSERT_EQ(a.history.size(), 21u);
+    EXPECT_TRUE(a.current().valid);
+  }
+  const Trajectory target = ExpertFuture(s, frames[5], 30);
+  EXPECT_EQ(target.size(), 31);
+  EXPECT_EQ(target.poses[30].x, s.expert_log[frames[5] + 30].pose.x);
+
+  // Perturbation moves pose 0 with the ego and fades out by blend_poses.
+  AugmentationOptions aug;
+  aug.probability = 1.0;
+  aug.min_speed = 0.0;
+  Rng rng(5);
+  Trajectory perturbed = target;
+  ASSERT_TRUE(PerturbSample(aug, rng, &input, &perturbed));
+  EXPECT_NEAR(perturbed.poses[0].x, input.ego.pose.x, 1e-12);
+  EXPECT_NEAR(perturbed.poses[0].heading, input.ego.pose.heading, 1e-12);
+  const double shift = std::hypot(perturbed.poses[0].x - target.poses[0].x,
+                                  perturbed.poses[0].y - target.poses[0].y);
+  EXPECT_LE(shift, aug.max_lateral + 1e-12);
+  EXPECT_EQ(perturbed.poses[25].x, target.poses[25].x);
+}
+
+TEST(DiffusionPlannerTest, PlansFromTheCurrentPoseDeterministically) {
+  const Scenario& s = Scenarios()[0];
+  DiffusionPlannerOptions options;
+  options.num_samples = 4;
+  options.select = "medoid";
+  DenoiserNet net(TinyNet());
+  DiffusionPlanner planner(options, std::make_unique<NetworkDenoiser>(net));
+  planner.Reset(s);
+  PlannerInput input;
+  ExpertInputAt(s, s.start_frame() + 3, 21, &input);
+  PlannerReport report;
+  const Trajectory a = planner.Plan(input, &report);
+  ASSERT_EQ(a.size(), 31);
+  EXPECT_NEAR(a.poses[0].x, input.ego.pose.x, 1e-9);
+  EXPECT_NEAR(a.poses[0].y, input.ego.pose.y, 1e-9);
+  EXPECT_DOUBLE_EQ(a.dt, 0.1);
+  EXPECT_DOUBLE_EQ(a.start_time, input.time);
+  EXPECT_EQ(planner.last_result().network_evaluations, 11);
+  EXPECT_NE(report.summary.find("11 NFE"), std::string::npos);
+  // The untrained network's output layer is zero: x0 = 0 normalised, i.e. 10 m ahead.
+  const Vec2 local = ToLocal(input.ego.pose, a.poses[15].position());
+  EXPECT_NEAR(local.x(), 10.0, 1e-4);
+  EXPECT_NEAR(local.y(), 0.0, 1e-4);
+  const Trajectory b = planner.Plan(input);
+  EXPECT_EQ(planner.last_result().x0.size(), 4u * 31 * 4);
+  EXPECT_EQ(a.poses.back().x, b.poses.back().x);
+}
+
+TEST(DiffusionPlannerTest, ConfigErrorsNameTheField) {
+  DiffusionPlannerOptions options;
+  options.select = "best";
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("select"), std::string::npos);
+  EXPECT_THROW(MakeDiffusionPlanner(ConfigNode::FromString("num_sample: 2")), ConfigError);
+  EXPECT_THROW(MakeDiffusionPlanner(ConfigNode::FromString("num_samples: 2")), std::runtime_error);
+}
+
+DenoiserTrainerOptions TinyTraining(const std::string& dir) {
+  DenoiserTrainerOptions options;
+  options.model = TinyNet();
+  options.output_dir = dir;
+  options.epochs = 2;
+  options.batch_size = 16;
+  options.frame_stride = 4;
+  options.max_val_samples = 4;
+  options.learning_rate = 3e-3;
+  options.warmup_steps = 0;
+  options.threads = 1;
+  options.log_every = 1000;
+  return options;
+}
+
+TEST(DenoiserTrainerTest, LossFallsOnARepeatedBatch) {
+  DenoiserTrainer trainer(TinyTraining(""), Scenarios(), {});
+  std::vector<int> batch;
+  for (int i = 0; i < std::min(16, trainer.num_train_samples()); ++i) batch.push_back(i);
+  ASSERT_GE(batch.size(), 8u);
+  EXPECT_THROW(trainer.Step({trainer.num_train_samples()}, 1), std::out_of_range);
+  const double first = trainer.Step(batch, 1);
+  double last = first;
+  for (int k = 0; k < 30; ++k) last = trainer.Step(batch, 1);
+  EXPECT_LT(last, 0.5 * first);
+}
+
+TEST(DenoiserTrainerTest, RunIsDeterministicAndResumes) {
+  namespace fs = std::filesystem;
+  const std::string a = (fs::temp_directory_path() / "g2dp_train_a").string();
+  const std::string b = (fs::temp_directory_path() / "g2dp_train_b").string();
+  fs::remove_all(a);
+  fs::remove_all(b);
+  const std::vector<Scenario> val = {Scenarios()[1]};
+  const std::vector<EpochMetrics> full = DenoiserTrainer(TinyTraining(a), Scenarios(), val).Run();
+  ASSERT_EQ(full.size(), 2u);
+  EXPECT_GT(full[1].val_ade, 0.0);
+  EXPECT_TRUE(std::isfinite(full[1].val_fde));
+  DenoiserTrainerOptions first = TinyTraining(b);
+  first.epochs = 1;
+  DenoiserTrainer(first, Scenarios(), val).Run();
+  const std::vector<EpochMetrics> resumed =
+      DenoiserTrainer(TinyTraining(b), Scenarios(), val).Run();
+  ASSERT_EQ(resumed.size(), 1u);
+  EXPECT_EQ(resumed[0].epoch, 2);
+  EXPECT_DOUBLE_EQ(resumed[0].train_loss, full[1].train_loss);
+  EXPECT_DOUBLE_EQ(resumed[0].val_ade, full[1].val_ade);
+  for (const char* file : {"model.pt", "model.yaml", "loss.csv", "val.csv", "metrics.json"}) {
+    EXPECT_TRUE(fs::exists(a + "/" + file)) << file;
+  }
+  // The checkpoint loads as a planner.
+  DiffusionPlannerOptions options;
+  options.checkpoint = a;
+  EXPECT_NO_THROW(DiffusionPlanner::FromOptions(options));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+}  // namespace
+}  // namespace g2dp
