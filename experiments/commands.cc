@@ -28,6 +28,7 @@ std::vector<CommandAdder> BuiltinCommands() {
       AddScenariosCommands,
       AddScenarioGenerateCommands,
       AddTrainOccupancyCommand,
+      AddTrainDenoiserCommand,
       AddEvalOccupancyCommand,
       AddRenderCostVolumeCommand,
       AddSimulateCommand,

@@ -27,6 +27,9 @@ void AddTrainOccupancyCommand(CLI::App& app);
 void AddEvalOccupancyCommand(CLI::App& app);
 void AddRenderCostVolumeCommand(CLI::App& app);
 
+// `train denoiser` (cmd_train_denoiser.cc).
+void AddTrainDenoiserCommand(CLI::App& app);
+
 // Every built-in subcommand group, in --help order.
 std::vector<CommandAdder> BuiltinCommands();
 
