@@ -22,6 +22,7 @@
 #include "occupancy/occupancy_predictor.h"
 #include "occupancy/occupancy_training.h"
 #include "occupancy/oracle_predictor.h"
+#include "scenarios/scenario_io.h"
 
 namespace g2dp {
 namespace {
@@ -69,7 +70,8 @@ void RunEvalOccupancy(const EvalOccupancyArgs& args) {
   for (const std::string& name : args.predictors) {
     predictors.push_back(registry.Create(name, PredictorNode(name, model, args)));
   }
-  const std::vector<Scenario> scenarios = LoadSuite(args.suite, args.max_scenarios);
+  const std::string suite = ResolveSuitePath(args.suite);
+  const std::vector<Scenario> scenarios = LoadSuite(suite, args.max_scenarios);
   const std::vector<OccupancySampleRef> refs =
       EnumerateOccupancySamples(scenarios, model, args.frame_stride);
   if (refs.empty())
@@ -128,7 +130,7 @@ void RunEvalOccupancy(const EvalOccupancyArgs& args) {
   if (!args.out.empty()) {
     nlohmann::json result =
         ProvenanceJson(CurrentProvenance("g2dp eval occupancy"), YAML::Dump(WriteOptions(model)));
-    result["suite"] = args.suite;
+    result["suite"] = suite;
     result["frames"] = refs.size();
     result["rows"] = rows;
     const std::filesystem::path out(args.out);
@@ -147,7 +149,8 @@ void AddEvalOccupancyCommand(CLI::App& app) {
   CLI::App* cmd = group->add_subcommand(
       "occupancy", "IoU@0.5, average precision and Brier score of occupancy predictors");
   auto args = std::make_shared<EvalOccupancyArgs>();
-  cmd->add_option("--suite", args->suite, "suite folder or index file")->required();
+  cmd->add_option("--suite", args->suite, "suite folder or index file, or a name under data/suites")
+      ->required();
   cmd->add_option("--predictors", args->predictors, "predictors to evaluate")->delimiter(',');
   cmd->add_option("--checkpoint", args->checkpoint, "U-Net checkpoint folder");
   cmd->add_option("--frame-stride", args->frame_stride, "scenario frames between evaluated frames");

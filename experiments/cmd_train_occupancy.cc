@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/config.h"
 #include "experiments/commands.h"
 #include "occupancy/occupancy_training.h"
+#include "scenarios/scenario_io.h"
 
 namespace g2dp {
 namespace {
@@ -17,12 +19,20 @@ namespace {
 void RunTrainOccupancy(const std::string& config_path, const std::vector<std::string>& overrides) {
   ConfigNode node = ConfigNode::FromFile(config_path);
   node.ApplyOverrides(overrides);
-  const auto config = ReadOptions<OccupancyTrainConfig>(node);
+  auto config = ReadOptions<OccupancyTrainConfig>(node);
+  // Bare suite names ("train", "val") name folders under data/suites, as in `g2dp simulate`.
+  config.train.train_suite = ResolveSuitePath(config.train.train_suite);
   std::cout << "loading " << config.train.train_suite << "\n" << std::flush;
   const std::vector<Scenario> train =
       LoadSuite(config.train.train_suite, config.train.max_scenarios);
   std::vector<Scenario> val;
-  if (std::filesystem::exists(config.train.val_suite)) {
+  bool have_val = true;
+  try {
+    config.train.val_suite = ResolveSuitePath(config.train.val_suite);
+  } catch (const std::invalid_argument&) {
+    have_val = false;
+  }
+  if (have_val) {
     val = LoadSuite(config.train.val_suite, config.train.max_scenarios);
   } else {
     std::cout << "validation suite '" << config.train.val_suite

@@ -87,10 +87,22 @@ std::vector<OccupancySampleRef> EnumerateOccupancySamples(const std::vector<Scen
   return refs;
 }
 
-OccupancySampleBuilder::OccupancySampleBuilder(const OccupancyModelConfig& model)
-    : model_(model), rasterizer_(model.raster) {}
+ConstantVelocityOptions CvPriorOptions(const OccupancyModelConfig& model) {
+  ConstantVelocityOptions cv;
+  cv.grid.grid = model.raster.grid;
+  cv.grid.num_slices = model.num_slices;
+  cv.grid.slice_dt = model.slice_dt;
+  return cv;
+}
 
-int OccupancySampleBuilder::input_planes() const { return UNetInputChannels(model_.raster); }
+OccupancySampleBuilder::OccupancySampleBuilder(const OccupancyModelConfig& model)
+    : model_(model), rasterizer_(model.raster) {
+  if (model.unet.cv_prior) cv_ = std::make_unique<ConstantVelocityPredictor>(CvPriorOptions(model));
+}
+
+int OccupancySampleBuilder::input_planes() const {
+  return UNetInputChannels(model_.raster, model_.unet, model_.num_slices);
+}
 
 void OccupancySampleBuilder::Build(const Scenario& scenario, int frame, float* input,
                                    float* label) {
@@ -99,6 +111,11 @@ void OccupancySampleBuilder::Build(const Scenario& scenario, int frame, float* i
   rasterizer_.Rasterize(planner_input, &rasters_);
   RastersToInput(rasters_, input);
   const GridSpec& g = model_.raster.grid;
+  if (cv_) {
+    cv_->Predict(planner_input, &cv_slices_);
+    std::copy(cv_slices_.begin(), cv_slices_.end(),
+              input + static_cast<size_t>(UNetInputChannels(model_.raster)) * g.cells());
+  }
   std::fill(label, label + static_cast<size_t>(model_.num_slices) * g.cells(), 0.0f);
   for (int tau = 1; tau <= model_.num_slices; ++tau) {
     const int f = frame + static_cast<int>(std::lround(tau * model_.slice_dt / scenario.dt));
@@ -262,7 +279,7 @@ OccupancyTrainResult TrainOccupancyUNet(const OccupancyTrainConfig& config,
   const fs::path dir(t.output);
   fs::create_directories(dir);
   const std::string model_yaml = YAML::Dump(WriteOptions(m));
-  UNet net(UNetInputChannels(m.raster), m.num_slices, m.unet);
+  UNet net(UNetInputChannels(m.raster, m.unet, m.num_slices), m.num_slices, m.unet);
   torch::optim::Adam optimizer(
       net->parameters(), torch::optim::AdamOptions(t.learning_rate).weight_decay(t.weight_decay));
 

@@ -3,7 +3,8 @@
 //
 // A sample is a (scenario, frame) of a logged scenario: input = the BevRasters of
 // LogPlannerInput(scenario, frame) (P then M planes), label = the oracle footprints of slices
-// tau = 1..T_occ. Samples are built on the fly (a few ms each) instead of being stored.
+// tau = 1..T_occ; with unet.cv_prior the constant_velocity slices follow the rasters in the
+// input. Samples are built on the fly (a few ms each) instead of being stored.
 //
 // Loss: focal loss (Lin et al. 2017) on the logits z with p = sigmoid(z),
 //   FL = -alpha y (1 - p)^g log p - (1 - alpha) (1 - y) p^g log(1 - p),
@@ -18,11 +19,13 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/scenario.h"
 #include "occupancy/bev_rasterizer.h"
+#include "occupancy/constant_velocity_predictor.h"
 #include "occupancy/occupancy_metrics.h"
 #include "occupancy/unet_options.h"
 
@@ -108,8 +111,14 @@ std::vector<OccupancySampleRef> EnumerateOccupancySamples(const std::vector<Scen
                                                           const OccupancyModelConfig& model,
                                                           int frame_stride);
 
+// The constant_velocity predictor that supplies the cv_prior input planes (UNetOptions::cv_prior):
+// default ConstantVelocityOptions on the model's grid and time axis, i.e. the predictor that
+// `g2dp eval occupancy` compares against. Training and the `unet` predictor both use it.
+ConstantVelocityOptions CvPriorOptions(const OccupancyModelConfig& model);
+
 // Builds input and label planes of one sample into caller buffers (input_planes() * cells and
-// num_slices * cells floats).
+// num_slices * cells floats). Input: the rasters, then (with cv_prior) the num_slices
+// constant_velocity slices of the same PlannerInput.
 class OccupancySampleBuilder {
  public:
   explicit OccupancySampleBuilder(const OccupancyModelConfig& model);
@@ -121,6 +130,8 @@ class OccupancySampleBuilder {
   OccupancyModelConfig model_;
   BevRasterizer rasterizer_;
   BevRasters rasters_;
+  std::unique_ptr<ConstantVelocityPredictor> cv_;  // null without cv_prior
+  std::vector<float> cv_slices_;
 };
 
 // Reads the scenarios of a suite (at most max_scenarios, 0 = all); throws naming the file.

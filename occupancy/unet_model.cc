@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <stdexcept>
 
 namespace g2dp {
 namespace {
@@ -37,7 +38,13 @@ bool UNetOptions::IsValid(std::string* error) const {
   return false;
 }
 
-UNetImpl::UNetImpl(int in_channels, int out_channels, const UNetOptions& options) {
+UNetImpl::UNetImpl(int in_channels, int out_channels, const UNetOptions& options)
+    : out_channels_(out_channels), cv_prior_(options.cv_prior) {
+  if (cv_prior_ && in_channels <= out_channels) {
+    throw std::invalid_argument("UNet: cv_prior needs the " + std::to_string(out_channels) +
+                                " p_cv planes after the rasters, got " +
+                                std::to_string(in_channels) + " input planes");
+  }
   const int c = options.base_channels;
   stem_ = register_module("stem", Conv(in_channels, c, 3, 2));
   for (int l = 1; l <= options.levels; ++l) {
@@ -56,7 +63,14 @@ UNetImpl::UNetImpl(int in_channels, int out_channels, const UNetOptions& options
     skip_->bias.zero_();
   }
   torch::NoGradGuard no_grad;
-  head_out_->bias.fill_(std::log(options.prior / (1.0 - options.prior)));
+  if (cv_prior_) {
+    // Zero correction: the untrained network reproduces the prior exactly.
+    head_out_->weight.zero_();
+    head_out_->bias.zero_();
+    if (skip_) skip_->weight.zero_();
+  } else {
+    head_out_->bias.fill_(std::log(options.prior / (1.0 - options.prior)));
+  }
 }
 
 torch::Tensor UNetImpl::forward(const torch::Tensor& x) {
@@ -74,6 +88,10 @@ torch::Tensor UNetImpl::forward(const torch::Tensor& x) {
   h = head_out_->forward(torch::relu(head_conv_->forward(h)));
   h = ResizeTo(h, x);
   if (skip_) h = h + skip_->forward(x);
+  if (cv_prior_) {
+    const torch::Tensor p_cv = x.narrow(1, x.size(1) - out_channels_, out_channels_);
+    h = h + torch::logit(p_cv, kCvPriorEps);
+  }
   return h;
 }
 

@@ -12,6 +12,13 @@
 //   skip   conv1x1 (C_in -> T_occ) at full resolution, added to the logits (keeps footprints
 //          sharp; optional)
 // The head's bias starts at log(prior / (1 - prior)) so that training starts from O = prior.
+//
+// cv_prior (a learned residual on the kinematic prior): the last T_occ input planes are the
+// constant_velocity predictor's slices p_cv (occupancy/constant_velocity_predictor.h, same grid)
+// and the logits are
+//   z = head(features) + skip(x) + logit(clamp(p_cv, kCvPriorEps, 1 - kCvPriorEps)),
+// with head_out and skip initialised to zero, so the untrained network outputs
+// O = clamp(p_cv, kCvPriorEps, 1 - kCvPriorEps) and training learns only the correction.
 #pragma once
 
 #include <torch/torch.h>
@@ -24,8 +31,11 @@
 
 namespace g2dp {
 
+inline constexpr double kCvPriorEps = 1e-3;
+
 class UNetImpl : public torch::nn::Module {
  public:
+  // in_channels counts every input plane (with cv_prior, the last out_channels are p_cv).
   UNetImpl(int in_channels, int out_channels, const UNetOptions& options);
   // [B, C_in, H, W] -> logits [B, T_occ, H, W].
   torch::Tensor forward(const torch::Tensor& x);
@@ -33,11 +43,19 @@ class UNetImpl : public torch::nn::Module {
  private:
   torch::nn::Conv2d stem_{nullptr}, head_conv_{nullptr}, head_out_{nullptr}, skip_{nullptr};
   std::vector<torch::nn::Conv2d> encoders_, decoders_;
+  int out_channels_ = 0;
+  bool cv_prior_ = false;
 };
 TORCH_MODULE(UNet);
 
 inline int UNetInputChannels(const BevRasterOptions& raster) {
   return raster.DynamicPlanes() + kNumStaticChannels;
+}
+// Input planes of a network with these options: the rasters, then num_slices p_cv planes when
+// options.cv_prior.
+inline int UNetInputChannels(const BevRasterOptions& raster, const UNetOptions& options,
+                             int num_slices) {
+  return UNetInputChannels(raster) + (options.cv_prior ? num_slices : 0);
 }
 
 // Copies the rasters into `out` (UNetInputChannels * cells floats: dynamic planes, then static).

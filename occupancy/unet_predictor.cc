@@ -1,9 +1,11 @@
 #include "occupancy/unet_predictor.h"
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
+#include "occupancy/constant_velocity_predictor.h"
 #include "occupancy/occupancy_training.h"
 #include "occupancy/unet_model.h"
 
@@ -42,8 +44,11 @@ class UNetPredictor : public OccupancyPredictor {
     grid_.num_slices = model_config_.num_slices;
     grid_.slice_dt = model_config_.slice_dt;
     rasterizer_ = std::make_unique<BevRasterizer>(model_config_.raster);
-    net_ =
-        UNet(UNetInputChannels(model_config_.raster), model_config_.num_slices, model_config_.unet);
+    planes_ = UNetInputChannels(model_config_.raster, model_config_.unet, model_config_.num_slices);
+    net_ = UNet(planes_, model_config_.num_slices, model_config_.unet);
+    if (model_config_.unet.cv_prior) {
+      cv_ = std::make_unique<ConstantVelocityPredictor>(CvPriorOptions(model_config_));
+    }
     try {
       torch::load(net_, model_path.string());
     } catch (const c10::Error& e) {
@@ -52,8 +57,7 @@ class UNetPredictor : public OccupancyPredictor {
     }
     net_->eval();
     if (options.threads > 0) torch::set_num_threads(options.threads);
-    input_.resize(static_cast<size_t>(UNetInputChannels(model_config_.raster)) *
-                  grid_.grid.cells());
+    input_.resize(static_cast<size_t>(planes_) * grid_.grid.cells());
   }
 
   std::string_view name() const override { return "unet"; }
@@ -63,9 +67,14 @@ class UNetPredictor : public OccupancyPredictor {
     rasterizer_->Rasterize(input, &rasters_);
     RastersToInput(rasters_, input_.data());
     const GridSpec& g = grid_.grid;
-    const int64_t planes = UNetInputChannels(model_config_.raster);
+    if (cv_) {
+      cv_->Predict(input, &cv_slices_);
+      std::copy(cv_slices_.begin(), cv_slices_.end(),
+                input_.begin() +
+                    static_cast<size_t>(UNetInputChannels(model_config_.raster)) * g.cells());
+    }
     torch::InferenceMode guard;
-    const torch::Tensor x = torch::from_blob(input_.data(), {1, planes, g.size_y, g.size_x});
+    const torch::Tensor x = torch::from_blob(input_.data(), {1, planes_, g.size_y, g.size_x});
     const torch::Tensor o = torch::sigmoid(net_->forward(x)).contiguous();
     occupancy->resize(static_cast<size_t>(grid_.num_slices) * g.cells());
     std::memcpy(occupancy->data(), o.data_ptr<float>(), occupancy->size() * sizeof(float));
@@ -76,6 +85,9 @@ class UNetPredictor : public OccupancyPredictor {
   OccupancyGridOptions grid_;
   std::unique_ptr<BevRasterizer> rasterizer_;
   UNet net_{nullptr};
+  int64_t planes_ = 0;
+  std::unique_ptr<ConstantVelocityPredictor> cv_;  // the cv_prior planes; null without cv_prior
+  std::vector<float> cv_slices_;
   BevRasters rasters_;
   std::vector<float> input_;
 };

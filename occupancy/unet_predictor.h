@@ -1,5 +1,7 @@
 // `unet`: the learned occupancy predictor (paper section III.B). It rasterises (P, M) with the
-// BevRasterizer settings the checkpoint was trained with and returns sigmoid(UNet(P, M)).
+// BevRasterizer settings the checkpoint was trained with and returns sigmoid(UNet(P, M)); a
+// cv_prior checkpoint also runs the constant_velocity predictor (CvPriorOptions) for its input
+// planes and returns sigmoid(UNet(P, M, p_cv)) (see unet_model.h).
 //
 // A checkpoint is a folder written by `g2dp train occupancy`: config.yaml (OccupancyTrainConfig,
 // occupancy/occupancy_training.h) and model.pt (the weights), beside metrics.json and

@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 namespace g2dp {
 namespace {
@@ -118,6 +119,15 @@ void WriteScenario(const Scenario& scenario, const std::string& path) {
 
 Scenario ReadScenario(const std::string& path) {
   return ScenarioFromJson(ParseJson(ReadFileMaybeGzipped(path), path), path);
+}
+
+std::string ResolveSuitePath(const std::string& suite) {
+  if (fs::exists(suite)) return suite;
+  const std::string named = "data/suites/" + suite;
+  if (fs::exists(named)) return named;
+  throw std::invalid_argument("suite '" + suite + "' is neither a path nor a folder " + named +
+                              " (generate it with `g2dp scenarios generate --suite " + suite +
+                              "`)");
 }
 
 std::vector<std::string> ListSuiteFiles(const std::string& folder_or_index) {

@@ -36,6 +36,10 @@ void WriteFileAtomic(const std::string& path, const std::string& bytes);
 
 // The scenario files of a suite: a folder (all *.json / *.json.gz, sorted) or an index file.
 std::vector<std::string> ListSuiteFiles(const std::string& folder_or_index);
+// A suite argument as the commands take it: `suite` itself when that path exists, else
+// data/suites/<suite> (relative to the working directory) when that exists; otherwise throws
+// std::invalid_argument naming both and how to generate the suite.
+std::string ResolveSuitePath(const std::string& suite);
 // Writes `index.json` in `folder` listing `files` (relative names) with the suite name and seed.
 void WriteSuiteIndex(const std::string& folder, const std::string& suite_name, std::uint64_t seed,
                      const std::vector<std::string>& files);

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -190,6 +191,38 @@ BENCHMARK(BM_UNetForward)
     ->Args({0, 16, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
+
+// The cv_prior `unet` predictor per frame at the default grid, batch 1, ONE intra-op thread:
+// rasterize + constant_velocity slices + U-Net forward + sigmoid (what UNetPredictor::Predict
+// does, random weights). Arg: input skip.
+void BM_UNetCvPriorPredict(benchmark::State& state) {
+  torch::set_num_threads(1);
+  BevRasterOptions raster;
+  BevRasterizer rasterizer(raster);
+  BevRasters rasters;
+  ConstantVelocityOptions cv_options;
+  ConstantVelocityPredictor cv(cv_options);
+  UNetOptions options;
+  options.input_skip = state.range(0) != 0;
+  options.cv_prior = true;
+  const int planes = UNetInputChannels(raster, options, 30);
+  UNet net(planes, 30, options);
+  net->eval();
+  const GridSpec& g = raster.grid;
+  std::vector<float> input(static_cast<size_t>(planes) * g.cells()), slices;
+  for (auto _ : state) {
+    rasterizer.Rasterize(BenchScene().input, &rasters);
+    RastersToInput(rasters, input.data());
+    cv.Predict(BenchScene().input, &slices);
+    std::copy(slices.begin(), slices.end(),
+              input.begin() + static_cast<size_t>(UNetInputChannels(raster)) * g.cells());
+    torch::InferenceMode guard;
+    const torch::Tensor o = torch::sigmoid(
+        net->forward(torch::from_blob(input.data(), {1, planes, g.size_y, g.size_x})));
+    benchmark::DoNotOptimize(o.data_ptr<float>());
+  }
+}
+BENCHMARK(BM_UNetCvPriorPredict)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 }  // namespace
 }  // namespace g2dp

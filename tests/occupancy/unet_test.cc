@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "occupancy/constant_velocity_predictor.h"
+#include "occupancy/log_input.h"
 #include "occupancy/occupancy_predictor.h"
 #include "occupancy/occupancy_training.h"
 #include "occupancy/unet_model.h"
@@ -143,6 +146,99 @@ TEST(UNetTest, AFewTrainingStepsLowerTheLossAndTheRunResumes) {
   config.model.unet.base_channels = 4;
   std::ostringstream log3;
   EXPECT_THROW(TrainOccupancyUNet(config, train, val, log3), std::runtime_error);
+  fs::remove_all(config.train.output);
+}
+
+TEST(UNetTest, OldCheckpointConfigsReadWithoutTheCvPrior) {
+  const auto config = ReadOptions<OccupancyTrainConfig>(ConfigNode::FromString(
+      "model: {unet: {base_channels: 8, levels: 2, input_skip: true, prior: 0.01}}"));
+  EXPECT_FALSE(config.model.unet.cv_prior);
+  OccupancyModelConfig m = SmallModel();
+  EXPECT_EQ(UNetInputChannels(m.raster, m.unet, m.num_slices), 28);
+  m.unet.cv_prior = true;
+  EXPECT_EQ(UNetInputChannels(m.raster, m.unet, m.num_slices), 28 + m.num_slices);
+  // The p_cv planes must be part of the input.
+  EXPECT_THROW(UNet(m.num_slices, m.num_slices, m.unet), std::invalid_argument);
+}
+
+// An untrained cv_prior network is the constant_velocity predictor: through the sample builder
+// (training) and through the `unet` predictor loading a checkpoint (inference).
+TEST(UNetTest, UntrainedCvPriorUNetReproducesConstantVelocity) {
+  torch::set_num_threads(2);
+  OccupancyTrainConfig config;
+  config.model = SmallModel();
+  config.model.unet.cv_prior = true;
+  const OccupancyModelConfig& m = config.model;
+  const std::vector<Scenario> scenarios = TrafficScenarios(1);
+  const int frame = 30;
+  const PlannerInput input = LogPlannerInput(scenarios[0], frame);
+  ConstantVelocityPredictor cv(CvPriorOptions(m));
+  std::vector<float> expected;
+  cv.Predict(input, &expected);
+  double mass = 0.0;
+  for (float p : expected) mass += p;
+  ASSERT_GT(mass, 100.0);  // three cars over ten slices
+
+  auto clamped = [](float p) {
+    return std::clamp(p, static_cast<float>(kCvPriorEps), static_cast<float>(1.0 - kCvPriorEps));
+  };
+  OccupancySampleBuilder builder(m);
+  ASSERT_EQ(builder.input_planes(), 28 + m.num_slices);
+  std::vector<float> x(builder.input_planes() * builder.cells());
+  std::vector<float> label(m.num_slices * builder.cells());
+  builder.Build(scenarios[0], frame, x.data(), label.data());
+  UNet net(builder.input_planes(), m.num_slices, m.unet);
+  net->eval();
+  const torch::Tensor o =
+      torch::sigmoid(
+          net->forward(torch::from_blob(
+              x.data(), {1, builder.input_planes(), m.raster.grid.size_y, m.raster.grid.size_x})))
+          .contiguous();
+  ASSERT_EQ(static_cast<size_t>(o.numel()), expected.size());
+  const float* got = o.data_ptr<float>();
+  for (size_t k = 0; k < expected.size(); ++k) {
+    ASSERT_NEAR(got[k], clamped(expected[k]), 1e-4) << k;
+  }
+
+  const fs::path dir = fs::temp_directory_path() / "g2dp_occ_cv_prior_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / "config.yaml") << YAML::Dump(WriteOptions(config)) << "\n";
+  torch::save(net, (dir / "model.pt").string());
+  OccupancyPredictorRegistry registry("occupancy predictor");
+  RegisterBuiltinOccupancyPredictors(registry);
+  auto unet = registry.Create("unet", ConfigNode::FromString("checkpoint: " + dir.string()));
+  std::vector<float> occ;
+  unet->Predict(input, &occ);
+  ASSERT_EQ(occ.size(), expected.size());
+  for (size_t k = 0; k < expected.size(); ++k) {
+    ASSERT_NEAR(occ[k], clamped(expected[k]), 1e-4) << k;
+  }
+  fs::remove_all(dir);
+}
+
+// Training starts at the prior's loss and a few steps only improve on it.
+TEST(UNetTest, CvPriorTrainingImprovesOnThePrior) {
+  OccupancyTrainConfig config;
+  config.model = SmallModel();
+  config.model.unet.cv_prior = true;
+  config.model.raster.grid.size_x = 32;
+  config.model.raster.grid.size_y = 24;
+  config.model.raster.grid.origin_y = -12.0;
+  config.train.output = (fs::temp_directory_path() / "g2dp_occ_cv_train_test").string();
+  fs::remove_all(config.train.output);
+  config.train.epochs = 1;
+  config.train.steps_per_epoch = 10;
+  config.train.batch_size = 2;
+  config.train.frame_stride = 100;
+  config.train.log_every = 2;
+  config.train.learning_rate = 1e-2;
+  config.train.max_val_samples = 4;
+  const std::vector<Scenario> train = TrafficScenarios(2);
+  std::ostringstream log;
+  const OccupancyTrainResult r = TrainOccupancyUNet(config, train, train, log);
+  EXPECT_EQ(r.steps, 10);
+  EXPECT_LT(r.last_train_loss, r.first_train_loss) << log.str();
+  EXPECT_LT(r.last_val_loss, r.first_train_loss) << log.str();
   fs::remove_all(config.train.output);
 }
 
