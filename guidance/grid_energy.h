@@ -23,6 +23,15 @@
 // spacing, by default the cost volume's resolution), one point at each cell centre. Pacifica at
 // s = 0.25 m: 21 x 9 = 189 points.
 //
+// Evaluation (the maths above, evaluated fast; guidance_bench BM_GridEnergyValueAndGradient):
+// per pose the lattice is mapped to grid coordinates with one rotation of precomputed
+// cell-unit offsets; when the footprint's four corner points lie inside the grid's interpolation
+// interior every point is read without a bounds check (otherwise per point, with the outside
+// convention of CostVolume::Query); the top-K set is found by nth_element over the few points at
+// or above min_g max{psi_i : i = g mod G} (the smallest of G >= K strided group maxima, a lower
+// bound of the K-th largest); the gradient is computed only for the K selected points. No
+// allocation after construction. grid_energy_reference.h evaluates the same maths point by point.
+//
 // Not thread-safe: Evaluate reuses member scratch buffers (one term per planning call and thread).
 #pragma once
 
@@ -71,18 +80,36 @@ class GridEnergy : public EnergyTerm {
   const std::vector<Vec2>& lattice() const { return lattice_; }
   // Footprint cost c_k of each pose at the last Evaluate (index 0 unused, 0).
   const std::vector<double>& last_pose_costs() const { return pose_costs_; }
+  FootprintAggregation aggregation() const { return aggregation_; }
+  // Points averaged per pose: min(k, lattice size) for topk, 1 for max, all for mean.
+  int selected_points() const { return k_; }
 
  private:
-  // c_k at one pose; accumulates its gradient into grad_row (x, y, heading) when not null.
+  // Where one pose reads the volume: psi = (1 - w) slice0 + w slice1 (slice1 unused when w = 0).
+  struct PoseSlices {
+    const float* slice0 = nullptr;
+    const float* slice1 = nullptr;
+    double w = 0.0;
+  };
+  PoseSlices SlicesAt(double tau) const;
+  // c_k at one pose; writes its gradient (x, y, heading) into grad_row when not null.
   double PoseCost(double tau, const Pose2& pose, double* grad_row) const;
+  template <bool kChecked, bool kBlend>
+  double PoseCostImpl(const PoseSlices& slices, double fx0, double fy0, double c, double s,
+                      double* grad_row) const;
+  // The k_ largest of values_[0..n) into chosen_[0..k_) (any order; ties broken arbitrarily).
+  void SelectTopK() const;
 
   std::shared_ptr<const CostVolume> cost_volume_;
   FootprintAggregation aggregation_;
   int k_;
   std::vector<Vec2> lattice_;
-  // Scratch, one entry per lattice point: cost, its gradient, and d psi / d theta.
-  mutable std::vector<double> values_, d_dx_, d_dy_, d_dtheta_;
-  mutable std::vector<int> order_;
+  std::vector<double> cell_u_, cell_v_;  // lattice_ in grid cells (divided by the resolution)
+  int corners_[4] = {0, 0, 0, 0};        // lattice indices of the footprint's corner points
+  // Scratch: grid coordinates and cost of every lattice point, the strided group maxima, the
+  // candidate / chosen indices.
+  mutable std::vector<double> fx_, fy_, values_, group_max_;
+  mutable std::vector<int> chosen_;
   mutable std::vector<double> pose_costs_;
 };
 

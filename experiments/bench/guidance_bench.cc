@@ -1,6 +1,8 @@
 // Guidance benchmarks: grid energy value + gradient for a 31-pose trajectory (goal <= 50 us),
-// the sparse collision energy, and the overhead of WeightedSum and of the sampler hook's
-// normalised-state conversion around one grid term.
+// against its plain point-by-point evaluation (grid_energy_reference.h, GridEnergy's first
+// implementation: the before / after ratio of one run), the sparse collision energy, and the
+// overhead of WeightedSum and of the sampler hook's normalised-state conversion around one grid
+// term. Torch-free; the planning-call cost of guidance is guided_planning_bench.cc.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -9,6 +11,7 @@
 
 #include "guidance/energy_registry.h"
 #include "guidance/grid_energy.h"
+#include "guidance/grid_energy_reference.h"
 #include "guidance/guidance_strategy.h"
 #include "guidance/sparse_energy.h"
 #include "occupancy/cost_volume.h"
@@ -88,6 +91,25 @@ void BM_GridEnergyValueAndGradient(benchmark::State& state) {
   state.SetLabel(options.aggregation + ", " + std::to_string(energy.lattice().size()) + " points");
 }
 BENCHMARK(BM_GridEnergyValueAndGradient)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
+
+// The same value + gradient through grid_energy_reference.h (one CostVolume::Query per point).
+void BM_GridEnergyReference(benchmark::State& state) {
+  const EnergyContext ctx = Context();
+  GridEnergy::Options options;
+  options.aggregation = state.range(0) == 0 ? "topk" : (state.range(0) == 1 ? "mean" : "max");
+  const GridEnergy energy(ctx.cost_volume, ctx.vehicle, options);
+  const Trajectory x = Path();
+  TrajectoryGradient grad;
+  double value = 0.0;
+  for (auto _ : state) {
+    EvaluateGridEnergyReference(*ctx.cost_volume, energy.lattice(), energy.aggregation(),
+                                energy.selected_points(), x, &value, &grad);
+    benchmark::DoNotOptimize(value);
+    benchmark::DoNotOptimize(grad.data());
+  }
+  state.SetLabel(options.aggregation + ", " + std::to_string(energy.lattice().size()) + " points");
+}
+BENCHMARK(BM_GridEnergyReference)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 void BM_GridEnergyValueOnly(benchmark::State& state) {
   const EnergyContext ctx = Context();

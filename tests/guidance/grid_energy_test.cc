@@ -1,9 +1,14 @@
 // Grid energy: lattice size, known values for topk / mean / max on a cost volume with one hot
-// square, the outside-the-grid convention, and the top-K gradient on a known slope.
+// square, the outside-the-grid convention, the top-K gradient on a known slope, and the fast
+// path against the plain point-by-point evaluation (grid_energy_reference.h).
 #include "guidance/grid_energy.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
+#include "guidance/grid_energy_reference.h"
 #include "tests/guidance/guidance_test_util.h"
 
 namespace g2dp {
@@ -96,6 +101,53 @@ TEST(GridEnergyTest, GradientOfASlopeIsItsTopKMean) {
   }
   const GradientCheckResult check = CheckEnergyGradient(energy, traj, 1e-6, 1e-5, 1e-4);
   EXPECT_TRUE(check.ok) << check.message;
+}
+
+// A rough field (hashed noise over a slope, no ties) and trajectories inside the grid, across
+// its border and outside it, at dt = slice_dt and at dt = slice_dt / 2 (blended slices).
+TEST(GridEnergyTest, FastPathEqualsReferenceInsideAcrossAndOutsideTheGrid) {
+  auto volume = testing::MakeVolume(30, [](int tau, double x, double y) {
+    const double h = std::sin(12.9898 * x + 78.233 * y + 0.37 * tau) * 43758.5453;
+    return 0.3 * (h - std::floor(h)) + 0.004 * x + 0.002 * tau;
+  });
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> heading(-3.0, 3.0);
+  int checked = 0;
+  for (const char* aggregation : {"topk", "mean", "max"}) {
+    GridEnergy::Options options;
+    options.aggregation = aggregation;
+    GridEnergy energy(volume, VehicleParameters{}, options);
+    for (int trial = 0; trial < 12; ++trial) {
+      Trajectory x = testing::RandomTrajectory(30 + trial);
+      const double shift = trial % 3 == 0 ? 0.0 : (trial % 3 == 1 ? 46.0 : 60.0);
+      const double turn = heading(rng);
+      for (Pose2& pose : x.poses) {
+        pose = Pose2{pose.x * std::cos(turn) - pose.y * std::sin(turn) + shift,
+                     pose.x * std::sin(turn) + pose.y * std::cos(turn), pose.heading + turn};
+      }
+      x.dt = trial % 2 == 0 ? 0.1 : 0.05;
+      double fast = 0.0, reference = 0.0;
+      TrajectoryGradient fast_grad, reference_grad;
+      std::vector<double> reference_costs;
+      ASSERT_TRUE(energy.Evaluate(x, &fast, &fast_grad));
+      ASSERT_TRUE(EvaluateGridEnergyReference(*volume, energy.lattice(), energy.aggregation(),
+                                              energy.selected_points(), x, &reference,
+                                              &reference_grad, &reference_costs));
+      EXPECT_NEAR(fast, reference, 1e-10) << aggregation << " trial " << trial;
+      for (int k = 0; k < x.size(); ++k) {
+        EXPECT_NEAR(energy.last_pose_costs()[k], reference_costs[k], 1e-12) << k;
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_NEAR(fast_grad(k, c), reference_grad(k, c), 1e-9)
+              << aggregation << " trial " << trial << " pose " << k << " component " << c;
+        }
+      }
+      double value_only = 0.0;
+      ASSERT_TRUE(energy.Evaluate(x, &value_only, nullptr));
+      EXPECT_EQ(value_only, fast);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 36);
 }
 
 TEST(GridEnergyTest, BadOptionsAndMissingVolumeThrow) {
