@@ -30,6 +30,14 @@ int RenderScenarioFiles(const std::string& path, const std::string& out_dir, int
 int ImportScenarioFiles(const std::string& format, const std::string& in,
                         const std::string& out_dir, std::ostream& out);
 
+// The zero-shot suites from the recorded data (`preset` "ngsim": CommonRoad NGSIM under
+// <data_root>/commonroad-ngsim/scenarios; "tafbw": <data_root>/taf-bw), written to `out_dir`
+// (default data/suites/<preset>) with suite name = preset. An empty data_root means
+// $G2DP_SHARED_DATA_DIR, else ../shared/data. Returns the number of scenes written; throws
+// std::invalid_argument on an unknown preset or a missing data folder (cmd_import.cc).
+int ImportPresetSuite(const std::string& preset, const std::string& data_root,
+                      const std::string& out_dir, std::ostream& out);
+
 // Adds `import` to the `scenarios` group (called by AddScenariosCommands; cmd_import.cc).
 void AddScenariosImportCommand(CLI::App* group);
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "scenarios/commonroad_importer_xml.h"
@@ -202,7 +203,25 @@ struct Goal {
   std::set<int> lanelets;
   std::optional<Polygon> region;
   std::optional<Pose2> pose;
+  std::vector<std::string> tags;  // "goal_time_s=a..b", "goal_speed_mps=a..b"
 };
+
+// "<name>=<start>..<end>" of an interval element (or an exact value); times are converted from
+// time steps to seconds after the start step.
+std::string IntervalTag(const XmlFile& file, const pugi::xml_node& node, const char* name,
+                        double scale, double offset) {
+  double lo = 0.0, hi = 0.0;
+  if (pugi::xml_node exact = node.child("exact")) {
+    lo = hi = Number(file, exact);
+  } else {
+    lo = Number(file, Child(file, node, "intervalStart"));
+    hi = Number(file, Child(file, node, "intervalEnd"));
+  }
+  if (hi < lo) Fail(file, node, "has intervalEnd < intervalStart");
+  std::ostringstream out;
+  out << name << "=" << (lo - offset) * scale << ".." << (hi - offset) * scale;
+  return out.str();
+}
 
 // The goal shape as a polygon, with its centre and orientation.
 void ReadGoalShape(const XmlFile& file, const pugi::xml_node& position, Goal* goal) {
@@ -234,10 +253,17 @@ void ReadGoalShape(const XmlFile& file, const pugi::xml_node& position, Goal* go
   }
 }
 
-Goal ReadGoal(const XmlFile& file, const pugi::xml_node& problem, const Map& map) {
+Goal ReadGoal(const XmlFile& file, const pugi::xml_node& problem, const Map& map, int start_step,
+              double dt) {
   Goal goal;
   for (pugi::xml_node state : problem.children("goalState")) {
     if (pugi::xml_node position = state.child("position")) ReadGoalShape(file, position, &goal);
+    if (pugi::xml_node time = state.child("time")) {
+      goal.tags.push_back(IntervalTag(file, time, "goal_time_s", dt, start_step));
+    }
+    if (pugi::xml_node velocity = state.child("velocity")) {
+      goal.tags.push_back(IntervalTag(file, velocity, "goal_speed_mps", 1.0, 0.0));
+    }
     if (goal.pose && state.child("orientation") && !state.child("position").child("rectangle")) {
       goal.pose->heading = ExactOrMid(file, state.child("orientation"));
     }
@@ -254,10 +280,13 @@ void PlanRoute(const Map& map, const Pose2& start, const Goal& goal,
                const CommonRoadImportOptions& options, Route* route) {
   const int start_lane = LaneForPose(map, start);
   if (start_lane == -1) return;  // the scenario is then filtered ("route is empty")
-  route->lane_ids = FindRoute(map, start_lane, goal.lanelets, options.lane_change_cost_m);
+  // Any lane of a goal lanelet's roadblock is a goal: the route then changes lanes only where
+  // the lane graph forces it (progress is measured on roadblocks anyway).
+  const std::set<int> goals = RoadblockLanes(map, goal.lanelets);
+  route->lane_ids = FindRoute(map, start_lane, goals, options.lane_change_cost_m);
   if (route->lane_ids.empty()) route->lane_ids = FollowLanes(map, start_lane, 300.0);
   const Lane* last = map.FindLane(route->lane_ids.back());
-  const bool reached = goal.lanelets.count(last->id) > 0;
+  const bool reached = goals.count(last->id) > 0;
   if (goal.pose) {
     route->goal = *goal.pose;
   } else {
@@ -294,7 +323,8 @@ std::string LocationOf(const std::string& benchmark_id) {
 }  // namespace
 
 std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
-                                           const CommonRoadImportOptions& options) {
+                                           const CommonRoadImportOptions& options,
+                                           ImportReport* report) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument("CommonRoad import options: " + error);
   XmlFile file;
@@ -320,8 +350,14 @@ std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
     for (const Obstacle& o : obstacles) last_step = std::max(last_step, o.states.back().step);
     const int future = std::min<int>(std::lround(options.window_s / s.dt), last_step - start_step);
     if (future * s.dt < options.min_future_s - 1e-9) {
-      Fail(file, problem,
-           "leaves only " + std::to_string(future * s.dt) + " s of recorded traffic");
+      if (report == nullptr) {
+        Fail(file, problem,
+             "leaves only " + std::to_string(future * s.dt) + " s of recorded traffic");
+      }
+      std::ostringstream reason;
+      reason << "recorded traffic < " << options.min_future_s << " s after the start";
+      ++report->windows_skipped[reason.str()];
+      continue;
     }
     s.num_frames = s.history_frames + 1 + future;
     const int step_to_frame = s.history_frames - start_step;
@@ -334,8 +370,10 @@ std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
         s.agents.push_back(std::move(agent));
       }
     }
+    const Goal goal = ReadGoal(file, problem, s.map, start_step, s.dt);
+    s.tags.insert(s.tags.end(), goal.tags.begin(), goal.tags.end());
     PlanRoute(s.map, AdvanceAlongHeading(s.ego_initial.pose, s.ego_vehicle.rear_axle_to_center()),
-              ReadGoal(file, problem, s.map), options, &s.route);
+              goal, options, &s.route);
     scenarios.push_back(std::move(s));
   }
   return scenarios;
@@ -361,7 +399,7 @@ std::vector<Scenario> ImportCommonRoadDataset(const std::string& folder_or_file,
   for (const std::string& file : files) {
     ++report->files_read;
     try {
-      for (Scenario& s : ImportCommonRoadFile(file, options)) {
+      for (Scenario& s : ImportCommonRoadFile(file, options, report)) {
         if (KeepImportedScenario(s, report)) scenes.push_back(std::move(s));
       }
     } catch (const ScenarioFormatError& e) {

@@ -18,9 +18,12 @@
 //   position is taken as the box centre (as for the recorded car it replaced) and moved to the
 //   rear axle. There is no recorded ego solution: the expert log is empty and the route found on
 //   the lanelet graph from the start lanelet to the goal lanelets (or the goal shape's lanelet;
-//   without a goal position, the lanes straight ahead for 300 m) is the expert route along which
-//   progress is measured. The goal pose is the goal shape's centre, else the middle of the goal
-//   lanelet.
+//   without a goal position, the lanes straight ahead for 300 m; every lane in a goal lanelet's
+//   roadblock counts as the goal, so the route changes lanes only where the graph forces it) is
+//   the expert route along which progress is measured. The goal pose is the goal shape's centre,
+//   else the middle of the goal lanelet. The goal's time and speed intervals become tags
+//   "goal_time_s=a..b" (seconds after the start) and "goal_speed_mps=a..b" (the scenario format has
+//   no field for them).
 // - The scene lasts min(window_s, the last recorded obstacle state) after the start.
 #pragma once
 
@@ -50,9 +53,13 @@ struct CommonRoadImportOptions {
 
 // Every planning problem of one CommonRoad file as a scenario. Throws ScenarioFormatError naming
 // the file, the line and the element on malformed XML, unknown versions / obstacle types /
-// shapes, missing elements, bad numbers and a time step other than 0.1 s.
+// shapes, missing elements, bad numbers and a time step other than 0.1 s. A planning problem with
+// less than min_future_s of recorded traffic after its start (e.g. the set-based "S" scenarios,
+// whose obstacles hold an initial state only) is counted in report->windows_skipped when
+// `report` is given, else it throws too.
 std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
-                                           const CommonRoadImportOptions& options = {});
+                                           const CommonRoadImportOptions& options = {},
+                                           ImportReport* report = nullptr);
 
 // Every *.xml / *.xml.gz under `folder_or_file` (recursively, sorted): bad files are reported in
 // `report` and skipped, scenes with invalid initial states (ego in collision or off the

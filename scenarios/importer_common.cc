@@ -19,6 +19,22 @@ std::vector<Vec2> ResampleTo(const std::vector<Vec2>& points, int count) {
   return line.Resample(count);
 }
 
+// ": a 3, b 1" for {a: 3, b: 1}; "" when empty.
+std::string CountsText(const std::map<std::string, int>& counts) {
+  std::string out;
+  for (const auto& [reason, n] : counts) {
+    out += (out.empty() ? ": " : ", ") + reason + " " + std::to_string(n);
+  }
+  return out;
+}
+
+// The reason class of a filtered scenario.
+std::string ReasonClass(const ScenarioProblem& p) {
+  if (p.kind == ProblemKind::kOverlap) return "ego overlaps an agent";
+  if (p.kind == ProblemKind::kOffRoad) return "ego off the drivable area";
+  return "no usable route";
+}
+
 }  // namespace
 
 void ImportReport::Merge(const ImportReport& other) {
@@ -27,13 +43,23 @@ void ImportReport::Merge(const ImportReport& other) {
   scenarios_filtered += other.scenarios_filtered;
   file_errors.insert(file_errors.end(), other.file_errors.begin(), other.file_errors.end());
   filtered.insert(filtered.end(), other.filtered.begin(), other.filtered.end());
+  for (const auto& [reason, n] : other.filtered_by_reason) filtered_by_reason[reason] += n;
+  for (const auto& [reason, n] : other.windows_skipped) windows_skipped[reason] += n;
 }
 
 std::string ImportReport::Summary() const {
-  return std::to_string(files_read) + " files read, " + std::to_string(scenarios_kept) +
-         " scenarios kept, " + std::to_string(scenarios_filtered) +
-         " filtered (invalid initial state), " + std::to_string(file_errors.size()) +
-         " files failed";
+  std::string out = std::to_string(files_read) + " files read, " + std::to_string(scenarios_kept) +
+                    " scenarios kept, " + std::to_string(scenarios_filtered) +
+                    " filtered (invalid initial state" + CountsText(filtered_by_reason) + "), " +
+                    std::to_string(file_errors.size()) + " files failed; " +
+                    std::to_string(scenarios_made()) + " windows made";
+  int skipped = 0;
+  for (const auto& [reason, n] : windows_skipped) skipped += n;
+  if (skipped > 0) {
+    out += ", " + std::to_string(skipped) + " candidate windows skipped (" +
+           CountsText(windows_skipped).substr(2) + ")";
+  }
+  return out;
 }
 
 bool LaneFromBounds(int id, std::vector<Vec2> left, std::vector<Vec2> right, Lane* lane) {
@@ -124,6 +150,28 @@ std::vector<int> FindRoute(const Map& map, int start, const std::set<int>& goals
   return {};
 }
 
+std::set<int> RoadblockLanes(const Map& map, const std::set<int>& lanes) {
+  std::set<int> blocks;
+  for (int id : lanes) {
+    if (const Lane* lane = map.FindLane(id)) blocks.insert(lane->roadblock_id);
+  }
+  std::set<int> out = lanes;
+  for (const Lane& lane : map.lanes) {
+    if (blocks.count(lane.roadblock_id)) out.insert(lane.id);
+  }
+  return out;
+}
+
+int CountLaneChanges(const Map& map, const std::vector<int>& route) {
+  int changes = 0;
+  for (size_t i = 1; i < route.size(); ++i) {
+    const Lane* lane = map.FindLane(route[i - 1]);
+    changes +=
+        lane != nullptr && (lane->left_neighbor == route[i] || lane->right_neighbor == route[i]);
+  }
+  return changes;
+}
+
 std::vector<int> FollowLanes(const Map& map, int start, double min_length_m) {
   std::vector<int> route;
   const Lane* lane = map.FindLane(start);
@@ -166,11 +214,24 @@ int LaneForPose(const Map& map, const Pose2& pose, double max_distance) {
 }
 
 bool KeepImportedScenario(const Scenario& scenario, ImportReport* report) {
+  const OrientedBox box = scenario.ego_vehicle.BoxAt(scenario.ego_initial.pose);
+  double outside = 0.0;
+  for (const Vec2& corner : box.Corners()) {
+    outside = std::max(outside, scenario.map.DistanceToDrivableArea(corner));
+  }
+  if (outside >= kMaxStartCornerOutside) {
+    ++report->scenarios_filtered;
+    ++report->filtered_by_reason["ego box off the drivable area"];
+    report->filtered.push_back(scenario.id + ": an ego box corner is " + std::to_string(outside) +
+                               " m outside the drivable area at the start");
+    return false;
+  }
   for (const ScenarioProblem& p : FindScenarioProblems(scenario)) {
     const bool ego_state =
         p.involves_ego && (p.kind == ProblemKind::kOverlap || p.kind == ProblemKind::kOffRoad);
     if (ego_state || p.kind == ProblemKind::kRoute) {
       ++report->scenarios_filtered;
+      ++report->filtered_by_reason[ReasonClass(p)];
       report->filtered.push_back(scenario.id + ": " + p.message);
       return false;
     }

@@ -3,6 +3,7 @@
 // filter for invalid initial states with its counts.
 #pragma once
 
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -11,17 +12,25 @@
 
 namespace g2dp {
 
-// What an import of many files produced: scenarios kept, files that failed (reported and
-// skipped) and scenarios filtered out because their initial state is invalid.
+// What an import of many files produced: scenarios (windows) made, of which some were kept and
+// some filtered out because their initial state is invalid; candidate windows not made at all
+// (e.g. an ego that does not move); files that failed (reported and skipped).
 struct ImportReport {
   int files_read = 0;
   int scenarios_kept = 0;
   int scenarios_filtered = 0;
   std::vector<std::string> file_errors;  // "<file>: <message>", one per skipped file
   std::vector<std::string> filtered;     // "<scenario id>: <reason>"
+  // Filtered scenarios per reason class ("ego overlaps an agent", "ego off the drivable area",
+  // "no usable route"), and candidate windows skipped before a scenario was made, per reason.
+  std::map<std::string, int> filtered_by_reason;
+  std::map<std::string, int> windows_skipped;
 
+  int scenarios_made() const { return scenarios_kept + scenarios_filtered; }
   void Merge(const ImportReport& other);
-  std::string Summary() const;  // "N files read, K scenarios kept, F filtered, E files failed"
+  // "N files read, K scenarios kept, F filtered (invalid initial state: r1 n1, ...), E files
+  // failed; M windows made, S candidate windows skipped (r n, ...)".
+  std::string Summary() const;
 };
 
 // A lane from its left and right bounds (same direction of travel). When their point counts
@@ -43,6 +52,13 @@ void SetDrivableAreaFromLanes(Map* map);
 std::vector<int> FindRoute(const Map& map, int start, const std::set<int>& goals,
                            double lane_change_cost_m);
 
+// Every lane in the roadblock of one of `lanes` (the lanes themselves included).
+std::set<int> RoadblockLanes(const Map& map, const std::set<int>& lanes);
+
+// Number of consecutive route lanes joined by a neighbour link (lane changes) rather than by a
+// successor link.
+int CountLaneChanges(const Map& map, const std::vector<int>& route);
+
 // Follows successors from `start` (choosing the one whose initial heading turns least) until the
 // route is at least `min_length_m` long or no successor remains.
 std::vector<int> FollowLanes(const Map& map, int start, double min_length_m);
@@ -51,9 +67,16 @@ std::vector<int> FollowLanes(const Map& map, int start, double min_length_m);
 // pose's, else Map::NearestLane within `max_distance`; -1 when none.
 int LaneForPose(const Map& map, const Pose2& pose, double max_distance = 5.0);
 
-// True when the scenario's initial state is usable: no ego overlap with an agent and the ego
-// on the drivable area at the start frame (ValidateScenario's ego problems). Otherwise counts it
-// in `report` with the reason.
+// How far (m) an ego box corner may be outside the drivable area at the start: nuPlan's
+// drivable-area threshold, so that no kept scene fails drivable_area_compliance at t = 0 whatever
+// the planner does.
+constexpr double kMaxStartCornerOutside = 0.3;
+
+// True when the scenario's initial state is usable: every ego box corner within
+// kMaxStartCornerOutside of the drivable area, no ego overlap with an agent, the ego's centre on
+// the drivable area and a usable route at the start frame (ValidateScenario's ego and route
+// problems). Otherwise counts it in `report` with the reason ("ego box off the drivable area",
+// "ego overlaps an agent", "ego off the drivable area", "no usable route").
 bool KeepImportedScenario(const Scenario& scenario, ImportReport* report);
 
 // 1-based line number of byte `offset` in `text`.

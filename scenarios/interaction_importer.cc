@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <map>
 #include <sstream>
+#include <tuple>
 
+#include "core/savitzky_golay.h"
 #include "scenarios/scenario_io.h"
 
 namespace g2dp {
@@ -112,6 +114,31 @@ AgentType ParseType(const CsvReader& csv, const std::string& name) {
   csv.Fail(csv.line(), "unknown agent_type '" + name + "'");
 }
 
+// Recorded velocity and heading checked against the motion: where the track moves faster than
+// kMinRepairSpeed (central differences of the positions), a recorded velocity pointing against
+// the motion is replaced by the position difference, and a heading more than 90 degrees off the
+// motion is turned by pi (k733_2018-05-02 records velocities against the motion and flips psi at
+// some rows).
+void RepairDirections(double dt, Track* track) {
+  constexpr double kMinRepairSpeed = 1.0;  // m/s
+  std::vector<TrackPoint>& pts = track->points;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const TrackPoint& a = pts[i > 0 ? i - 1 : 0];
+    const TrackPoint& b = pts[std::min(i + 1, pts.size() - 1)];
+    if (b.step == a.step) continue;
+    const Vec2 motion = (b.state.position() - a.state.position()) / ((b.step - a.step) * dt);
+    if (motion.norm() < kMinRepairSpeed) continue;
+    AgentState& st = pts[i].state;
+    if (motion.dot(Vec2(st.vx, st.vy)) < 0.0) {
+      st.vx = motion.x();
+      st.vy = motion.y();
+    }
+    if (std::abs(WrapAngle(st.heading - std::atan2(motion.y(), motion.x()))) > kPi / 2) {
+      st.heading = WrapAngle(st.heading + kPi);
+    }
+  }
+}
+
 std::map<int, Track> ReadTracks(const std::string& path, const RecordingInfo& info) {
   CsvReader csv(path, ReadFileMaybeGzipped(path));
   csv.Require({"track_id", "frame_id", "timestamp_ms", "agent_type", "x", "y", "vx", "vy"});
@@ -146,6 +173,7 @@ std::map<int, Track> ReadTracks(const std::string& path, const RecordingInfo& in
     if (!(track.length > 0 && track.width > 0)) csv.Fail(csv.line(), "non-positive box size");
     track.points.push_back(p);
   }
+  for (auto& [id, track] : tracks) RepairDirections(period_ms / 1000.0, &track);
   return tracks;
 }
 
@@ -171,27 +199,39 @@ VehicleParameters EgoVehicle(const Track& track) {
   return v;
 }
 
-// Ego states (rear axle, body-frame velocity and acceleration by differences) from box states.
+// Ego states from box states: positions and unwrapped headings smoothed by a Savitzky-Golay
+// filter (kEgoSmoothWindow samples, cubic), velocities / accelerations / yaw rate its first and
+// second derivatives, rotated into the body frame; the pose moved to the rear axle.
 std::vector<EgoState> EgoLog(const std::vector<AgentState>& states, const VehicleParameters& v,
                              const Scenario& s) {
-  std::vector<EgoState> log(states.size());
-  for (size_t k = 0; k < states.size(); ++k) {
-    const AgentState& a = states[k];
-    EgoState& e = log[k];
-    e.time = s.TimeOf(static_cast<int>(k));
-    e.pose = AdvanceAlongHeading(Pose2{a.x, a.y, a.heading}, -v.rear_axle_to_center());
-    const Vec2 forward(std::cos(a.heading), std::sin(a.heading));
-    e.vx = forward.dot(Vec2(a.vx, a.vy));
-    e.vy = Cross2(forward, Vec2(a.vx, a.vy));
+  constexpr int kEgoSmoothWindow = 11;  // 1 s at 10 Hz
+  const int n = static_cast<int>(states.size());
+  const int window = std::min(kEgoSmoothWindow, n % 2 == 1 ? n : n - 1);
+  std::vector<double> x(n), y(n), heading(n);
+  for (int k = 0; k < n; ++k) {
+    x[k] = states[k].x;
+    y[k] = states[k].y;
+    heading[k] = states[k].heading;
   }
-  for (size_t k = 0; k < log.size(); ++k) {
-    const size_t lo = k > 0 ? k - 1 : 0;
-    const size_t hi = std::min(k + 1, log.size() - 1);
-    const double t = (hi - lo) * s.dt;
-    if (t <= 0) continue;
-    log[k].ax = (log[hi].vx - log[lo].vx) / t;
-    log[k].ay = (log[hi].vy - log[lo].vy) / t;
-    log[k].yaw_rate = WrapAngle(log[hi].pose.heading - log[lo].pose.heading) / t;
+  heading = UnwrapAngles(heading);
+  auto smooth = [&](const std::vector<double>& f, int deriv) {
+    return window >= 5 ? SavitzkyGolayFilter(f, window, 3, deriv, s.dt)
+                       : (deriv == 0 ? f : std::vector<double>(n, 0.0));
+  };
+  const std::vector<double> sx = smooth(x, 0), sy = smooth(y, 0), sh = smooth(heading, 0);
+  const std::vector<double> vx = smooth(x, 1), vy = smooth(y, 1), yaw_rate = smooth(heading, 1);
+  const std::vector<double> ax = smooth(x, 2), ay = smooth(y, 2);
+  std::vector<EgoState> log(n);
+  for (int k = 0; k < n; ++k) {
+    EgoState& e = log[k];
+    e.time = s.TimeOf(k);
+    e.pose = AdvanceAlongHeading(Pose2{sx[k], sy[k], WrapAngle(sh[k])}, -v.rear_axle_to_center());
+    const Vec2 forward(std::cos(sh[k]), std::sin(sh[k]));
+    e.vx = forward.dot(Vec2(vx[k], vy[k]));
+    e.vy = Cross2(forward, Vec2(vx[k], vy[k]));
+    e.ax = forward.dot(Vec2(ax[k], ay[k]));
+    e.ay = Cross2(forward, Vec2(ax[k], ay[k]));
+    e.yaw_rate = yaw_rate[k];
   }
   return log;
 }
@@ -223,6 +263,12 @@ std::vector<int> DrivenRoute(const Map& map, const std::vector<EgoState>& log, i
 }
 
 // True when the track has a state at every step in [first, last].
+std::string FormatMeters(double m) {
+  std::ostringstream out;
+  out << m << " m";
+  return out.str();
+}
+
 bool Contiguous(const Track& track, long first, long last) {
   long count = 0;
   for (const TrackPoint& p : track.points) count += p.step >= first && p.step <= last;
@@ -264,6 +310,16 @@ Scenario MakeScene(const std::map<int, Track>& tracks, const Track& ego, long fi
   s.expert_log = EgoLog(StatesInWindow(ego, first_step, n), s.ego_vehicle, s);
   s.ego_initial = s.expert_log[s.start_frame()];
   s.route.lane_ids = DrivenRoute(map, s.expert_log, s.start_frame(), options.lane_change_cost_m);
+  if (CountLaneChanges(map, s.route.lane_ids) > 0) {
+    // The same roadblocks with fewer lane changes, when the lane graph allows it.
+    const std::vector<int> direct =
+        FindRoute(map, s.route.lane_ids.front(), RoadblockLanes(map, {s.route.lane_ids.back()}),
+                  options.lane_change_cost_m);
+    if (!direct.empty() &&
+        CountLaneChanges(map, direct) < CountLaneChanges(map, s.route.lane_ids)) {
+      s.route.lane_ids = direct;
+    }
+  }
   s.route.goal = s.expert_log.back().pose;
   return s;
 }
@@ -284,7 +340,11 @@ bool InteractionImportOptions::IsValid(std::string* error) const {
 std::vector<Scenario> ImportInteractionTracks(const std::string& csv_path, const Map& map,
                                               const RecordingInfo& info,
                                               const std::string& recording,
-                                              const InteractionImportOptions& options) {
+                                              const InteractionImportOptions& options,
+                                              ImportReport* report) {
+  auto skip = [report](const std::string& reason) {
+    if (report != nullptr) ++report->windows_skipped[reason];
+  };
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument("interaction options: " + error);
   const std::map<int, Track> tracks = ReadTracks(csv_path, info);
@@ -299,10 +359,16 @@ std::vector<Scenario> ImportInteractionTracks(const std::string& csv_path, const
     for (int w = 0; start + min_future <= last; ++w, start += window) {
       const long end = std::min(start + window, last);
       const long first = start - options.history_frames;
-      if (!Contiguous(track, first, end)) break;
+      if (!Contiguous(track, first, end)) {
+        skip("ego track has a gap");
+        break;
+      }
       const Vec2 a = StatesInWindow(track, start, 1)[0].position();
       const Vec2 b = StatesInWindow(track, end, 1)[0].position();
-      if ((b - a).norm() < options.min_ego_distance_m) continue;  // parked or waiting
+      if ((b - a).norm() < options.min_ego_distance_m) {  // parked or waiting
+        skip("ego moves < " + FormatMeters(options.min_ego_distance_m));
+        continue;
+      }
       const std::string scene_id = recording + "_" + FileNumber(csv_path) + "_ego" +
                                    std::to_string(id) + "_" + std::to_string(w);
       scenes.push_back(MakeScene(tracks, track, first, static_cast<int>(end - first + 1), map,
@@ -323,6 +389,10 @@ std::vector<std::pair<std::string, RecordingInfo>> ReadRecordingMeta(const std::
     info.origin_lat = csv.Number("originLat");
     info.origin_lon = csv.Number("originLon");
     if (csv.Has("locationId")) info.location = csv.Text("locationId");
+    if (csv.Has("speedLimit_kmh") && !csv.Text("speedLimit_kmh").empty()) {
+      info.speed_limit_mps = csv.Number("speedLimit_kmh") / 3.6;
+      if (info.speed_limit_mps < 0) csv.Fail(csv.line(), "speedLimit_kmh must be >= 0");
+    }
     rows.push_back({csv.Text("id"), info});
   }
   return rows;
@@ -366,17 +436,17 @@ void ImportRecording(const fs::path& folder, const fs::path& maps,
     report->file_errors.push_back(e.what());
     return;
   }
-  std::map<std::pair<double, double>, Map> maps_by_origin;
+  std::map<std::tuple<double, double, double>, Map> maps_by_origin;
   for (const std::string& csv : TrackFiles(folder)) {
     ++report->files_read;
     try {
       const RecordingInfo info = InfoFor(meta, csv);
-      const auto key = std::make_pair(info.origin_lat, info.origin_lon);
+      const auto key = std::make_tuple(info.origin_lat, info.origin_lon, info.speed_limit_mps);
       if (!maps_by_origin.count(key)) {
         maps_by_origin[key] = ReadLanelet2Map((maps / (recording + ".osm")).string(), info);
       }
       for (Scenario& s :
-           ImportInteractionTracks(csv, maps_by_origin[key], info, recording, options)) {
+           ImportInteractionTracks(csv, maps_by_origin[key], info, recording, options, report)) {
         if (KeepImportedScenario(s, report)) out->push_back(std::move(s));
       }
     } catch (const ScenarioFormatError& e) {

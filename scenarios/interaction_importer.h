@@ -12,8 +12,12 @@
 // both bounds meet the start points of another lanelet's within 0.3 m; a lanelet sharing its
 // right bound way with another's left bound, in the same direction, is its right neighbour);
 // crosswalk -> crosswalks; walkway and bikelane -> walkways. The drivable area is the union of
-// the road lanelets. Node lat/lon are projected with Lanelet2's scaled spherical Mercator around
-// the origin (lat0, lon0) of meta_data.csv:
+// the road lanelets and the junction areas: where road lanelets cross (headings more than 30
+// degrees apart), the convex hull of the crossing stretches (widened by half a lane, grouped by
+// 10 m single linkage) is an intersection, and drivable (Lanelet2 lanelets cover only the lanes'
+// paths through a junction; nuPlan's drivable area includes the junction box). Road-border ways
+// are not stored (the map format has no layer for them). Node lat/lon are projected with Lanelet2's
+// scaled spherical Mercator around the origin (lat0, lon0) of meta_data.csv:
 //   x = s R (lon - lon0),  y = s R (ln tan(pi/4 + lat/2) - ln tan(pi/4 + lat0/2)),
 //   s = cos(lat0), R = 6378137 m, angles in radians.
 //
@@ -22,12 +26,18 @@
 // 4 x 2 m for vehicles and 0.6 x 0.6 m for pedestrians). Car / truck / bus / motorcycle ->
 // vehicle, bicycle, pedestrian. Timestamps must be multiples of the frame period (10 Hz) and
 // increase along a track; a row repeating its track's last timestamp is dropped (k733 has some).
+// Where a track moves (> 1 m/s by position differences), a recorded velocity pointing against
+// the motion is replaced by the position difference and a heading more than 90 degrees off the
+// motion is turned by pi (k733_2018-05-02 records its velocities against the motion).
 //
 // Scenes. Every car whose track covers the history and at least min_ego_future_s after it can be
-// the ego: its track is the expert log (box centre moved to the rear axle; the ego box is the
+// the ego: its track is the expert log (positions and headings smoothed by a 1 s cubic
+// Savitzky-Golay filter, velocities and accelerations its derivatives: roadside-sensor tracks
+// jitter by about 0.1 m per frame; box centre moved to the rear axle; the ego box is the
 // recorded box), the others are replayed. Windows of window_s (15 s) follow each other along the
 // ego's track. The route is the sequence of lanes the ego drove (map-matched poses, gaps closed by
-// a route search); the goal is the ego's last pose in the window. An agent whose track ends is
+// a route search; where it changes lanes, a route to the same final roadblock with fewer lane
+// changes replaces it); the goal is the ego's last pose in the window. An agent whose track ends is
 // invalid from then on (it leaves the scene).
 #pragma once
 
@@ -62,26 +72,32 @@ struct RecordingInfo {
   double origin_lat = 0.0;  // deg
   double origin_lon = 0.0;
   double frame_rate_hz = 10.0;
-  std::string location;  // e.g. "K729"; empty when unknown
+  std::string location;          // e.g. "K729"; empty when unknown
+  double speed_limit_mps = 0.0;  // speedLimit_kmh / 3.6 for every road lane; 0 = unknown
 };
 
 // Scaled spherical Mercator (see above): lat/lon (deg) -> local metres around the origin.
 Vec2 ProjectLatLon(double lat, double lon, double origin_lat, double origin_lon);
 
-// The Lanelet2 map. Throws ScenarioFormatError naming the file and line on malformed XML,
-// missing nodes / ways, lanelets without bounds.
+// The Lanelet2 map; every road lane gets info.speed_limit_mps. Throws ScenarioFormatError naming
+// the file and line on malformed XML, unknown top-level elements (other than node, way,
+// relation, bounds), missing nodes / ways, lanelets without bounds.
 Map ReadLanelet2Map(const std::string& osm_path, const RecordingInfo& info);
 
-// meta_data.csv rows by their `id` (e.g. "000"); throws ScenarioFormatError on bad rows.
+// meta_data.csv rows by their `id` (e.g. "000"): frameRate_hz, originLat, originLon required;
+// locationId and speedLimit_kmh optional. Throws ScenarioFormatError on bad rows.
 std::vector<std::pair<std::string, RecordingInfo>> ReadRecordingMeta(const std::string& csv_path);
 
 // The scenes of one track file on `map`. `recording` names the scenes
 // ("<recording>_<file number>_ego<id>_<window>"). Throws ScenarioFormatError naming the file and
 // line on missing columns, bad numbers, unknown agent types and an inconsistent frame rate.
+// When `report` is given, candidate windows that make no scene are counted in
+// report->windows_skipped ("ego moves < min_ego_distance_m", "ego track has a gap").
 std::vector<Scenario> ImportInteractionTracks(const std::string& csv_path, const Map& map,
                                               const RecordingInfo& info,
                                               const std::string& recording,
-                                              const InteractionImportOptions& options = {});
+                                              const InteractionImportOptions& options = {},
+                                              ImportReport* report = nullptr);
 
 // Every recording of a dataset folder (layout above): bad files are reported in `report` and
 // skipped, invalid initial states filtered and counted.

@@ -1,9 +1,12 @@
 // Lanelet2 OSM -> Map (see interaction_importer.h for the rules).
 #include <cmath>
+#include <functional>
 #include <map>
+#include <numeric>
 #include <pugixml.hpp>
 #include <string>
 
+#include "scenarios/commonroad_importer_xml.h"
 #include "scenarios/interaction_importer.h"
 #include "scenarios/scenario_io.h"
 
@@ -12,6 +15,8 @@ namespace {
 
 constexpr double kEarthRadius = 6378137.0;  // m, as Lanelet2's projector
 constexpr double kJoinTolerance = 0.3;      // m, bound end points that meet
+constexpr double kCrossingAngle = kPi / 6;  // lanes crossing at more than this form a junction
+constexpr double kJunctionLink = 10.0;      // m, crossing points this close join one junction
 
 struct OsmFile {
   std::string path;
@@ -127,10 +132,11 @@ bool Meets(const RawLanelet& a, const RawLanelet& b) {
 
 // Lanes with topology from the road lanelets (ids are renumbered 1..n in file order so that they
 // fit an int; OSM ids are often large or negative).
-void BuildLanes(const std::vector<const RawLanelet*>& roads, Map* map) {
+void BuildLanes(const std::vector<const RawLanelet*>& roads, double speed_limit_mps, Map* map) {
   for (size_t i = 0; i < roads.size(); ++i) {
     Lane lane;
     if (!LaneFromBounds(static_cast<int>(i + 1), roads[i]->left, roads[i]->right, &lane)) continue;
+    lane.speed_limit = speed_limit_mps;
     map->lanes.push_back(lane);
   }
   map->BuildIndex();
@@ -150,6 +156,58 @@ void BuildLanes(const std::vector<const RawLanelet*>& roads, Map* map) {
         b->left_neighbor = a->id;
       }
     }
+  }
+}
+
+// Points where road lanes cross: centreline points (every 1 m) of one lane inside another lane
+// whose heading differs by more than kCrossingAngle, widened by the lane's half width.
+std::vector<Vec2> CrossingPoints(const Map& map) {
+  std::vector<Vec2> points;
+  for (const Lane& a : map.lanes) {
+    const Polyline& c = a.centerline;
+    for (double s = 0.0; s <= c.length(); s += 1.0) {
+      const Pose2 pose = c.PoseAt(s);
+      for (int id : map.LanesContaining(pose.position())) {
+        const Lane* b = map.FindLane(id);
+        if (id == a.id) continue;
+        const double sb = b->centerline.Project(pose.position()).arc_length;
+        if (std::abs(WrapAngle(b->centerline.HeadingAt(sb) - pose.heading)) < kCrossingAngle) {
+          continue;
+        }
+        const Vec2 normal(-std::sin(pose.heading), std::cos(pose.heading));
+        points.push_back(pose.position() + 0.5 * a.width * normal);
+        points.push_back(pose.position() - 0.5 * a.width * normal);
+        break;
+      }
+    }
+  }
+  return points;
+}
+
+// Junctions: crossing points grouped by single linkage (kJunctionLink), each group's convex hull
+// an intersection area that is also drivable (Lanelet2 maps cover only the lanes' paths through
+// a junction, nuPlan's drivable area includes the junction box).
+void AddJunctions(Map* map) {
+  map->BuildIndex();
+  const std::vector<Vec2> points = CrossingPoints(*map);
+  std::vector<int> group(points.size());
+  std::iota(group.begin(), group.end(), 0);
+  const std::function<int(int)> root = [&](int i) {
+    return group[i] == i ? i : group[i] = root(group[i]);
+  };
+  for (size_t i = 0; i < points.size(); ++i) {
+    for (size_t j = i + 1; j < points.size(); ++j) {
+      if ((points[i] - points[j]).norm() < kJunctionLink) group[root(i)] = root(j);
+    }
+  }
+  std::map<int, std::vector<Vec2>> groups;
+  for (size_t i = 0; i < points.size(); ++i) groups[root(i)].push_back(points[i]);
+  for (auto& [id, members] : groups) {
+    if (members.size() < 3) continue;
+    const Polygon hull = commonroad_internal::ConvexHull(std::move(members));
+    if (hull.size() < 3) continue;
+    map->intersections.push_back({static_cast<int>(map->intersections.size() + 1), hull});
+    map->drivable_area.push_back(hull);
   }
 }
 
@@ -176,6 +234,13 @@ Map ReadLanelet2Map(const std::string& osm_path, const RecordingInfo& info) {
                               ": malformed XML: " + result.description());
   }
   if (!file.doc.child("osm")) throw ScenarioFormatError(osm_path + ": not an OSM file (no <osm>)");
+  for (pugi::xml_node child : file.doc.child("osm").children()) {
+    const std::string name = child.name();
+    if (child.type() == pugi::node_element && name != "node" && name != "way" &&
+        name != "relation" && name != "bounds") {
+      Fail(file, child, "is an unknown element");
+    }
+  }
   const std::vector<RawLanelet> lanelets =
       ReadLanelets(file, ReadWays(file, ReadNodes(file, info)));
   Map map;
@@ -190,9 +255,10 @@ Map ReadLanelet2Map(const std::string& osm_path, const RecordingInfo& info) {
     }
   }
   if (roads.empty()) throw ScenarioFormatError(osm_path + ": the map has no road lanelets");
-  BuildLanes(roads, &map);
+  BuildLanes(roads, info.speed_limit_mps, &map);
   AssignRoadblocks(&map);
   SetDrivableAreaFromLanes(&map);
+  AddJunctions(&map);
   map.BuildIndex();
   return map;
 }

@@ -74,6 +74,9 @@ TEST(CommonRoadImportTest, Format2018bKnownAnswers) {
   ASSERT_FALSE(s.route.lane_ids.empty());
   EXPECT_EQ(s.route.lane_ids.back(), 31);
   EXPECT_TRUE(s.route.goal_region.has_value());
+  // Goal time steps 30..31 (s after the start step 0) and speed 0..8.6007 m/s as tags.
+  EXPECT_TRUE(s.HasTag("goal_time_s=3..3.1"));
+  EXPECT_TRUE(s.HasTag("goal_speed_mps=0..8.6007"));
   EXPECT_EQ(ValidateScenario(s).size(), 0u) << ValidateScenario(s)[0];
 }
 
@@ -188,6 +191,31 @@ TEST_F(CommonRoadBadInputTest, DatasetSkipsBadFilesAndReadsGzip) {
   EXPECT_EQ(static_cast<int>(scenes.size()) + report.scenarios_filtered, 2);
   EXPECT_EQ(report.scenarios_kept, static_cast<int>(scenes.size()));
   for (const Scenario& s : scenes) EXPECT_GE(FractionOnRoad(s), 0.8) << s.id;
+}
+
+TEST_F(CommonRoadBadInputTest, InvalidInitialStatesAreFilteredAndCounted) {
+  // Car 363 moved onto the ego's start (0, 0): the ego box overlaps it.
+  Write("overlap.xml",
+        Replaced("<x>20.3796</x>\n          <y>-18.5216</y>", "<x>0.5</x>\n          <y>-0.4</y>"));
+  std::ofstream(dir_ / "good.xml") << text_;
+  ImportReport report;
+  const std::vector<Scenario> scenes = ImportCommonRoadDataset(dir_.string(), {}, &report);
+  ASSERT_EQ(scenes.size(), 1u);
+  EXPECT_EQ(report.scenarios_made(), 2);
+  EXPECT_EQ(report.scenarios_kept, 1);
+  EXPECT_EQ(report.scenarios_filtered, 1);
+  EXPECT_EQ(report.filtered_by_reason.at("ego overlaps an agent"), 1);
+  ASSERT_EQ(report.filtered.size(), 1u);
+  EXPECT_NE(report.filtered[0].find("USA_US101-3_3_T-1"), std::string::npos);
+  EXPECT_NE(report.Summary().find("1 filtered (invalid initial state: ego overlaps an agent 1)"),
+            std::string::npos)
+      << report.Summary();
+  EXPECT_NE(report.Summary().find("2 windows made"), std::string::npos) << report.Summary();
+  // Goal intervals must be ordered.
+  const std::string interval = ErrorOf(Write(
+      "interval.xml", Replaced("<intervalStart>30</intervalStart>\n        <intervalEnd>31",
+                               "<intervalStart>31</intervalStart>\n        <intervalEnd>30")));
+  EXPECT_NE(interval.find("<time> has intervalEnd < intervalStart"), std::string::npos) << interval;
 }
 
 }  // namespace

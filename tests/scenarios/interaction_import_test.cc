@@ -66,6 +66,32 @@ TEST(InteractionImportTest, FixtureMapAndTracks) {
   EXPECT_EQ(ValidateScenario(s), std::vector<std::string>{});
 }
 
+TEST(InteractionImportTest, VelocityAndHeadingAgainstTheMotionAreRepaired) {
+  // Track 1 of the fixture drives +x at 10 m/s; record its velocity and heading backwards, as
+  // k733_2018-05-02 records its velocities.
+  const Map map = ReadLanelet2Map(kFixture + "maps/.TestScenarioForScripts.osm", RecordingInfo{});
+  std::ifstream in(kFixture + "recorded_trackfiles/.TestScenarioForScripts/vehicle_tracks_000.csv");
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  for (size_t at = text.find(",2.5,10,0,0,"); at != std::string::npos;
+       at = text.find(",2.5,10,0,0,", at)) {
+    text.replace(at, 12, ",2.5,-10,0,3.1,");
+  }
+  const fs::path path = fs::temp_directory_path() /
+                        ("g2dp_ia_flip_" + std::to_string(getpid()) + "_vehicle_tracks_000.csv");
+  std::ofstream(path) << text;
+  InteractionImportOptions options;
+  options.history_frames = 10;
+  options.min_ego_future_s = 3.0;
+  const std::vector<Scenario> scenes =
+      ImportInteractionTracks(path.string(), map, RecordingInfo{}, "flip", options);
+  fs::remove(path);
+  ASSERT_FALSE(scenes.empty());
+  EXPECT_EQ(scenes[0].id, "flip_000_ego1_0");
+  // Velocity = position differences (10 m/s along +x), heading turned by pi: 3.1 - pi.
+  EXPECT_NEAR(scenes[0].ego_initial.vx, 10.0 * std::cos(3.1 - kPi), 1e-6);
+  EXPECT_NEAR(WrapAngle(scenes[0].ego_initial.pose.heading), 3.1 - kPi, 1e-9);
+}
+
 TEST(InteractionImportTest, TafBwScenesLineUpWithTheMap) {
   ImportReport report;
   const std::vector<Scenario> scenes = ImportInteractionDataset(kTafBw, {}, &report);
@@ -74,8 +100,16 @@ TEST(InteractionImportTest, TafBwScenesLineUpWithTheMap) {
   EXPECT_GE(scenes.size(), 10u);
   EXPECT_EQ(report.scenarios_kept, static_cast<int>(scenes.size()));
   int on = 0, total = 0, aligned = 0, samples = 0;
+  EXPECT_EQ(report.scenarios_made(), report.scenarios_kept + report.scenarios_filtered);
+  EXPECT_GT(report.windows_skipped.size(), 0u);  // some recorded cars wait or park
   for (const Scenario& s : scenes) {
+    // Junctions found where lanes cross, drivable; egos of moving windows start forwards.
+    EXPECT_GE(s.map.intersections.size(), 1u) << s.id;
+    EXPECT_EQ(s.map.drivable_area.size(), s.map.lanes.size() + s.map.intersections.size()) << s.id;
+    EXPECT_GT(s.ego_initial.vx, -0.5) << s.id;
     EXPECT_TRUE(s.map.InDrivableArea(s.ego_vehicle.BoxAt(s.ego_initial.pose).center)) << s.id;
+    // meta_data.csv: speedLimit_kmh 50 at both intersections.
+    for (const Lane& lane : s.map.lanes) ASSERT_NEAR(lane.speed_limit, 50.0 / 3.6, 1e-9) << s.id;
     EXPECT_FALSE(s.route.lane_ids.empty()) << s.id;
     for (const Agent& a : s.agents) {
       if (a.type != AgentType::kVehicle || !a.ValidAt(s.start_frame())) continue;
@@ -169,6 +203,16 @@ TEST_F(InteractionBadInputTest, MalformedMapAndDatasetSkipsBadFiles) {
     ADD_FAILURE() << "malformed OSM read";
   } catch (const ScenarioFormatError& e) {
     EXPECT_NE(std::string(e.what()).find("broken.osm:1: malformed XML"), std::string::npos)
+        << e.what();
+  }
+  std::ofstream(root / "maps" / "odd.osm")
+      << "<osm>\n<node id='1' lat='0' lon='0'/>\n<area id='7'/>\n</osm>\n";
+  try {
+    ReadLanelet2Map((root / "maps" / "odd.osm").string(), RecordingInfo{});
+    ADD_FAILURE() << "unknown OSM element read";
+  } catch (const ScenarioFormatError& e) {
+    EXPECT_NE(std::string(e.what()).find("odd.osm:3: <area id='7'> is an unknown element"),
+              std::string::npos)
         << e.what();
   }
 }
