@@ -2,9 +2,11 @@
 #include <exception>
 #include <iostream>
 
+#include "core/blas_threads.h"
 #include "experiments/commands.h"
 
 int main(int argc, char** argv) {
+  g2dp::ApplyDefaultBlasThreads();  // one OpenBLAS thread unless OPENBLAS_NUM_THREADS is set
   CLI::App app{"g2dp: guided diffusion motion planning toolkit (github.com/g2dp)"};
   app.require_subcommand(1);
   for (g2dp::CommandAdder add : g2dp::BuiltinCommands()) add(app);

@@ -15,7 +15,8 @@ function(g2dp_tests folder)
   target_compile_definitions(g2dp_${folder}_tests PRIVATE
       G2DP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" G2DP_SHARED_DATA_DIR="${G2DP_SHARED_DATA_DIR}")
   gtest_discover_tests(g2dp_${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
-                       DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+                       DISCOVERY_TIMEOUT 120
+                       PROPERTIES TIMEOUT 600 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
 endfunction()
 
 g2dp_tests(core g2dp_core)
