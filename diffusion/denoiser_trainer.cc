@@ -1,5 +1,6 @@
 #include "diffusion/denoiser_trainer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/blas_threads.h"
 #include "core/provenance.h"
 #include "core/rng.h"
 #include "diffusion/network_denoiser.h"
@@ -75,6 +77,7 @@ DenoiserTrainer::DenoiserTrainer(const DenoiserTrainerOptions& options, std::vec
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument("DenoiserTrainerOptions: " + error);
   torch::set_num_threads(options_.threads);
+  SetBlasThreads(options_.threads);
   torch::manual_seed(options_.seed);
   net_ = DenoiserNet(options_.model);
   ema_ = DenoiserNet(options_.model);
@@ -140,7 +143,11 @@ void DenoiserTrainer::UpdateEma() {
   torch::NoGradGuard no_grad;
   auto src = net_->parameters();
   auto dst = ema_->parameters();
-  const double d = options_.ema_decay;
+  // Warm-up of the decay (ema_warmup), d_k = min(d, (1 + k) / (10 + k)) at update k: with a fixed d
+  // the average keeps a share d^k of the random initial weights (14 % after 2000 steps at 0.999).
+  const double k = static_cast<double>(step_);
+  const double d = options_.ema_warmup ? std::min(options_.ema_decay, (1.0 + k) / (10.0 + k))
+                                       : options_.ema_decay;
   for (size_t i = 0; i < src.size(); ++i) dst[i].mul_(d).add_(src[i], 1.0 - d);
 }
 

@@ -33,6 +33,7 @@ struct DenoiserTrainerOptions {
   int warmup_steps = 200;
   double grad_clip = 5.0;
   double ema_decay = 0.999;
+  bool ema_warmup = true;  // d_k = min(ema_decay, (1 + k) / (10 + k)); false: d_k = ema_decay
   int seed = 3407;
   int threads = 2;
   int frame_stride = 1;        // use every k-th frame of each log
@@ -55,6 +56,7 @@ struct DenoiserTrainerOptions {
     v("warmup_steps", warmup_steps, "linear warm-up from 0.1 x learning_rate");
     v("grad_clip", grad_clip, "max gradient norm");
     v("ema_decay", ema_decay, "EMA decay of the weights");
+    v("ema_warmup", ema_warmup, "warm the decay up as min(d, (1 + k) / (10 + k)) at step k");
     v("seed", seed, "seed for shuffling, augmentation, t and noise");
     v("threads", threads, "LibTorch intra-op threads");
     v("frame_stride", frame_stride, "use every k-th frame of each log");

@@ -127,6 +127,46 @@ TEST(DenoiserTrainerTest, LossFallsOnARepeatedBatch) {
   EXPECT_LT(last, 0.5 * first);
 }
 
+// Sum over parameters of |a - b|^2.
+double SquaredDistance(DenoiserNet& a, DenoiserNet& b) {
+  torch::NoGradGuard no_grad;
+  double sum = 0.0;
+  auto pa = a->parameters();
+  auto pb = b->parameters();
+  for (size_t i = 0; i < pa.size(); ++i) sum += (pa[i] - pb[i]).pow(2).sum().item<double>();
+  return sum;
+}
+
+// With the decay warmed up (d_k = min(d, (1 + k) / (10 + k))), the average follows the trained
+// weights from the first steps instead of keeping d^k of the random initialisation.
+// ||ema - net||^2 / ||initial - net||^2 after 20 steps on one batch.
+double EmaLagAfterTwentySteps(bool warmup) {
+  DenoiserTrainerOptions options = TinyTraining("");
+  options.ema_decay = 0.999;
+  options.ema_warmup = warmup;
+  DenoiserTrainer trainer(options, Scenarios(), {});
+  std::vector<int> batch;
+  for (int i = 0; i < std::min(16, trainer.num_train_samples()); ++i) batch.push_back(i);
+  DenoiserNet initial(options.model);
+  {
+    torch::NoGradGuard no_grad;
+    auto src = trainer.ema()->parameters();
+    auto dst = initial->parameters();
+    for (size_t i = 0; i < src.size(); ++i) dst[i].copy_(src[i]);
+  }
+  for (int k = 0; k < 20; ++k) trainer.Step(batch, 1);
+  const double init_to_net = SquaredDistance(initial, trainer.net());
+  EXPECT_GT(init_to_net, 0.0);
+  return SquaredDistance(trainer.ema(), trainer.net()) / init_to_net;
+}
+
+// With the decay warmed up (d_k = min(d, (1 + k) / (10 + k))), the average follows the trained
+// weights from the first steps; a fixed 0.999 keeps ~98 % of the random initialisation.
+TEST(DenoiserTrainerTest, EmaWarmupFollowsTheTrainedWeightsEarly) {
+  EXPECT_LT(EmaLagAfterTwentySteps(true), 0.25);
+  EXPECT_GT(EmaLagAfterTwentySteps(false), 0.8);
+}
+
 TEST(DenoiserTrainerTest, RunIsDeterministicAndResumes) {
   namespace fs = std::filesystem;
   const std::string a = (fs::temp_directory_path() / "g2dp_train_a").string();
