@@ -118,10 +118,11 @@ AgentType ParseType(const CsvReader& csv, const std::string& name) {
 // kMinRepairSpeed (central differences of the positions), a recorded velocity pointing against
 // the motion is replaced by the position difference, and a heading more than 90 degrees off the
 // motion is turned by pi (k733_2018-05-02 records velocities against the motion and flips psi at
-// some rows).
+// some rows); a standing row keeps the last moving row's heading (psi jitters, or is 0, at rest).
 void RepairDirections(double dt, Track* track) {
   constexpr double kMinRepairSpeed = 1.0;  // m/s
   std::vector<TrackPoint>& pts = track->points;
+  std::vector<char> moving(pts.size(), 0);
   for (size_t i = 0; i < pts.size(); ++i) {
     const TrackPoint& a = pts[i > 0 ? i - 1 : 0];
     const TrackPoint& b = pts[std::min(i + 1, pts.size() - 1)];
@@ -136,6 +137,19 @@ void RepairDirections(double dt, Track* track) {
     if (std::abs(WrapAngle(st.heading - std::atan2(motion.y(), motion.x()))) > kPi / 2) {
       st.heading = WrapAngle(st.heading + kPi);
     }
+    moving[i] = 1;
+  }
+  // A car does not turn in place: a standing row keeps the heading of the last moving row (of
+  // the first one before the car first moves).
+  int last = -1;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    if (moving[i]) last = static_cast<int>(i);
+    if (!moving[i] && last >= 0) pts[i].state.heading = pts[last].state.heading;
+  }
+  const auto first = std::find(moving.begin(), moving.end(), 1);
+  if (first == moving.end()) return;
+  for (auto it = moving.begin(); it != first; ++it) {
+    pts[it - moving.begin()].state.heading = pts[first - moving.begin()].state.heading;
   }
 }
 

@@ -28,7 +28,9 @@
 // increase along a track; a row repeating its track's last timestamp is dropped (k733 has some).
 // Where a track moves (> 1 m/s by position differences), a recorded velocity pointing against
 // the motion is replaced by the position difference and a heading more than 90 degrees off the
-// motion is turned by pi (k733_2018-05-02 records its velocities against the motion).
+// motion is turned by pi (k733_2018-05-02 records its velocities against the motion); a car
+// standing (<= 1 m/s) keeps the heading of its last moving row, or of its first before it moves
+// (psi jitters, or is 0, at rest).
 //
 // Scenes. Every car whose track covers the history and at least min_ego_future_s after it can be
 // the ego: its track is the expert log (positions and headings smoothed by a 1 s cubic
