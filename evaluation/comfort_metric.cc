@@ -2,8 +2,8 @@
 // decimals, each strictly inside its bounds at every sample.
 #include <cmath>
 
+#include "core/savitzky_golay.h"
 #include "evaluation/metrics.h"
-#include "evaluation/savitzky_golay.h"
 
 namespace g2dp {
 namespace {

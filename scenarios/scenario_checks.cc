@@ -1,30 +1,14 @@
 // Checks of generated scenarios (see scenario_checks.h).
 #include "scenarios/scenario_checks.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "core/savitzky_golay.h"
+
 namespace g2dp {
 namespace {
-
-// Weights w such that sum_j w_j y_j is the deriv-th derivative at t of the least-squares
-// polynomial of `order` through (j, y_j), j = 0..window-1.
-Eigen::VectorXd SgWeights(int window, int order, int deriv, double t) {
-  Eigen::MatrixXd v(window, order + 1);
-  for (int j = 0; j < window; ++j) {
-    for (int m = 0; m <= order; ++m) v(j, m) = std::pow(static_cast<double>(j), m);
-  }
-  Eigen::VectorXd e = Eigen::VectorXd::Zero(order + 1);
-  for (int m = deriv; m <= order; ++m) {
-    double factor = 1.0;
-    for (int q = 0; q < deriv; ++q) factor *= (m - q);
-    e(m) = factor * std::pow(t, m - deriv);
-  }
-  const Eigen::MatrixXd vtv = v.transpose() * v;
-  return v * vtv.ldlt().solve(e);
-}
 
 struct Aabb {
   double x0, y0, x1, y1;
@@ -75,37 +59,6 @@ class PolygonSet {
 
 }  // namespace
 
-std::vector<double> SavitzkyGolay(const std::vector<double>& x, int window, int order, int deriv,
-                                  double delta) {
-  const int n = static_cast<int>(x.size());
-  std::vector<double> y(n, 0.0);
-  if (n == 0) return y;
-  window = std::min(window, n);
-  order = std::min(order, window - 1);
-  const double scale = 1.0 / std::pow(delta, deriv);
-  const int half = window / 2;
-  const bool even = window % 2 == 0;
-  const int lead = even ? half - 1 : half;  // samples before the output index
-  const double t_center = even ? half - 0.5 : half;
-  const Eigen::VectorXd w = SgWeights(window, order, deriv, t_center);
-  for (int i = lead; i + (window - 1 - lead) < n; ++i) {
-    double acc = 0.0;
-    for (int j = 0; j < window; ++j) acc += w(j) * x[i - lead + j];
-    y[i] = acc * scale;
-  }
-  for (int i = 0; i < half; ++i) {
-    const Eigen::VectorXd we = SgWeights(window, order, deriv, i);
-    double acc = 0.0;
-    for (int j = 0; j < window; ++j) acc += we(j) * x[j];
-    y[i] = acc * scale;
-    const Eigen::VectorXd wl = SgWeights(window, order, deriv, window - half + i);
-    acc = 0.0;
-    for (int j = 0; j < window; ++j) acc += wl(j) * x[n - window + j];
-    y[n - half + i] = acc * scale;
-  }
-  return y;
-}
-
 ComfortSeries ExpertComfortSeries(const Scenario& sc) {
   ComfortSeries out;
   if (!sc.has_expert_log()) return out;
@@ -123,12 +76,12 @@ ComfortSeries ExpertComfortSeries(const Scenario& sc) {
                                 WrapAngle(e.pose.heading - sc.expert_log[k - 1].pose.heading));
   }
   const double dt = sc.dt;
-  out.lon_accel = SavitzkyGolay(ax, 8, 2, 0, 1.0);
-  out.lat_accel = SavitzkyGolay(ay, 8, 2, 0, 1.0);
-  out.lon_jerk = SavitzkyGolay(out.lon_accel, 15, 2, 1, dt);
-  out.jerk = SavitzkyGolay(SavitzkyGolay(mag, 8, 2, 0, 1.0), 15, 2, 1, dt);
-  out.yaw_rate = SavitzkyGolay(heading, 5, 2, 1, dt);
-  out.yaw_accel = SavitzkyGolay(heading, 5, 3, 2, dt);
+  out.lon_accel = SavitzkyGolayFilter(ax, 8, 2, 0, 1.0);
+  out.lat_accel = SavitzkyGolayFilter(ay, 8, 2, 0, 1.0);
+  out.lon_jerk = SavitzkyGolayFilter(out.lon_accel, 15, 2, 1, dt);
+  out.jerk = SavitzkyGolayFilter(SavitzkyGolayFilter(mag, 8, 2, 0, 1.0), 15, 2, 1, dt);
+  out.yaw_rate = SavitzkyGolayFilter(heading, 5, 2, 1, dt);
+  out.yaw_accel = SavitzkyGolayFilter(heading, 5, 3, 2, dt);
   return out;
 }
 

@@ -11,15 +11,9 @@
 
 namespace g2dp {
 
-// Savitzky-Golay filter as scipy's savgol_filter(mode='interp'): least-squares polynomial of
-// `order` over `window` samples, its `deriv`-th derivative (divided by delta^deriv); even windows
-// evaluate at the half-sample offset; the first / last window/2 outputs come from one fit to the
-// first / last `window` samples.
-std::vector<double> SavitzkyGolay(const std::vector<double>& x, int window, int order, int deriv,
-                                  double delta);
-
 // The six comfort series of nuPlan (lon / lat acceleration, lon jerk, jerk magnitude, yaw rate,
-// yaw acceleration) from the expert log, over frames [start_frame, last].
+// yaw acceleration) from the expert log, over frames [start_frame, last], filtered by
+// core/savitzky_golay.h with nuPlan's windows (8 / 15 / 5).
 struct ComfortSeries {
   std::vector<double> lon_accel, lat_accel, lon_jerk, jerk, yaw_rate, yaw_accel;
 };

@@ -1,7 +1,7 @@
 // Savitzky-Golay filtering against analytic values: a least-squares polynomial of degree <= order
 // is reproduced exactly, the classic 5-point coefficients, and the half-sample shift of the even
 // window 8.
-#include "evaluation/savitzky_golay.h"
+#include "core/savitzky_golay.h"
 
 #include <gtest/gtest.h>
 
@@ -76,6 +76,22 @@ TEST(SavitzkyGolayTest, RoundAndUnwrap) {
   EXPECT_NEAR(u[1], -3.0 + 2 * kPi, 1e-12);
   EXPECT_NEAR(u[2], -2.9 + 2 * kPi, 1e-12);
   EXPECT_NEAR(u[3], 3.1, 1e-12);
+}
+
+TEST(SavitzkyGolayTest, ReproducesQuadraticAndSlopeForWindows5And8And15) {
+  std::vector<double> x;
+  for (int i = 0; i < 40; ++i) x.push_back(0.5 * i * i - 3.0 * i + 2.0);
+  for (int window : {5, 8, 15}) {
+    const std::vector<double> smooth = SavitzkyGolayFilter(x, window, 2, 0, 1.0);
+    const std::vector<double> deriv = SavitzkyGolayFilter(x, window, 2, 1, 0.1);
+    for (int i = 0; i < 40; ++i) {
+      // Even windows evaluate half a sample later in the interior (scipy's convention).
+      const bool shifted = window % 2 == 0 && i >= window / 2 && i < 40 - window / 2;
+      const double t = shifted ? i + 0.5 : i;
+      EXPECT_NEAR(smooth[i], 0.5 * t * t - 3.0 * t + 2.0, 1e-8) << window << " " << i;
+      EXPECT_NEAR(deriv[i], (t - 3.0) / 0.1, 1e-7) << window << " " << i;
+    }
+  }
 }
 
 }  // namespace

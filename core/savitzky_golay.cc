@@ -1,6 +1,6 @@
 // Savitzky-Golay coefficients by least squares over the window, cached per (window, order,
 // deriv) (see savitzky_golay.h).
-#include "evaluation/savitzky_golay.h"
+#include "core/savitzky_golay.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
