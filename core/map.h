@@ -1,5 +1,6 @@
 // The road map: lanes (centreline, boundaries, width, speed limit, topology), lane connectors
-// through intersections, crosswalks, drivable-area polygons and per-lane traffic-light states.
+// through intersections, crosswalks, walkways, pick-up / drop-off zones, drivable-area polygons
+// and per-lane traffic-light states.
 #pragma once
 
 #include <map>
@@ -53,6 +54,13 @@ struct Walkway {
   Polygon polygon;
 };
 
+// A pick-up / drop-off zone: a kerbside area where vehicles may stop to load and unload (nuPlan's
+// PUDO map layer; the traversing_pickup_dropoff scenario type is defined by it).
+struct PickupZone {
+  int id = -1;
+  Polygon polygon;
+};
+
 // A traffic light controls the lanes (usually connectors) it names; its state is given per
 // scenario frame (index 0 = first history frame, see Scenario).
 struct TrafficLight {
@@ -69,6 +77,7 @@ class Map {
   std::vector<Crosswalk> crosswalks;
   std::vector<Intersection> intersections;
   std::vector<Walkway> walkways;
+  std::vector<PickupZone> pickup_zones;
   std::vector<Polygon> drivable_area;  // union of these polygons is drivable
   std::vector<TrafficLight> traffic_lights;
 

@@ -355,7 +355,8 @@ RoadLayout BuildRoad(const RoadOptions& o) {
     }
     map.drivable_area.push_back(bay);
     layout.bays.push_back(bay);
-    layout.pickup_dropoff_zones.push_back(Strip(layout, b0, b1, -(wf - w), -(wf + kBayWidth)));
+    // The zone: the kerb lane beside the bay and the bay itself (a map layer, core/map.h).
+    map.pickup_zones.push_back({ids.misc++, Strip(layout, b0, b1, -(wf - w), -(wf + kBayWidth))});
     right_edge = std::max(right_edge, wf + kBayWidth);
   }
   if (o.walkways) {

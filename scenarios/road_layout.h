@@ -122,8 +122,7 @@ struct RoadLayout {
   std::vector<Vec2> reference;        // reference line samples every 0.5 m
   std::vector<double> reference_heading;
   std::vector<int> dead_end_lanes;  // lanes that end in a taper (lane drop)
-  std::vector<Polygon> pickup_dropoff_zones;
-  std::vector<Polygon> bays;  // parking bays / shoulders where vehicles may stand
+  std::vector<Polygon> bays;        // parking bays / shoulders where vehicles may stand
   std::vector<Crossing> crossings;
   // Intersections.
   struct Arm {

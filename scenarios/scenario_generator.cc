@@ -144,6 +144,7 @@ GeneratedScenario SimulateScenario(const GeneratorOptions& options, const std::s
   sc.tags.push_back("generated");
   if (options.difficulty > 0.0) sc.tags.push_back("hard_pool");
   if (builder.style().imperfect) sc.tags.push_back("imperfect_expert");
+  for (const std::string& tag : out.facts.tags) sc.tags.push_back(tag);
   sc.seed = attempt_seed;
   sc.dt = options.dt;
   sc.history_frames = options.history_frames;

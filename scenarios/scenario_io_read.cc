@@ -101,8 +101,8 @@ void CheckLaneRefs(const Field& field, const std::set<int>& lane_ids, bool allow
 }
 
 Map ReadMap(const Field& f, const Frames& frames, std::set<int>* lane_ids) {
-  f.CheckKeys(
-      {"lanes", "crosswalks", "intersections", "walkways", "drivable_area", "traffic_lights"});
+  f.CheckKeys({"lanes", "crosswalks", "intersections", "walkways", "pickup_zones", "drivable_area",
+               "traffic_lights"});
   Map map;
   const Field lanes = f["lanes"];
   for (size_t i = 0; i < lanes.ArraySize(); ++i) {
@@ -119,6 +119,8 @@ Map ReadMap(const Field& f, const Frames& frames, std::set<int>* lane_ids) {
   map.crosswalks = ReadAreas<Crosswalk>(f["crosswalks"]);
   map.intersections = ReadAreas<Intersection>(f["intersections"]);
   map.walkways = ReadAreas<Walkway>(f["walkways"]);
+  // Optional (files written before the layer existed, and maps without a zone, omit it).
+  if (f.Has("pickup_zones")) map.pickup_zones = ReadAreas<PickupZone>(f["pickup_zones"]);
   const Field drivable = f["drivable_area"];
   for (size_t i = 0; i < drivable.ArraySize(); ++i) {
     map.drivable_area.push_back(ReadPolygon(drivable.At(i)));

@@ -64,12 +64,15 @@ json MapJson(const Map& map) {
   for (const Polygon& polygon : map.drivable_area) drivable.push_back(PointsJson(polygon));
   json lights = json::array();
   for (const TrafficLight& light : map.traffic_lights) lights.push_back(TrafficLightJson(light));
-  return json{{"lanes", lanes},
-              {"crosswalks", AreasJson(map.crosswalks)},
-              {"intersections", AreasJson(map.intersections)},
-              {"walkways", AreasJson(map.walkways)},
-              {"drivable_area", drivable},
-              {"traffic_lights", lights}};
+  json out{{"lanes", lanes},
+           {"crosswalks", AreasJson(map.crosswalks)},
+           {"intersections", AreasJson(map.intersections)},
+           {"walkways", AreasJson(map.walkways)},
+           {"drivable_area", drivable},
+           {"traffic_lights", lights}};
+  // Written only when present, so maps without a zone keep their version-1 bytes.
+  if (!map.pickup_zones.empty()) out["pickup_zones"] = AreasJson(map.pickup_zones);
+  return out;
 }
 
 json AgentJson(const Agent& agent) {

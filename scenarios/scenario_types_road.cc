@@ -28,6 +28,8 @@ RoadScene BasicRoad(SceneBuilder& b, int lf_lo, int lf_hi, int kmh_lo, int kmh_h
 
 Actor& Last(SceneBuilder& b) { return b.vehicles().back(); }
 
+constexpr double kLaneDropShare = 0.35;  // changing_lane scenarios whose change a lane drop forces
+
 void BuildFollowing(SceneBuilder& b) {
   Sampler& rng = b.rng();
   RoadScene s = BasicRoad(b, 1, 3, 40, 80);
@@ -242,16 +244,15 @@ void BuildPickupDropoff(SceneBuilder& b) {
     if (b.Place(car, 0.3)) b.facts().bay_vehicle_ids.push_back(id);
     at += len + rng.Uniform(2.0, 6.0);
   }
-  b.facts().pickup_dropoff_zones = layout.pickup_dropoff_zones;
 }
 
 bool CheckPickupDropoff(const Scenario& sc, const ScenarioFacts& f, std::string* why) {
-  if (f.pickup_dropoff_zones.empty() || f.bay_vehicle_ids.empty())
-    return Fail(why, "no zone or no stopped vehicle");
+  if (sc.map.pickup_zones.empty() || f.bay_vehicle_ids.empty())
+    return Fail(why, "no pick-up / drop-off zone in the map or no stopped vehicle");
   int inside = 0;
   for (int k = sc.start_frame(); k < sc.num_frames; ++k) {
     const Vec2 c = EgoBoxAt(sc, k).center;
-    for (const Polygon& z : f.pickup_dropoff_zones) inside += Contains(z, c) ? 1 : 0;
+    for (const PickupZone& z : sc.map.pickup_zones) inside += Contains(z.polygon, c) ? 1 : 0;
   }
   if (inside < 10)
     return Fail(
@@ -302,33 +303,79 @@ bool CheckWaitingPedestrian(const Scenario& sc, const ScenarioFacts& f, std::str
   return true;
 }
 
+// Where a lane drop must end so that the expert, which starts its forced lane change when the end
+// is within kForcedChangeRange of its front, starts it 0.5-3 s after the history: the end lies at
+// ego_s + front + v (history + 0.5..3 s) + range.
+constexpr double kForcedChangeRange = 250.0;  // ExpertDriver::MaybeChangeLane's look-ahead
+
+// The ego in the outer forward lane, which ends in a taper ahead (a lane drop): the change to the
+// left is forced, and traffic in the dropped lane merges too (MOBIL, forced before the end).
+void MakeLaneDrop(Sampler& rng, double history_s, RoadScene& s) {
+  s.ego_lane = s.road.lanes_forward - 1;
+  const double v = s.ego_speed;
+  const double end = s.ego_s + 4.0 + v * (history_s + rng.Uniform(0.5, 3.0)) + kForcedChangeRange;
+  // Four sections, the outer lane tapering over the end of the fourth.
+  s.road.lane_drop_section = 3;
+  s.road.section_length = end / 4.0;
+  s.road.length = std::max(s.road.length, end + 120.0);
+  s.cyclists = false;  // a cyclist on the outer lane would have nowhere to go
+}
+
 void BuildChangingLane(SceneBuilder& b) {
   Sampler& rng = b.rng();
   RoadScene s = BasicRoad(b, 2, 4, 40, 90);
+  const bool lane_drop = rng.Bernoulli(kLaneDropShare);
+  if (lane_drop) MakeLaneDrop(rng, 2.0, s);
   int dir = rng.Bernoulli(0.5) ? 1 : -1;
   if (s.ego_lane == 0) dir = -1;
   if (s.ego_lane == s.road.lanes_forward - 1) dir = 1;
-  BuildRoadScene(b, s);
+  const auto ego_path = BuildRoadScene(b, s);
   RoadLayout& layout = b.layout();
+  auto& vs = b.vehicles();
+  if (lane_drop) {
+    b.facts().dropped_lane_id = layout.dead_end_lanes.front();
+    b.facts().tags.push_back("lane_drop");
+    // Nobody starts in the taper or just before it (they could not merge in time).
+    const double taper_zone = ego_path->length() - 80.0;
+    vs.erase(std::remove_if(vs.begin(), vs.end(),
+                            [&](const Actor& a) { return a.path == ego_path && a.s > taper_zone; }),
+             vs.end());
+  }
   const int target = layout.forward[0][s.ego_lane - dir];
   // Leave a gap in the target lane around the ego.
   const double ego_c = s.ego_s + 1.46;
   const double clear = 1.0 - 0.5 * b.difficulty();
-  auto& vs = b.vehicles();
   vs.erase(std::remove_if(vs.begin(), vs.end(),
                           [&](const Actor& a) {
                             return a.path->lane_ids().front() == target &&
                                    a.s > ego_c - 30.0 * clear && a.s < ego_c + 35.0 * clear;
                           }),
            vs.end());
-  b.plan().lane_change_direction = dir;
-  b.plan().lane_change_time = rng.Uniform(0.3, 3.0);
+  if (!lane_drop) {  // a lane drop forces the change; no plan needed
+    b.plan().lane_change_direction = dir;
+    b.plan().lane_change_time = rng.Uniform(0.3, 3.0);
+  }
   b.facts().lane_change_direction = dir;
+}
+
+// True when following successors from `lane` reaches `target` (within a few lanes).
+bool LeadsTo(const Map& map, int lane, int target) {
+  for (int hops = 0; hops < 8 && lane >= 0; ++hops) {
+    if (lane == target) return true;
+    const Lane* l = map.FindLane(lane);
+    lane = l && !l->successors.empty() ? l->successors.front() : -1;
+  }
+  return false;
 }
 
 bool CheckChangingLane(const Scenario& sc, const ScenarioFacts& f, std::string* why) {
   const std::vector<int>& route = sc.route.lane_ids;
   const std::vector<int> at_start = sc.map.LanesContaining(EgoBoxAt(sc, sc.start_frame()).center);
+  if (f.dropped_lane_id >= 0 && std::none_of(at_start.begin(), at_start.end(), [&](int lane) {
+        return LeadsTo(sc.map, lane, f.dropped_lane_id);
+      })) {
+    return Fail(why, "lane drop: the ego does not start in the lane that ends");
+  }
   bool seen_start = false;
   for (size_t i = 0; i + 1 < route.size(); ++i) {
     if (std::count(at_start.begin(), at_start.end(), route[i])) seen_start = true;

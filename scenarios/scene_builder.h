@@ -22,8 +22,9 @@ struct ScenarioFacts {
   int connector_id = -1;   // the ego's intersection connector
   Turn turn = Turn::kStraight;
   int lane_change_direction = 0;  // +1 left, -1 right
-  std::vector<Polygon> pickup_dropoff_zones;
+  int dropped_lane_id = -1;       // the tapered lane the ego starts on (lane drop), -1 none
   std::vector<int> bay_vehicle_ids;
+  std::vector<std::string> tags;  // added to the scenario's tags (e.g. "lane_drop")
 };
 
 struct SceneOptions {

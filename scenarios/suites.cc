@@ -6,11 +6,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
-#include <thread>
 
 #include "core/near_miss.h"
-#include "scenarios/scenario_checks.h"
+#include "core/parallel.h"
 #include "scenarios/scenario_types.h"
 
 namespace g2dp {
@@ -68,110 +68,92 @@ std::vector<SuiteEntry> SuiteEntries(const SuiteSpec& spec, int count) {
   return out;
 }
 
-double HeuristicDifficulty(const Scenario& sc) {
-  if (!sc.has_expert_log()) return 1.0;
-  const EgoPathFrame path(sc);
-  double headway = 1e9;
-  for (int k = sc.start_frame(); k < sc.num_frames; ++k) {
-    const double v = std::max(sc.expert_log[k].vx, 1.0);
-    for (const Agent& a : sc.agents) {
-      const double gap = path.GapAhead(a, k, 2.0);
-      if (gap > -1e8) headway = std::min(headway, std::max(0.0, gap) / v);
-    }
-  }
-  const Vec2 c = EgoBoxAt(sc, sc.start_frame()).center;
-  int near = 0;
-  for (const Agent& a : sc.agents) {
-    if (a.ValidAt(sc.start_frame()) && (a.states[sc.start_frame()].position() - c).norm() < 30.0)
-      ++near;
-  }
-  return std::min(1.0, headway / 3.0) * std::max(0.2, 1.0 - near / 40.0);
-}
-
 namespace {
 
-// Runs `job(i)` for i in [0, n) on `threads` workers, reporting progress from this thread.
-void ParallelFor(int n, int threads, const std::function<void(int)>& job,
-                 const std::function<void(int, int)>& progress) {
-  std::atomic<int> next{0}, done{0};
-  auto worker = [&] {
-    for (int i = next++; i < n; i = next++) {
-      job(i);
-      ++done;
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
-  auto last = std::chrono::steady_clock::now();
-  while (progress && done.load() < n) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    if (std::chrono::steady_clock::now() - last > std::chrono::seconds(1)) {
-      last = std::chrono::steady_clock::now();
-      progress(done.load(), n);
-    }
+// Generates the entry's scenario and hands it to `use`; adds the draws to `attempts`. Returns ""
+// or why it failed (no acceptable draw, or `use` threw, e.g. a scorer or a file write).
+std::string TryGenerate(const SuiteSpec& spec, const SuiteEntry& entry, std::atomic<int>* attempts,
+                        const std::function<void(const GeneratedScenario&)>& use) {
+  int draws = spec.generator.max_attempts;
+  try {
+    const GeneratedScenario g = GenerateScenario(spec.generator, entry.type, entry.id, spec.seed);
+    draws = g.attempts;
+    use(g);
+  } catch (const std::exception& e) {
+    *attempts += draws;
+    return std::string(e.what()).empty() ? "failed" : e.what();
   }
-  for (std::thread& t : pool) t.join();
-  if (progress) progress(n, n);
+  *attempts += draws;
+  return "";
+}
+
+// Generates and scores the candidates of a pool suite and returns the kept entries (the `count`
+// lowest scores per type, in candidate order); fills result->candidates.
+std::vector<SuiteEntry> SelectFromPool(const SuiteSpec& spec, const SuiteRunOptions& options,
+                                       SuiteRunResult* result) {
+  if (!options.scorer) {
+    throw std::invalid_argument("suite '" + spec.name +
+                                "' selects its scenarios by a scorer (SuiteRunOptions::scorer)");
+  }
+  const auto start = std::chrono::steady_clock::now();
+  SuiteSpec pool = spec;
+  for (auto& [type, n] : pool.counts) n *= spec.pool_factor;
+  const int per_type = options.count > 0 ? options.count * spec.pool_factor : 0;
+  const std::vector<SuiteEntry> candidates = SuiteEntries(pool, per_type);
+  const double kFailed = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> scores(candidates.size(), kFailed);
+  std::vector<std::string> problems(candidates.size());
+  std::atomic<int> draws{0};
+  ParallelFor(
+      static_cast<int>(candidates.size()), options.threads,
+      [&](int i) {
+        problems[i] = TryGenerate(spec, candidates[i], &draws, [&](const GeneratedScenario& g) {
+          scores[i] = options.scorer(g.scenario);
+        });
+        if (!problems[i].empty()) scores[i] = kFailed;
+      },
+      options.progress);
+  std::vector<char> kept(candidates.size(), 0);
+  for (const auto& [type, n] : spec.counts) {
+    std::vector<int> idx;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      if (candidates[i].type == type && !std::isnan(scores[i])) idx.push_back(static_cast<int>(i));
+    }
+    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return scores[a] < scores[b]; });
+    const int keep = options.count > 0 ? std::min(options.count, n) : n;
+    idx.resize(std::min<size_t>(idx.size(), keep));
+    for (int i : idx) kept[i] = 1;
+  }
+  std::vector<SuiteEntry> entries;
+  for (size_t i = 0; i < candidates.size(); ++i) {
+    result->candidates.push_back(
+        {candidates[i].id, candidates[i].type, scores[i], kept[i] != 0, problems[i]});
+    if (kept[i]) entries.push_back(candidates[i]);
+  }
+  result->selection_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return entries;
 }
 
 }  // namespace
 
 SuiteRunResult GenerateSuite(const SuiteSpec& spec, const SuiteRunOptions& options) {
   SuiteRunResult result;
-  std::vector<SuiteEntry> entries = SuiteEntries(spec, options.count);
-  if (spec.pool_factor > 1) {
-    // Score pool_factor x the kept count per type and keep the hardest (lowest score).
-    SuiteSpec pool = spec;
-    for (auto& [type, n] : pool.counts) n *= spec.pool_factor;
-    const int per_type = options.count > 0 ? options.count * spec.pool_factor : 0;
-    const std::vector<SuiteEntry> candidates = SuiteEntries(pool, per_type);
-    std::vector<double> scores(candidates.size(), 2.0);
-    const ScenarioScorer scorer =
-        options.scorer ? options.scorer : ScenarioScorer(HeuristicDifficulty);
-    ParallelFor(
-        static_cast<int>(candidates.size()), options.threads,
-        [&](int i) {
-          try {
-            const GeneratedScenario g =
-                GenerateScenario(spec.generator, candidates[i].type, candidates[i].id, spec.seed);
-            scores[i] = scorer(g.scenario);
-          } catch (const GenerationError&) {
-          }
-        },
-        options.progress);
-    entries.clear();
-    for (const auto& [type, n] : spec.counts) {
-      std::vector<int> idx;
-      for (size_t i = 0; i < candidates.size(); ++i) {
-        if (candidates[i].type == type && scores[i] <= 1.0) idx.push_back(static_cast<int>(i));
-      }
-      std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return scores[a] < scores[b]; });
-      const int keep = options.count > 0 ? std::min(options.count, n) : n;
-      idx.resize(std::min<size_t>(idx.size(), keep));
-      std::sort(idx.begin(), idx.end());
-      for (int i : idx) entries.push_back(candidates[i]);
-    }
-  }
-  std::vector<int> accepted(entries.size(), 0);
+  const std::vector<SuiteEntry> entries = spec.pool_factor > 1
+                                              ? SelectFromPool(spec, options, &result)
+                                              : SuiteEntries(spec, options.count);
   std::vector<std::string> failure(entries.size());
   std::atomic<int> attempts{0};
   ParallelFor(
       static_cast<int>(entries.size()), options.threads,
       [&](int i) {
-        try {
-          const GeneratedScenario g =
-              GenerateScenario(spec.generator, entries[i].type, entries[i].id, spec.seed);
-          attempts += g.attempts;
-          accepted[i] = 1;
+        failure[i] = TryGenerate(spec, entries[i], &attempts, [&](const GeneratedScenario& g) {
           if (options.sink) options.sink(g);
-        } catch (const GenerationError& e) {
-          attempts += spec.generator.max_attempts;
-          failure[i] = e.what();
-        }
+        });
       },
       options.progress);
   for (size_t i = 0; i < entries.size(); ++i) {
-    if (accepted[i]) {
+    if (failure[i].empty()) {
       result.ids.push_back(entries[i].id);
     } else {
       result.failures.push_back(failure[i]);

@@ -2,8 +2,9 @@
 //
 //   train      250 per nuPlan type + 170 per interPlan type (4010), seed 20260001
 //   val        20 per nuPlan type (280, like Test14-random), seed 20260002
-//   hard       12 per nuPlan type (168) from the hard pool (difficulty 1), selected as the
-//              lowest-scoring candidates under a pluggable ScenarioScorer, seed 20260003
+//   hard       12 per nuPlan type (168) from the hard pool (difficulty 1): of pool_factor x 12
+//              candidates per type, the lowest-scoring under a ScenarioScorer (the command line
+//              plugs in the IDM planner's closed-loop nuPlan score), seed 20260003
 //   interplan  30 per interPlan type (90), seed 20260004
 //
 // Scenario i of type T is named "<suite>_<T>_<i:04d>" and generated from
@@ -38,33 +39,43 @@ struct SuiteEntry {
 // The scenario names of a suite; `count` > 0 keeps only the first `count` per type.
 std::vector<SuiteEntry> SuiteEntries(const SuiteSpec& spec, int count = 0);
 
-// Difficulty of a scenario in [0, 1], lower = harder. The hard suite keeps the lowest-scoring
-// candidates of each type. The evaluation layer supplies "IDM planner's nuPlan score" (see
-// experiments/cmd_scenarios_generate.cc); HeuristicDifficulty is the stand-in without it.
+// Score of a candidate in [0, 1], lower = harder: a pool suite keeps the lowest-scoring candidates
+// of each type. scenarios/ knows no planner, so the caller supplies it (the command line: the
+// IDM planner's nuPlan score in closed loop, experiments/cmd_scenarios_generate.cc).
 using ScenarioScorer = std::function<double(const Scenario&)>;
-// min(1, smallest time headway of the expert to anything ahead / 3 s) x max(0.2, 1 - n / 40),
-// n = agents within 30 m of the ego at the start.
-double HeuristicDifficulty(const Scenario& scenario);
 
 struct SuiteRunOptions {
   int threads = 1;
   int count = 0;          // per type, 0 = the suite's counts
-  ScenarioScorer scorer;  // used when pool_factor > 1 (HeuristicDifficulty when empty)
+  ScenarioScorer scorer;  // required when pool_factor > 1
   // Called from worker threads, concurrently, for every accepted scenario (must be thread-safe).
   std::function<void(const GeneratedScenario& generated)> sink;
   // Called from the calling thread about once a second: done, total.
   std::function<void(int done, int total)> progress;
 };
 
+// One candidate of a pool suite: its score (NaN when no acceptable draw was found or the scorer
+// threw) and whether the selection kept it.
+struct CandidateScore {
+  std::string id;
+  std::string type;
+  double score = 0.0;
+  bool kept = false;
+  std::string problem;  // why the score is NaN
+};
+
 struct SuiteRunResult {
-  std::vector<std::string> ids;       // accepted scenario ids, in suite order
-  std::vector<std::string> failures;  // GenerationError messages
-  int attempts = 0;                   // draws over all scenarios
+  std::vector<std::string> ids;            // accepted scenario ids, in suite order
+  std::vector<std::string> failures;       // no acceptable draw, or the sink threw
+  int attempts = 0;                        // draws over all scenarios
+  std::vector<CandidateScore> candidates;  // pool suites: every candidate, in candidate order
+  double selection_seconds = 0.0;          // pool suites: generating and scoring the candidates
 };
 
 // Generates the suite in parallel (std::thread workers over scenario indices). For pool suites it
-// first scores pool_factor x count candidates per type, then regenerates the kept ones for the
-// sink.
+// first generates and scores pool_factor x count candidates per type, keeps the `count` lowest
+// scores per type (ties: candidate order), then regenerates the kept ones (bit-identical) for the
+// sink. Throws std::invalid_argument for a pool suite without a scorer.
 SuiteRunResult GenerateSuite(const SuiteSpec& spec, const SuiteRunOptions& options);
 
 }  // namespace g2dp

@@ -82,6 +82,26 @@ TEST(GeneratorSuites, HardPoolKeepsLowestScores) {
   ASSERT_EQ(result.ids.size(), 2u);
   EXPECT_EQ(result.ids[0], "hard_stopping_with_lead_0001");
   EXPECT_EQ(result.ids[1], "hard_stopping_with_lead_0003");
+  // Every candidate is reported with its score; the kept ones are the two lowest (ties: order).
+  ASSERT_EQ(result.candidates.size(), 6u);
+  int kept = 0;
+  for (const CandidateScore& c : result.candidates) {
+    EXPECT_EQ(c.score, scored.at(c.id)) << c.id;
+    EXPECT_EQ(c.kept, c.id == result.ids[0] || c.id == result.ids[1]) << c.id;
+    kept += c.kept ? 1 : 0;
+  }
+  EXPECT_EQ(kept, 2);
+}
+
+TEST(GeneratorSuites, PoolSuiteWithoutScorerIsAnError) {
+  SuiteSpec spec = BuiltinSuite("hard");
+  spec.counts = {{"stopping_with_lead", 1}};
+  try {
+    GenerateSuite(spec, SuiteRunOptions{});
+    ADD_FAILURE() << "generated a pool suite without a scorer";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'hard'"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Road layouts, signal plans, lane paths and the Savitzky-Golay filter: known answers.
+// Road layouts, signal plans and lane paths: known answers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,6 +36,27 @@ TEST(RoadLayout, StraightRoadLanesAndTopology) {
   EXPECT_EQ(layout.crossings.size(), 1u);
   EXPECT_TRUE(layout.map.InDrivableArea({50.0, -10.0}));
   EXPECT_FALSE(layout.map.InDrivableArea({50.0, -12.0}));
+}
+
+TEST(RoadLayout, PickupDropoffZoneIsAMapLayer) {
+  RoadOptions o;
+  o.lanes_forward = 2;
+  o.lanes_backward = 1;
+  o.length = 300.0;
+  o.pudo_begin = 100.0;
+  o.pudo_length = 50.0;
+  const RoadLayout layout = BuildRoad(o);
+  ASSERT_EQ(layout.map.pickup_zones.size(), 1u);
+  const Polygon& zone = layout.map.pickup_zones[0].polygon;
+  // The zone covers the kerb lane (y in [-7, -3.5]) and the 3 m bay beyond it along [100, 150].
+  EXPECT_TRUE(Contains(zone, {125.0, -5.25}));
+  EXPECT_TRUE(Contains(zone, {125.0, -8.5}));
+  EXPECT_FALSE(Contains(zone, {125.0, -1.75}));  // the inner lane
+  EXPECT_FALSE(Contains(zone, {90.0, -5.25}));   // before the bay
+  EXPECT_TRUE(layout.map.InDrivableArea({125.0, -8.5}));
+  // No bay, no zone.
+  o.pudo_begin = -1.0;
+  EXPECT_TRUE(BuildRoad(o).map.pickup_zones.empty());
 }
 
 TEST(RoadLayout, CurvedRoadHeadingFollowsCurvature) {
@@ -99,22 +120,6 @@ TEST(LateralProfile, MinimumJerkRamp) {
   p.Compact(100.0);
   EXPECT_TRUE(p.ramps().empty());
   EXPECT_DOUBLE_EQ(p.Offset(0.0), 3.5);
-}
-
-TEST(SavitzkyGolay, ReproducesPolynomialsAndDerivatives) {
-  std::vector<double> x;
-  for (int i = 0; i < 40; ++i) x.push_back(0.5 * i * i - 3.0 * i + 2.0);
-  for (int window : {5, 8, 15}) {
-    const std::vector<double> smooth = SavitzkyGolay(x, window, 2, 0, 1.0);
-    const std::vector<double> deriv = SavitzkyGolay(x, window, 2, 1, 0.1);
-    for (int i = 0; i < 40; ++i) {
-      // Even windows evaluate half a sample later in the interior (scipy's convention).
-      const bool shifted = window % 2 == 0 && i >= window / 2 && i < 40 - window / 2;
-      const double t = shifted ? i + 0.5 : i;
-      EXPECT_NEAR(smooth[i], 0.5 * t * t - 3.0 * t + 2.0, 1e-8) << window << " " << i;
-      EXPECT_NEAR(deriv[i], (t - 3.0) / 0.1, 1e-7) << window << " " << i;
-    }
-  }
 }
 
 }  // namespace

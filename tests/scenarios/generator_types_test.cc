@@ -58,6 +58,8 @@ TEST_P(GeneratorTypeTest, GeneratesValidScenarioWithItsSituation) {
     }
   }
   ASSERT_FALSE(sc.route.lane_ids.empty());
+  // Only the pick-up / drop-off type has the zone layer.
+  EXPECT_EQ(!sc.map.pickup_zones.empty(), type == "traversing_pickup_dropoff");
 }
 
 INSTANTIATE_TEST_SUITE_P(AllTypes, GeneratorTypeTest, ::testing::ValuesIn(AllTypes()),
@@ -76,6 +78,37 @@ TEST(GeneratorSituation, ChecksRejectScenariosWithoutTheSituation) {
       types.Create("waiting_for_pedestrian_to_cross")->check(fast.scenario, fast.facts, &why));
   EXPECT_FALSE(types.Create("stationary_in_traffic")->check(fast.scenario, fast.facts, &why));
   EXPECT_FALSE(why.empty());
+}
+
+TEST(GeneratorSituation, LaneDropForcesTheLaneChange) {
+  GeneratorOptions options;
+  options.imperfect_expert_share = 0.0;
+  int drops = 0, plain = 0;
+  for (int i = 0; i < 12 && (drops < 1 || plain < 1); ++i) {
+    const GeneratedScenario g =
+        GenerateScenario(options, "changing_lane", "drop_" + std::to_string(i), 11);
+    const Scenario& sc = g.scenario;
+    if (!sc.HasTag("lane_drop")) {
+      EXPECT_EQ(g.facts.dropped_lane_id, -1);
+      ++plain;
+      continue;
+    }
+    ++drops;
+    const Lane* dropped = sc.map.FindLane(g.facts.dropped_lane_id);
+    ASSERT_NE(dropped, nullptr);
+    EXPECT_TRUE(dropped->successors.empty());  // the lane ends
+    // It tapers: the right boundary meets the left one at the end.
+    EXPECT_LT((dropped->left_boundary.back() - dropped->right_boundary.back()).norm(), 0.5);
+    // The expert starts on the chain that ends there and finishes in another lane, having changed
+    // to the left (the check's neighbour transition) after the start.
+    const std::vector<int> at_end = sc.map.LanesContaining(EgoBoxAt(sc, sc.last_frame()).center);
+    EXPECT_FALSE(std::count(at_end.begin(), at_end.end(), dropped->id));
+    EXPECT_EQ(g.facts.lane_change_direction, 1);
+    std::string why;
+    EXPECT_TRUE(BuiltinScenarioTypes().Create("changing_lane")->check(sc, g.facts, &why)) << why;
+  }
+  EXPECT_GE(drops, 1);
+  EXPECT_GE(plain, 1);
 }
 
 TEST(GeneratorSituation, ImperfectExpertsAreTagged) {

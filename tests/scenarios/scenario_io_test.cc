@@ -81,6 +81,24 @@ TEST_F(ScenarioIoTest, RoundTripWithoutExpertLogOrGoalRegion) {
   EXPECT_FALSE(back.route.goal_region.has_value());
 }
 
+TEST_F(ScenarioIoTest, PickupZonesRoundTripAndAreOptional) {
+  const Scenario rich = MakeRichScenario();
+  ASSERT_EQ(rich.map.pickup_zones.size(), 1u);
+  const std::string path = PathOf("pudo.json.gz");
+  WriteScenario(rich, path);
+  const Scenario back = ReadScenario(path);
+  ASSERT_EQ(back.map.pickup_zones.size(), 1u);
+  EXPECT_EQ(back.map.pickup_zones[0].id, 41);
+  EXPECT_EQ(back.map.pickup_zones[0].polygon, rich.map.pickup_zones[0].polygon);
+  // A map without zones omits the key (older files read unchanged) and reads back empty.
+  Scenario bare = rich;
+  bare.map.pickup_zones.clear();
+  const json j = ScenarioToJson(bare);
+  EXPECT_FALSE(j["map"].contains("pickup_zones"));
+  EXPECT_TRUE(ScenarioFromJson(j, "memory").map.pickup_zones.empty());
+  ExpectScenariosEqual(bare, ScenarioFromJson(j, "memory"));
+}
+
 TEST_F(ScenarioIoTest, ReadBuildsTheLaneIndex) {
   const std::string path = PathOf("index.json.gz");
   WriteScenario(MakeRichScenario(), path);
@@ -148,6 +166,10 @@ TEST_F(ScenarioIoTest, BadInputErrorsNameFileAndField) {
        },
        "/map/drivable_area/0"},
       {"negative_seed", [](json& j) { j["seed"] = -3; }, "/seed"},
+      {"duplicate_pickup_zone",
+       [](json& j) { j["map"]["pickup_zones"].push_back(j["map"]["pickup_zones"][0]); },
+       "/map/pickup_zones/1/id"},
+      {"pickup_zone_not_array", [](json& j) { j["map"]["pickup_zones"] = 1; }, "/map/pickup_zones"},
       {"goal_pose_type", [](json& j) { j["route"]["goal"]["heading"] = true; },
        "/route/goal/heading"},
   };

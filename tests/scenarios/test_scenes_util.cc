@@ -67,6 +67,7 @@ Map MakeMap(int num_frames) {
   map.crosswalks = {{21, Rect(55, -7, 59, 0)}};
   map.intersections = {{1, Rect(60, -10, 80, 10)}};
   map.walkways = {{31, Rect(0, -10, 60, -7)}};
+  map.pickup_zones = {{41, Rect(20, -7, 40, -3.5)}};
   map.drivable_area = {Rect(0, -7, 60, 0), Rect(60, -10, 80, 10), Rect(70, 10, 73.5, 50),
                        Rect(80, -7, 120, -3.5)};
   TrafficLight light;
@@ -184,6 +185,7 @@ void ExpectScenariosEqual(const Scenario& a, const Scenario& b) {
   same_areas(a.map.crosswalks, b.map.crosswalks);
   same_areas(a.map.intersections, b.map.intersections);
   same_areas(a.map.walkways, b.map.walkways);
+  same_areas(a.map.pickup_zones, b.map.pickup_zones);
   EXPECT_EQ(a.map.drivable_area, b.map.drivable_area);
   ASSERT_EQ(a.map.traffic_lights.size(), b.map.traffic_lights.size());
   for (size_t i = 0; i < a.map.traffic_lights.size(); ++i) {
