@@ -2,6 +2,7 @@
 #include "experiments/guided_planner_factory.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <sstream>
@@ -52,12 +53,28 @@ bool NeedsCostVolume(const std::vector<EnergyTermSpec>& specs) {
   return false;
 }
 
+// A missing denoiser checkpoint is an input error: name the path and the command that makes it.
+void RequireCheckpoint(const std::string& checkpoint, const std::string& model,
+                       const ConfigNode& config) {
+  namespace fs = std::filesystem;
+  if (checkpoint.empty()) return;  // a TorchScript model; its loader names the file
+  if (fs::exists(fs::path(checkpoint) / "model.pt") &&
+      fs::exists(fs::path(checkpoint) / "model.yaml")) {
+    return;
+  }
+  throw ConfigError(config.source() + ": denoiser checkpoint '" + checkpoint + "' (model '" +
+                    model + "') has no model.pt + model.yaml" +
+                    (fs::exists(checkpoint) ? " (training may still be running)" : "") +
+                    "; train it with `" + DenoiserTrainCommand(model, checkpoint) +
+                    "` or set planner.diffusion.checkpoint");
+}
+
 double MsSince(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
       .count();
 }
 
-class GuidedDiffusionPlanner : public Planner {
+class GuidedDiffusionPlanner : public GuidedPlanner {
  public:
   GuidedDiffusionPlanner(std::string name, const ConfigNode& config)
       : name_(std::move(name)),
@@ -87,10 +104,12 @@ class GuidedDiffusionPlanner : public Planner {
     YAML::Node diffusion = YAML::Clone(options_.diffusion);
     if (!diffusion || diffusion.IsNull()) diffusion = YAML::Node(YAML::NodeType::Map);
     if (!diffusion["checkpoint"] && !diffusion["torchscript"]) {
-      diffusion["checkpoint"] = "checkpoints/" + options_.model;
+      diffusion["checkpoint"] = DefaultDenoiserCheckpoint(options_.model);
     }
-    planner_ = DiffusionPlanner::FromOptions(ReadOptions<DiffusionPlannerOptions>(
-        ConfigNode(diffusion, config.source(), config.PathOf("diffusion"))));
+    const auto diffusion_options = ReadOptions<DiffusionPlannerOptions>(
+        ConfigNode(diffusion, config.source(), config.PathOf("diffusion")));
+    RequireCheckpoint(diffusion_options.checkpoint, options_.model, config);
+    planner_ = DiffusionPlanner::FromOptions(diffusion_options);
     planner_->SetHookProvider([this](const PlannerInput& input) { return Hook(input); });
   }
 
@@ -109,6 +128,30 @@ class GuidedDiffusionPlanner : public Planner {
     return plan;
   }
 
+  GuidanceSnapshot Snapshot(const PlannerInput& input) override {
+    GuidanceSnapshot snapshot;
+    planner_->SetHookProvider(nullptr);
+    snapshot.unguided = planner_->Plan(input, nullptr);
+    planner_->SetHookProvider([this](const PlannerInput& in) { return Hook(in); });
+    keep_context_ = true;
+    snapshot.guided = planner_->Plan(input, nullptr);
+    keep_context_ = false;
+    snapshot.cost_volume = kept_context_.cost_volume;
+    snapshot.ego_pose = kept_context_.ego_pose;
+    const auto* guidance = dynamic_cast<const EnergyGuidance*>(hook_.get());
+    if (guidance == nullptr) {
+      snapshot.guided_energy = snapshot.unguided_energy = std::nan("");
+    } else {
+      guidance->energy().Evaluate(snapshot.guided.InFrame(snapshot.ego_pose),
+                                  &snapshot.guided_energy, nullptr);
+      guidance->energy().Evaluate(snapshot.unguided.InFrame(snapshot.ego_pose),
+                                  &snapshot.unguided_energy, &snapshot.unguided_gradient);
+    }
+    hook_.reset();
+    kept_context_ = EnergyContext();
+    return snapshot;
+  }
+
  private:
   SamplerHook* Hook(const PlannerInput& input) {
     hook_.reset();
@@ -121,6 +164,7 @@ class GuidedDiffusionPlanner : public Planner {
     const EnergyContext context = MakeEnergyContext(honest, std::move(volume), options_.horizon,
                                                     options_.dt, context_options_);
     hook_ = MakeGuidance(strategies_, context, guidance_node_);
+    if (keep_context_) kept_context_ = context;  // otherwise the builder reuses the volume
     context_ms_ = MsSince(start);
     return hook_.get();
   }
@@ -137,6 +181,8 @@ class GuidedDiffusionPlanner : public Planner {
   std::unique_ptr<DiffusionPlanner> planner_;
   std::unique_ptr<SamplerHook> hook_;
   double cost_volume_ms_ = 0.0, context_ms_ = 0.0;
+  bool keep_context_ = false;  // Snapshot: keep the call's context (and so its cost volume)
+  EnergyContext kept_context_;
 };
 
 }  // namespace
@@ -149,6 +195,18 @@ bool GuidedPlannerOptions::IsValid(std::string* error) const {
   return cost_volume.IsValid(error);
 }
 
+std::string DefaultDenoiserCheckpoint(const std::string& model) {
+  return "checkpoints/denoiser_" + model;
+}
+
+std::string DenoiserTrainCommand(const std::string& model, const std::string& checkpoint) {
+  const std::string config = model == "g2dp" ? "experiments/configs/denoiser.yaml"
+                                             : "experiments/configs/denoiser_" + model + ".yaml";
+  std::string command = "g2dp train denoiser --config " + config;
+  if (checkpoint != DefaultDenoiserCheckpoint(model)) command += " output_dir=" + checkpoint;
+  return command;
+}
+
 ConfigNode GuidedPlannerConfig(const std::string& name, const ConfigNode& overrides) {
   const std::string path = GuidanceConfigDir() + "/" + name + ".yaml";
   if (!std::filesystem::exists(path)) {
@@ -159,7 +217,8 @@ ConfigNode GuidedPlannerConfig(const std::string& name, const ConfigNode& overri
   return ConfigNode(Merge(file.yaml(), overrides.yaml()), path + " + planner overrides");
 }
 
-std::unique_ptr<Planner> MakeGuidedPlanner(const std::string& name, const ConfigNode& config) {
+std::unique_ptr<GuidedPlanner> MakeGuidedPlanner(const std::string& name,
+                                                 const ConfigNode& config) {
   return std::make_unique<GuidedDiffusionPlanner>(name, config);
 }
 

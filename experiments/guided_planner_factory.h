@@ -8,13 +8,16 @@
 // The planner's config subtree is merged over the file (maps merge key by key, the subtree wins),
 // so `g2dp simulate --planner grid planner.guidance.scale=0.8 planner.guidance.window=[6,9]`
 // switches scale and window. Files are looked up in $G2DP_GUIDANCE_CONFIG_DIR, else
-// experiments/configs/guidance relative to the working directory.
+// experiments/configs/guidance relative to the working directory. The denoiser is
+// checkpoints/denoiser_<model> (model g2dp or dagger) unless diffusion.checkpoint or
+// diffusion.torchscript names one.
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "core/config.h"
+#include "core/trajectory.h"
 #include "experiments/planner_registry.h"
 #include "guidance/energy_context.h"
 #include "occupancy/cost_volume_builder.h"
@@ -23,7 +26,7 @@ namespace g2dp {
 
 struct GuidedPlannerOptions {
   std::string model = "g2dp";      // checkpoint family; diffusion.checkpoint defaults to
-                                   // checkpoints/<model>
+                                   // checkpoints/denoiser_<model>
   std::string occupancy = "none";  // occupancy predictor (oracle, constant_velocity, unet) or none
   YAML::Node occupancy_options;    // the predictor's own options
   CostVolumeOptions cost_volume;   // fusion psi = gamma O + (1 - gamma) R
@@ -34,7 +37,8 @@ struct GuidedPlannerOptions {
 
   template <typename V>
   void Visit(V& v) {
-    v("model", model, "denoiser checkpoint family: checkpoints/<model> unless diffusion sets one");
+    v("model", model,
+      "denoiser checkpoint family: checkpoints/denoiser_<model> unless diffusion sets one");
     v("occupancy", occupancy, "occupancy predictor for the cost volume, or none");
     v("occupancy_options", occupancy_options, "the predictor's options");
     v("cost_volume", cost_volume, "cost-volume fusion options");
@@ -46,13 +50,42 @@ struct GuidedPlannerOptions {
   bool IsValid(std::string* error) const;
 };
 
+// The denoiser checkpoint of a model family, checkpoints/denoiser_<model>, the output_dir of
+// experiments/configs/denoiser.yaml (g2dp) and denoiser_<model>.yaml (e.g. dagger).
+std::string DefaultDenoiserCheckpoint(const std::string& model);
+// The command that writes `checkpoint` for `model`: `g2dp train denoiser --config
+// experiments/configs/denoiser.yaml` for g2dp, denoiser_<model>.yaml otherwise, with an
+// output_dir override when `checkpoint` is not the default one.
+std::string DenoiserTrainCommand(const std::string& model, const std::string& checkpoint);
+
 // The named file merged with `overrides`; throws ConfigError naming the file when it is missing.
 ConfigNode GuidedPlannerConfig(const std::string& name, const ConfigNode& overrides);
 
 // Registers unguided, grid, grid_dagger, sparse_oracle and sparse_predicted.
 void RegisterGuidedPlanners(PlannerRegistry& registry);
 
+// One planning call seen with and without guidance, for figures (`g2dp render guidance`).
+struct GuidanceSnapshot {
+  std::shared_ptr<const CostVolume> cost_volume;  // psi of the call; null without a grid term
+  Pose2 ego_pose;                                 // the ego frame (cost volume, gradient)
+  Trajectory guided;                              // the plan, global frame
+  Trajectory unguided;                            // the same call and noise seed, hook off
+  // The strategy's energy E of each plan and dE/d(x, y, heading) at the unguided one (ego frame);
+  // NaN and empty when the strategy has no energy (unguided).
+  double guided_energy = 0.0;
+  double unguided_energy = 0.0;
+  TrajectoryGradient unguided_gradient;
+};
+
+class GuidedPlanner : public Planner {
+ public:
+  // Plans `input` unguided, then guided (both with the call's seed), keeping the cost volume.
+  virtual GuidanceSnapshot Snapshot(const PlannerInput& input) = 0;
+};
+
 // A guided planner from an already merged config (GuidedPlannerOptions); `name` is its name.
-std::unique_ptr<Planner> MakeGuidedPlanner(const std::string& name, const ConfigNode& config);
+// Throws ConfigError naming the checkpoint path and the command that trains it when the denoiser
+// checkpoint (model.pt + model.yaml) is missing.
+std::unique_ptr<GuidedPlanner> MakeGuidedPlanner(const std::string& name, const ConfigNode& config);
 
 }  // namespace g2dp

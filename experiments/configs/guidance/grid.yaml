@@ -1,8 +1,9 @@
 # grid: G2DP, dense cost-volume guidance (paper section III.C): top-K (K = 15) footprint cost per
 # step on psi_tau, summed over tau, lambda = 0.5 in steps 8-9 of 10.
 # Keys (GuidedPlannerOptions, experiments/guided_planner_factory.h): `model` names the denoiser
-# checkpoint family (g2dp: 2 s neighbour histories; g2dp_dagger: current states only, the paper's
-# G2DP-dagger), `occupancy` the predictor of the cost volume (none when no term needs one),
+# checkpoint checkpoints/denoiser_<model> (g2dp: 2 s neighbour histories, trained by
+# experiments/configs/denoiser.yaml; dagger: current states only, the paper's G2DP-dagger, by
+# denoiser_dagger.yaml), `occupancy` the predictor of the cost volume (none when no term needs one),
 # `guidance` is parsed into GuidanceOptions (guidance/guidance_strategy.h). `g2dp simulate
 # --planner <file name>` selects a file; dotted overrides edit it, e.g.
 # planner.guidance.scale=0.8 planner.guidance.window=[6,9].

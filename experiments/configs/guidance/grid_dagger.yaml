@@ -1,14 +1,15 @@
 # grid_dagger: G2DP-dagger, the denoiser without any histories (current states only), with the
 # same dense cost-volume guidance as grid.
 # Keys (GuidedPlannerOptions, experiments/guided_planner_factory.h): `model` names the denoiser
-# checkpoint family (g2dp: 2 s neighbour histories; g2dp_dagger: current states only, the paper's
-# G2DP-dagger), `occupancy` the predictor of the cost volume (none when no term needs one),
+# checkpoint checkpoints/denoiser_<model> (g2dp: 2 s neighbour histories, trained by
+# experiments/configs/denoiser.yaml; dagger: current states only, the paper's G2DP-dagger, by
+# denoiser_dagger.yaml), `occupancy` the predictor of the cost volume (none when no term needs one),
 # `guidance` is parsed into GuidanceOptions (guidance/guidance_strategy.h). `g2dp simulate
 # --planner <file name>` selects a file; dotted overrides edit it, e.g.
 # planner.guidance.scale=0.8 planner.guidance.window=[6,9].
 # window: [first, last] 0-based SamplerStep::step values, inclusive; the paper's "steps 8-9 of 10"
 # (counted from 1) are [7, 8] = t 0.0536 and 0.0181, Diffusion Planner's 0.005 < t < 0.1.
-model: g2dp_dagger
+model: dagger
 occupancy: unet
 occupancy_options: {checkpoint: checkpoints/occupancy_unet}
 cost_volume: {gamma: 0.95}
