@@ -31,6 +31,7 @@ std::vector<CommandAdder> BuiltinCommands() {
       AddTrainDenoiserCommand,
       AddEvalOccupancyCommand,
       AddRenderCostVolumeCommand,
+      AddRenderGuidanceCommand,
       AddSimulateCommand,
       AddRenderLogCommand,
   };

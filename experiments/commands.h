@@ -29,6 +29,8 @@ void AddRenderCostVolumeCommand(CLI::App& app);
 
 // `train denoiser` (cmd_train_denoiser.cc).
 void AddTrainDenoiserCommand(CLI::App& app);
+// `render guidance` (render_guidance.cc).
+void AddRenderGuidanceCommand(CLI::App& app);
 
 // Every built-in subcommand group, in --help order.
 std::vector<CommandAdder> BuiltinCommands();
