@@ -23,6 +23,7 @@ void AddVersionCommand(CLI::App& app) {
 }
 
 std::vector<CommandAdder> BuiltinCommands() {
+  // clang-format off
   return {
       AddVersionCommand,
       AddScenariosCommands,
@@ -30,11 +31,13 @@ std::vector<CommandAdder> BuiltinCommands() {
       AddTrainOccupancyCommand,
       AddTrainDenoiserCommand,
       AddEvalOccupancyCommand,
+      AddEvalCompareCommand,
       AddRenderCostVolumeCommand,
       AddRenderGuidanceCommand,
       AddSimulateCommand,
       AddRenderLogCommand,
   };
+  // clang-format on
 }
 
 }  // namespace g2dp

@@ -25,6 +25,8 @@ void AddRenderLogCommand(CLI::App& app);
 // `train occupancy`, `eval occupancy`, `render cost-volume` (occupancy layer).
 void AddTrainOccupancyCommand(CLI::App& app);
 void AddEvalOccupancyCommand(CLI::App& app);
+// `eval compare`: ablation tables with deltas (cmd_eval_compare.cc).
+void AddEvalCompareCommand(CLI::App& app);
 void AddRenderCostVolumeCommand(CLI::App& app);
 
 // `train denoiser` (cmd_train_denoiser.cc).
