@@ -25,8 +25,8 @@ std::mutex& IpoptMutex() {
 
 class TrajectoryTnlp : public Ipopt::TNLP {
  public:
-  TrajectoryTnlp(TrajectoryNlp* nlp, double deadline_ms, bool analytic_hessian)
-      : nlp_(nlp), deadline_ms_(deadline_ms), analytic_hessian_(analytic_hessian) {}
+  TrajectoryTnlp(TrajectoryNlp* nlp, const RefineBudget* budget, bool analytic_hessian)
+      : nlp_(nlp), budget_(budget), analytic_hessian_(analytic_hessian) {}
 
   bool get_nlp_info(Ipopt::Index& n, Ipopt::Index& m, Ipopt::Index& nnz_jac_g,
                     Ipopt::Index& nnz_h_lag, IndexStyleEnum& index_style) override {
@@ -112,8 +112,8 @@ class TrajectoryTnlp : public Ipopt::TNLP {
                              Ipopt::Number, Ipopt::Number, Ipopt::Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     iterations_ = iter;
-    if (SteadyNowMs() > deadline_ms_) {
-      wall_time_hit_ = true;
+    if (budget_->Expired()) {
+      time_budget_hit_ = true;
       return false;
     }
     return true;
@@ -121,7 +121,7 @@ class TrajectoryTnlp : public Ipopt::TNLP {
 
   const std::vector<double>& final_x() const { return final_x_; }
   int iterations() const { return iterations_; }
-  bool wall_time_hit() const { return wall_time_hit_; }
+  bool time_budget_hit() const { return time_budget_hit_; }
 
  private:
   bool At(const Ipopt::Number* x, bool new_x) {
@@ -129,11 +129,11 @@ class TrajectoryTnlp : public Ipopt::TNLP {
   }
 
   TrajectoryNlp* nlp_;
-  double deadline_ms_;
+  const RefineBudget* budget_;
   bool analytic_hessian_;
   std::vector<double> final_x_;
   int iterations_ = 0;
-  bool wall_time_hit_ = false;
+  bool time_budget_hit_ = false;
 };
 
 // Keeps the text Ipopt prints on J_NLP up to J_WARNING (where the derivative checker reports).
@@ -169,7 +169,7 @@ class CaptureJournal : public Ipopt::Journal {
   std::string text_;
 };
 
-NlpSolveOutcome::End EndOf(Ipopt::ApplicationReturnStatus status, bool wall_time_hit) {
+NlpSolveOutcome::End EndOf(Ipopt::ApplicationReturnStatus status, bool time_budget_hit) {
   switch (status) {
     case Ipopt::Solve_Succeeded:
       return NlpSolveOutcome::End::kConverged;
@@ -180,7 +180,7 @@ NlpSolveOutcome::End EndOf(Ipopt::ApplicationReturnStatus status, bool wall_time
     case Ipopt::Maximum_CpuTime_Exceeded:
       return NlpSolveOutcome::End::kBudget;
     case Ipopt::User_Requested_Stop:
-      return wall_time_hit ? NlpSolveOutcome::End::kBudget : NlpSolveOutcome::End::kFailed;
+      return time_budget_hit ? NlpSolveOutcome::End::kBudget : NlpSolveOutcome::End::kFailed;
     default:
       return NlpSolveOutcome::End::kFailed;
   }
@@ -227,6 +227,9 @@ bool IpoptRefinerOptions::IsValid(std::string* error) const {
   if (!nlp.IsValid(error)) return false;
   if (max_iter < 0) return fail("max_iter must be >= 0");
   if (!(max_time_ms > 0.0)) return fail("max_time_ms must be > 0");
+  if (budget_clock != "wall" && budget_clock != "thread_cpu") {
+    return fail("budget_clock must be wall or thread_cpu, not '" + budget_clock + "'");
+  }
   if (!(tol > 0.0 && acceptable_tol >= tol)) return fail("need 0 < tol <= acceptable_tol");
   if (limited_memory_history < 1) return fail("limited_memory_history must be >= 1");
   if (hessian != "analytic" && hessian != "limited-memory") {
@@ -242,6 +245,7 @@ bool IpoptRefinerOptions::IsValid(std::string* error) const {
         derivative_test + "'");
   }
   if (print_level < 0 || print_level > 12) return fail("print_level must be in 0..12");
+  if (mumps_mem_percent < 0) return fail("mumps_mem_percent must be >= 0");
   return true;
 }
 
@@ -253,7 +257,10 @@ class IpoptRefiner::Impl {
     options->SetIntegerValue("print_level", o.print_level);
     options->SetStringValue("sb", "yes");  // no banner
     options->SetIntegerValue("max_iter", o.max_iter);
-    options->SetNumericValue("max_cpu_time", o.max_time_ms / 1000.0);
+    // The time budget is ours (RefineBudget, polled per iteration): Ipopt 3.11's max_cpu_time
+    // counts the CPU of every thread of the process, which would cut solves short under
+    // `simulate --threads N`. A generous backstop only.
+    options->SetNumericValue("max_cpu_time", std::max(1.0, 100.0 * o.max_time_ms / 1000.0));
     options->SetNumericValue("tol", o.tol);
     options->SetNumericValue("acceptable_tol", o.acceptable_tol);
     options->SetNumericValue("constr_viol_tol", 0.1 * o.nlp.feasibility_tol);
@@ -265,6 +272,9 @@ class IpoptRefiner::Impl {
     options->SetIntegerValue("limited_memory_max_history", o.limited_memory_history);
     options->SetStringValue("mu_strategy", o.mu_strategy);
     options->SetStringValue("linear_solver", o.linear_solver);
+    if (o.linear_solver == "mumps") {
+      options->SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
+    }
     options->SetStringValue("derivative_test", o.derivative_test);
     options->SetNumericValue("derivative_test_tol", o.derivative_test_tol);
     options->SetNumericValue("derivative_test_perturbation", o.derivative_test_perturbation);
@@ -278,9 +288,9 @@ class IpoptRefiner::Impl {
   }
 
   // Solves; never throws.
-  NlpSolveOutcome Solve(TrajectoryNlp* nlp, double deadline_ms) {
+  NlpSolveOutcome Solve(TrajectoryNlp* nlp, const RefineBudget& budget) {
     NlpSolveOutcome outcome;
-    Ipopt::SmartPtr<TrajectoryTnlp> tnlp = new TrajectoryTnlp(nlp, deadline_ms, analytic_);
+    Ipopt::SmartPtr<TrajectoryTnlp> tnlp = new TrajectoryTnlp(nlp, &budget, analytic_);
     if (Ipopt::IsValid(journal_)) journal_->Clear();
     Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
     try {
@@ -289,7 +299,7 @@ class IpoptRefiner::Impl {
     } catch (...) {
       status = Ipopt::NonIpopt_Exception_Thrown;
     }
-    outcome.end = EndOf(status, tnlp->wall_time_hit());
+    outcome.end = EndOf(status, tnlp->time_budget_hit());
     outcome.solver_status = StatusName(status);
     outcome.x = tnlp->final_x();
     outcome.iterations = tnlp->iterations();
@@ -312,22 +322,10 @@ IpoptRefiner::IpoptRefiner(const IpoptRefinerOptions& options) : options_(option
 IpoptRefiner::~IpoptRefiner() = default;
 
 RefineResult IpoptRefiner::Refine(const RefineRequest& request) {
-  const double start = SteadyNowMs();
-  RefineResult result;
-  if (!ValidateRequest(request, name(), &result)) return result;
-  TrajectoryNlp nlp(options_.nlp, MakeNlpScene(request, options_.nlp));
-  if (!nlp.Evaluate(nlp.initial_guess().data())) {
-    result = ReturnInput(request, name(), RefineStatus::kInvalidInput,
-                         "objective not finite at the sample");
-    result.summary.time_ms = SteadyNowMs() - start;
-    return result;
-  }
-  const double objective_before = nlp.objective();
-  const NlpSolveOutcome outcome = impl_->Solve(&nlp, start + options_.max_time_ms);
-  result = FinishNlpRefine(request, name(), nlp, outcome, objective_before,
-                           options_.nlp.feasibility_tol);
-  result.summary.time_ms = SteadyNowMs() - start;
-  return result;
+  return RunNlpRefine(request, name(), options_.nlp, StringToBudgetClock(options_.budget_clock),
+                      options_.max_time_ms, [this](TrajectoryNlp* nlp, const RefineBudget& budget) {
+                        return impl_->Solve(nlp, budget);
+                      });
 }
 
 }  // namespace g2dp

@@ -4,10 +4,11 @@
 // or a limited-memory (L-BFGS) approximation, warm-started from the sample. Ipopt stays behind a
 // pointer to implementation: this header does not include it.
 //
-// Budget: max_iter iterations and max_time_ms wall time (Ipopt's max_cpu_time plus a wall-clock
-// check in the iteration callback). A budget hit returns the best feasible iterate; no feasible
-// point returns the input with kFailed. `derivative_test = first-order` runs Ipopt's derivative
-// checker at the warm start; the number of errors it reports lands in the summary.
+// Budget: max_iter iterations and max_time_ms on `budget_clock` (wall or thread_cpu, polled in
+// the iteration callback; refine/nlp_refine.h RefineBudget). A budget hit returns the best feasible
+// iterate; no feasible point returns the input with kFailed. `derivative_test = first-order` runs
+// Ipopt's derivative checker at the warm start; the number of errors it reports lands in the
+// summary.
 #pragma once
 
 #include <memory>
@@ -22,14 +23,19 @@ struct IpoptRefinerOptions {
   TrajectoryNlpOptions nlp;
   int max_iter = 100;
   double max_time_ms = 50.0;
-  double tol = 1e-4;                 // Ipopt's tol (scaled NLP error)
-  double acceptable_tol = 1e-2;      // Ipopt's acceptable_tol
-  std::string hessian = "analytic";  // analytic | limited-memory
-  int limited_memory_history = 6;    // L-BFGS pairs
+  std::string budget_clock = "wall";  // wall | thread_cpu (nlp_refine.h BudgetClock)
+  double tol = 1e-4;                  // Ipopt's tol (scaled NLP error)
+  double acceptable_tol = 1e-2;       // Ipopt's acceptable_tol
+  std::string hessian = "analytic";   // analytic | limited-memory
+  int limited_memory_history = 6;     // L-BFGS pairs
   std::string mu_strategy = "monotone";
   double mu_init = 1e-2;     // small: the warm start is usually close to the solution
   double bound_push = 1e-6;  // Ipopt's bound_push and bound_frac
   std::string linear_solver = "mumps";
+  // MUMPS workspace over its estimate, in percent (Ipopt's default 1000). Small: our KKT systems
+  // are small and a 10x workspace is allocated and page-faulted on every factorization (~30% of
+  // an obstacle solve, refine_bench); Ipopt grows it by itself when MUMPS asks for more.
+  int mumps_mem_percent = 5;
   std::string derivative_test = "none";  // none | first-order
   double derivative_test_tol = 1e-4;
   double derivative_test_perturbation = 1e-7;
@@ -39,7 +45,8 @@ struct IpoptRefinerOptions {
   void Visit(V& v) {
     v("nlp", nlp, "the trajectory NLP");
     v("max_iter", max_iter, "Ipopt iteration budget");
-    v("max_time_ms", max_time_ms, "wall-time budget per call (ms)");
+    v("max_time_ms", max_time_ms, "time budget per call (ms) on budget_clock");
+    v("budget_clock", budget_clock, "wall | thread_cpu: the clock of max_time_ms");
     v("tol", tol, "Ipopt convergence tolerance");
     v("acceptable_tol", acceptable_tol, "Ipopt acceptable tolerance");
     v("hessian", hessian,
@@ -49,6 +56,7 @@ struct IpoptRefinerOptions {
     v("mu_init", mu_init, "initial barrier parameter");
     v("bound_push", bound_push, "how far Ipopt pushes the warm start into the bounds");
     v("linear_solver", linear_solver, "Ipopt linear solver (mumps in Debian's build)");
+    v("mumps_mem_percent", mumps_mem_percent, "MUMPS workspace over its estimate (%)");
     v("derivative_test", derivative_test, "none | first-order: Ipopt's derivative checker");
     v("derivative_test_tol", derivative_test_tol, "relative error flagged by the checker");
     v("derivative_test_perturbation", derivative_test_perturbation, "finite-difference step");

@@ -18,7 +18,8 @@ namespace {
 // bounds become inequalities c(u) <= 0 with gradients J_u + J_s S (S = ds/du).
 class CondensedProblem {
  public:
-  explicit CondensedProblem(TrajectoryNlp* nlp) : nlp_(nlp), full_(nlp->initial_guess()) {
+  CondensedProblem(TrajectoryNlp* nlp, const RefineBudget* budget)
+      : nlp_(nlp), budget_(budget), full_(nlp->initial_guess()) {
     const NlpLayout& l = nlp->layout();
     nu_ = 2 * l.intervals();
     full_to_free_.assign(nlp->num_variables(), -1);
@@ -58,8 +59,16 @@ class CondensedProblem {
     nlp_->RolloutStates(full_.data());
     return full_;
   }
+  // The run to stop when the budget expires (polled at every evaluation).
+  void set_opt(nlopt_opt opt) { opt_ = opt; }
+  bool budget_hit() const { return budget_hit_; }
+
   // Evaluates at u; refreshes S when the point changed.
   bool Evaluate(const double* u) {
+    if (opt_ != nullptr && budget_->Expired()) {
+      budget_hit_ = true;
+      nlopt_force_stop(opt_);
+    }
     const int before = nlp_->evaluations();
     const bool ok = nlp_->Evaluate(Full(u).data());
     if (ok && (nlp_->evaluations() != before || sensitivity_.empty())) {
@@ -142,6 +151,9 @@ class CondensedProblem {
   }
 
   TrajectoryNlp* nlp_;
+  const RefineBudget* budget_;
+  nlopt_opt opt_ = nullptr;
+  bool budget_hit_ = false;
   std::vector<double> full_;
   int nu_ = 0;
   std::vector<int> full_to_free_;
@@ -167,7 +179,8 @@ double PenaltyCallback(unsigned, const double* x, double* grad, void* data) {
   return d->problem->Penalty(x, grad, d->rho);
 }
 
-NlpSolveOutcome::End EndOf(nlopt_result r) {
+NlpSolveOutcome::End EndOf(nlopt_result r, bool budget_hit) {
+  if (budget_hit) return NlpSolveOutcome::End::kBudget;
   switch (r) {
     case NLOPT_SUCCESS:
     case NLOPT_STOPVAL_REACHED:
@@ -184,10 +197,10 @@ NlpSolveOutcome::End EndOf(nlopt_result r) {
   }
 }
 
-// One NLopt run of `algorithm` from x; returns NLopt's code.
+// One NLopt run of `algorithm` from x, stopped by the problem's budget; returns NLopt's code.
 nlopt_result RunNlopt(nlopt_algorithm algorithm, CondensedProblem* problem, nlopt_func objective,
                       void* objective_data, bool with_rows, const NloptRefinerOptions& o,
-                      int max_eval, double max_time_s, std::vector<double>* x) {
+                      int max_eval, std::vector<double>* x) {
   std::vector<double> lo, hi, x0;
   problem->Bounds(&lo, &hi, &x0);
   nlopt_opt opt = nlopt_create(algorithm, problem->n());
@@ -203,10 +216,11 @@ nlopt_result RunNlopt(nlopt_algorithm algorithm, CondensedProblem* problem, nlop
   nlopt_set_ftol_rel(opt, o.ftol_rel);
   nlopt_set_xtol_rel(opt, o.xtol_rel);
   nlopt_set_maxeval(opt, std::max(1, max_eval));
-  nlopt_set_maxtime(opt, std::max(1e-4, max_time_s));
   for (size_t j = 0; j < x->size(); ++j) (*x)[j] = std::clamp((*x)[j], lo[j], hi[j]);
   double f = 0.0;
+  problem->set_opt(opt);
   const nlopt_result r = nlopt_optimize(opt, x->data(), &f);
+  problem->set_opt(nullptr);
   nlopt_destroy(opt);
   return r;
 }
@@ -229,6 +243,9 @@ bool NloptRefinerOptions::IsValid(std::string* error) const {
   }
   if (max_eval < 1) return fail("max_eval must be >= 1");
   if (!(max_time_ms > 0.0)) return fail("max_time_ms must be > 0");
+  if (budget_clock != "wall" && budget_clock != "thread_cpu") {
+    return fail("budget_clock must be wall or thread_cpu, not '" + budget_clock + "'");
+  }
   if (!(ftol_rel >= 0.0 && xtol_rel >= 0.0)) return fail("ftol_rel and xtol_rel must be >= 0");
   if (!(penalty_initial > 0.0 && penalty_growth >= 1.0) || penalty_rounds < 1) {
     return fail("need penalty_initial > 0, penalty_growth >= 1, penalty_rounds >= 1");
@@ -241,46 +258,38 @@ NloptRefiner::NloptRefiner(const NloptRefinerOptions& options) : options_(option
   if (!options_.IsValid(&error)) throw std::invalid_argument("nlopt refiner: " + error);
 }
 
-RefineResult NloptRefiner::Refine(const RefineRequest& request) {
-  const double start = SteadyNowMs();
-  RefineResult result;
-  if (!ValidateRequest(request, name(), &result)) return result;
-  TrajectoryNlp nlp(options_.nlp, MakeNlpScene(request, options_.nlp));
-  if (!nlp.Evaluate(nlp.initial_guess().data())) {
-    result = ReturnInput(request, name(), RefineStatus::kInvalidInput,
-                         "objective not finite at the sample");
-    result.summary.time_ms = SteadyNowMs() - start;
-    return result;
-  }
-  const double objective_before = nlp.objective();
-  CondensedProblem problem(&nlp);
+NlpSolveOutcome NloptRefiner::Solve(TrajectoryNlp* nlp, const RefineBudget& budget) const {
+  CondensedProblem problem(nlp, &budget);
   std::vector<double> lo, hi, x;
   problem.Bounds(&lo, &hi, &x);
-  const double deadline = start + options_.max_time_ms;
   nlopt_result code = NLOPT_FAILURE;
   if (options_.algorithm == "slsqp") {
     code = RunNlopt(NLOPT_LD_SLSQP, &problem, ObjectiveCallback, &problem, true, options_,
-                    options_.max_eval, (deadline - SteadyNowMs()) / 1000.0, &x);
+                    options_.max_eval, &x);
   } else {
     PenaltyData data{&problem, options_.penalty_initial};
     const int per_round = std::max(1, options_.max_eval / options_.penalty_rounds);
     for (int round = 0; round < options_.penalty_rounds; ++round) {
       code = RunNlopt(NLOPT_LD_LBFGS, &problem, PenaltyCallback, &data, false, options_, per_round,
-                      (deadline - SteadyNowMs()) / 1000.0, &x);
+                      &x);
       const bool failed = code < 0 && code != NLOPT_ROUNDOFF_LIMITED;
-      if (code == NLOPT_MAXTIME_REACHED || failed || SteadyNowMs() >= deadline) break;
+      if (problem.budget_hit() || failed || budget.Expired()) break;
       data.rho *= options_.penalty_growth;
     }
   }
   NlpSolveOutcome outcome;
-  outcome.end = EndOf(code);
+  outcome.end = EndOf(code, problem.budget_hit());
   outcome.solver_status = ResultName(code);
   outcome.x = problem.Full(x.data());
-  outcome.iterations = nlp.evaluations();
-  result = FinishNlpRefine(request, name(), nlp, outcome, objective_before,
-                           options_.nlp.feasibility_tol);
-  result.summary.time_ms = SteadyNowMs() - start;
-  return result;
+  outcome.iterations = nlp->evaluations();
+  return outcome;
+}
+
+RefineResult NloptRefiner::Refine(const RefineRequest& request) {
+  return RunNlpRefine(request, name(), options_.nlp, StringToBudgetClock(options_.budget_clock),
+                      options_.max_time_ms, [this](TrajectoryNlp* nlp, const RefineBudget& budget) {
+                        return Solve(nlp, budget);
+                      });
 }
 
 }  // namespace g2dp

@@ -15,6 +15,7 @@
 
 #include <string>
 
+#include "refine/nlp_refine.h"
 #include "refine/refiner.h"
 #include "refine/trajectory_nlp.h"
 
@@ -22,9 +23,10 @@ namespace g2dp {
 
 struct NloptRefinerOptions {
   TrajectoryNlpOptions nlp;
-  std::string algorithm = "slsqp";  // slsqp | lbfgs_penalty
-  int max_eval = 300;               // objective evaluations (all rounds together)
-  double max_time_ms = 50.0;        // wall-time budget per call
+  std::string algorithm = "slsqp";    // slsqp | lbfgs_penalty
+  int max_eval = 300;                 // objective evaluations (all rounds together)
+  double max_time_ms = 50.0;          // time budget per call on budget_clock
+  std::string budget_clock = "wall";  // wall | thread_cpu (nlp_refine.h BudgetClock)
   double ftol_rel = 1e-7;
   double xtol_rel = 1e-7;
   double penalty_initial = 100.0;
@@ -36,7 +38,8 @@ struct NloptRefinerOptions {
     v("nlp", nlp, "the trajectory NLP");
     v("algorithm", algorithm, "slsqp | lbfgs_penalty");
     v("max_eval", max_eval, "objective-evaluation budget");
-    v("max_time_ms", max_time_ms, "wall-time budget per call (ms)");
+    v("max_time_ms", max_time_ms, "time budget per call (ms) on budget_clock");
+    v("budget_clock", budget_clock, "wall | thread_cpu: the clock of max_time_ms");
     v("ftol_rel", ftol_rel, "relative objective tolerance");
     v("xtol_rel", xtol_rel, "relative step tolerance");
     v("penalty_initial", penalty_initial, "rho_0 of lbfgs_penalty");
@@ -55,6 +58,9 @@ class NloptRefiner : public Refiner {
   const NloptRefinerOptions& options() const { return options_; }
 
  private:
+  // One NLopt solve of `nlp` (condensed form) from its warm start, stopped when `budget` expires.
+  NlpSolveOutcome Solve(TrajectoryNlp* nlp, const RefineBudget& budget) const;
+
   NloptRefinerOptions options_;
 };
 

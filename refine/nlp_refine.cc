@@ -1,9 +1,12 @@
 // Solver-neutral finishing of an NLP refinement (see nlp_refine.h).
 #include "refine/nlp_refine.h"
 
+#include <time.h>
+
 #include <chrono>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 namespace g2dp {
 namespace {
@@ -33,6 +36,26 @@ std::string EnergyBreakdown(const std::vector<WeightedEnergy>& energies, const T
 }
 
 }  // namespace
+
+const char* BudgetClockToString(BudgetClock clock) {
+  return clock == BudgetClock::kWall ? "wall" : "thread_cpu";
+}
+
+BudgetClock StringToBudgetClock(const std::string& name) {
+  if (name == "wall") return BudgetClock::kWall;
+  if (name == "thread_cpu") return BudgetClock::kThreadCpu;
+  throw std::invalid_argument("budget clock must be wall or thread_cpu, not '" + name + "'");
+}
+
+double ClockNowMs(BudgetClock clock) {
+  if (clock == BudgetClock::kWall) return SteadyNowMs();
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return 1e3 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
+}
+
+RefineBudget::RefineBudget(BudgetClock clock, double max_ms)
+    : clock_(clock), start_ms_(ClockNowMs(clock)), max_ms_(max_ms) {}
 
 double SteadyNowMs() {
   using namespace std::chrono;
@@ -100,6 +123,26 @@ RefineResult FinishNlpRefine(const RefineRequest& request, std::string_view refi
   result.summary.derivative_check_errors = outcome.derivative_check_errors;
   result.summary.num_candidates =
       request.candidates ? static_cast<int>(request.candidates->size()) : 0;
+  return result;
+}
+
+RefineResult RunNlpRefine(const RefineRequest& request, std::string_view refiner,
+                          const TrajectoryNlpOptions& options, BudgetClock clock,
+                          double max_time_ms, const NlpSolveFunction& solve) {
+  const RefineBudget budget(clock, max_time_ms);
+  RefineResult result;
+  if (!ValidateRequest(request, refiner, &result)) return result;
+  TrajectoryNlp nlp(options, MakeNlpScene(request, options));
+  if (!nlp.Evaluate(nlp.initial_guess().data())) {
+    result = ReturnInput(request, refiner, RefineStatus::kInvalidInput,
+                         "objective not finite at the sample");
+  } else {
+    const double objective_before = nlp.objective();
+    const NlpSolveOutcome outcome = solve(&nlp, budget);
+    result =
+        FinishNlpRefine(request, refiner, nlp, outcome, objective_before, options.feasibility_tol);
+  }
+  result.summary.time_ms = budget.ElapsedMs();
   return result;
 }
 

@@ -1,8 +1,10 @@
-// What the Ipopt and NLopt refiners share around a solver run: turning the solver's end point into
-// a RefineResult (acceptance by feasibility, best-feasible fallback, input fallback), mapping the
+// What the Ipopt and NLopt refiners share around a solver run: the time budget (one clock for
+// both solvers), the refine loop around a solve, turning the solver's end point into a
+// RefineResult (acceptance by feasibility, best-feasible fallback, input fallback), mapping the
 // ego-frame solution back to the global frame, and re-attaching a longer sample's tail.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,5 +39,43 @@ Trajectory AttachTail(const Trajectory& refined_ego, const Trajectory& sample, c
 
 // The steady clock now, in milliseconds (differences give elapsed times).
 double SteadyNowMs();
+
+// The clock a refine call's time budget runs on: `wall` (steady clock: what a 10 Hz planner
+// has) or `thread_cpu` (the calling thread's CPU time: the same budget whatever the machine's
+// load or the number of simulation threads, so closed-loop results are reproducible there).
+enum class BudgetClock { kWall, kThreadCpu };
+const char* BudgetClockToString(BudgetClock clock);
+// Throws std::invalid_argument naming the value.
+BudgetClock StringToBudgetClock(const std::string& name);
+// Milliseconds on `clock` (differences give elapsed times).
+double ClockNowMs(BudgetClock clock);
+
+// A time budget of max_ms on one clock, started at construction. Solvers poll Expired() once per
+// iteration / evaluation and stop; the refiner then returns the best feasible point.
+class RefineBudget {
+ public:
+  RefineBudget(BudgetClock clock, double max_ms);
+  double ElapsedMs() const { return ClockNowMs(clock_) - start_ms_; }
+  double RemainingMs() const { return max_ms_ - ElapsedMs(); }
+  bool Expired() const { return ElapsedMs() >= max_ms_; }
+  BudgetClock clock() const { return clock_; }
+
+ private:
+  BudgetClock clock_;
+  double start_ms_;
+  double max_ms_;
+};
+
+// One solver run on `nlp` from its warm start, stopping when `budget` expires.
+using NlpSolveFunction =
+    std::function<NlpSolveOutcome(TrajectoryNlp* nlp, const RefineBudget& budget)>;
+
+// The refine loop both NLP refiners share: start the budget (max_time_ms on `clock`), validate
+// the request, build the NLP (warm start = the sample), return the input (kInvalidInput) when the
+// objective is not finite there, else run `solve` and finish with FinishNlpRefine. The summary's
+// time_ms is the whole call on the budget's clock.
+RefineResult RunNlpRefine(const RefineRequest& request, std::string_view refiner,
+                          const TrajectoryNlpOptions& options, BudgetClock clock,
+                          double max_time_ms, const NlpSolveFunction& solve);
 
 }  // namespace g2dp

@@ -121,6 +121,7 @@ std::unique_ptr<Refiner> CreateRefiner(const RefinerRegistry& registry, const Co
   if (node.Has("type")) type = config_internal::ReadScalar<std::string>(node, "type");
   std::vector<std::string> known = registry.Names();
   known.push_back("type");
+  known.push_back("energy");  // the objective's energy terms, built by the composition root
   for (const std::string& key : node.Keys()) {
     bool found = false;
     for (const std::string& k : known) found = found || k == key;

@@ -11,7 +11,9 @@
 //   if (!result.summary.ok()) log(result.summary.BriefReport());
 //
 // Config: `refiner.type = none | ipopt | nlopt | pdm`; each refiner's options live under its own
-// name, e.g. `refiner.ipopt.max_iter = 50`, `refiner.ipopt.nlp.clearance = false`.
+// name, e.g. `refiner.ipopt.max_iter = 50`, `refiner.ipopt.nlp.clearance = false`. The node may
+// also hold `energy` (the objective's energy terms and their cost volume), which CreateRefiner
+// ignores: the composition root builds those (experiments/energy_context_factory.h).
 #pragma once
 
 #include <memory>
@@ -100,7 +102,8 @@ void RegisterBuiltinRefiners(RefinerRegistry& registry);
 RefinerRegistry MakeRefinerRegistry();
 
 // Reads `type` (default "none") from the `refiner` node and creates it from `refiner.<type>`.
-// Throws ConfigError for unknown keys in the node and std::invalid_argument for unknown types.
+// Throws ConfigError for unknown keys in the node (other than the registered names, `type` and
+// `energy`) and std::invalid_argument for unknown types.
 std::unique_ptr<Refiner> CreateRefiner(const RefinerRegistry& registry, const ConfigNode& node);
 
 // Returns the request's sample unchanged (status kSkipped): `refiner.type = none`.

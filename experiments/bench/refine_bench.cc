@@ -86,7 +86,7 @@ void RunRefiner(benchmark::State& state, const std::string& yaml, bool obstacle)
   RefineRequest request;
   request.sample = &scene->sample;
   request.input = &scene->input;
-  double objective = 0.0, violation = 0.0, refined = 0.0, time_ms = 0.0;
+  double objective = 0.0, violation = 0.0, refined = 0.0, time_ms = 0.0, iterations = 0.0;
   int calls = 0;
   for (auto _ : state) {
     RefineResult result = refiner->Refine(request);
@@ -95,23 +95,33 @@ void RunRefiner(benchmark::State& state, const std::string& yaml, bool obstacle)
     violation = std::max(violation, result.summary.constraint_violation);
     refined += result.summary.returned_input ? 0.0 : 1.0;
     time_ms += result.summary.time_ms;
+    iterations += result.summary.iterations;
     ++calls;
   }
   state.counters["objective"] = objective / std::max(calls, 1);
   state.counters["max_violation"] = violation;
   state.counters["refined_fraction"] = refined / std::max(calls, 1);
   state.counters["summary_ms"] = time_ms / std::max(calls, 1);
+  state.counters["iterations"] = iterations / std::max(calls, 1);
 }
 
-// Wall-time budgets are lifted (1 s) so that the figures measure the solve, not the budget.
-constexpr const char* kIpopt = "type: ipopt\nipopt: {max_time_ms: 1000}";
-constexpr const char* kNloptSlsqp = "type: nlopt\nnlopt: {max_time_ms: 1000}";
+// Budgets are lifted (1 s of thread CPU time, so a loaded machine does not cut solves short) so
+// that the figures measure the solve, not the budget. Quote the CPU column on a loaded machine.
+constexpr const char* kIpopt = "type: ipopt\nipopt: {max_time_ms: 1000, budget_clock: thread_cpu}";
+constexpr const char* kNloptSlsqp =
+    "type: nlopt\nnlopt: {max_time_ms: 1000, budget_clock: thread_cpu}";
 constexpr const char* kPdm = "type: pdm";
 constexpr const char* kNloptPenalty =
-    "type: nlopt\nnlopt: {algorithm: lbfgs_penalty, max_time_ms: 1000}";
+    "type: nlopt\nnlopt: {algorithm: lbfgs_penalty, max_time_ms: 1000, budget_clock: thread_cpu}";
+
+// Ipopt's default MUMPS workspace (1000 %), the setting before mumps_mem_percent was exposed.
+constexpr const char* kIpoptMumps1000 =
+    "type: ipopt\nipopt: {max_time_ms: 1000, budget_clock: thread_cpu, mumps_mem_percent: 1000}";
 
 void BM_IpoptClean(benchmark::State& s) { RunRefiner(s, kIpopt, false); }
 void BM_IpoptObstacle(benchmark::State& s) { RunRefiner(s, kIpopt, true); }
+void BM_IpoptCleanMumps1000(benchmark::State& s) { RunRefiner(s, kIpoptMumps1000, false); }
+void BM_IpoptObstacleMumps1000(benchmark::State& s) { RunRefiner(s, kIpoptMumps1000, true); }
 void BM_NloptSlsqpClean(benchmark::State& s) { RunRefiner(s, kNloptSlsqp, false); }
 void BM_NloptSlsqpObstacle(benchmark::State& s) { RunRefiner(s, kNloptSlsqp, true); }
 void BM_NloptPenaltyClean(benchmark::State& s) { RunRefiner(s, kNloptPenalty, false); }
@@ -124,6 +134,8 @@ BENCHMARK(BM_PdmClean)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PdmObstacle)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IpoptClean)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_IpoptObstacle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IpoptCleanMumps1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IpoptObstacleMumps1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NloptSlsqpClean)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NloptSlsqpObstacle)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NloptPenaltyClean)->Unit(benchmark::kMillisecond);

@@ -7,6 +7,9 @@ refiner:
   ipopt:
     max_iter: 100
     max_time_ms: 50.0
+    # thread_cpu: the budget counts this thread's CPU time, so results do not depend on the
+    # machine's load or on --threads (wall: the steady clock, what a real-time planner has).
+    budget_clock: thread_cpu
     hessian: analytic       # exact except the energy terms' curvature; or limited-memory
     mu_strategy: monotone
     mu_init: 1.0e-2
@@ -26,3 +29,10 @@ refiner:
       max_lateral_accel: 4.89
       clearance: true
       clearance_margin: 0.2
+  # The objective's shared energy terms (experiments/energy_context_factory.h), built for every
+  # planning call by `g2dp simulate`; a grid term needs a cost volume, e.g.
+  #   refiner.energy.occupancy=constant_velocity 'refiner.energy.terms=[{name: grid}]'
+  energy:
+    occupancy: none
+    terms:
+      - {name: drivable_area, weight: 1.0}

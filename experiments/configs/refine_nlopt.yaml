@@ -7,9 +7,19 @@ refiner:
     algorithm: slsqp
     max_eval: 300
     max_time_ms: 50.0
+    # thread_cpu: the budget counts this thread's CPU time, so results do not depend on the
+    # machine's load or on --threads (wall: the steady clock, what a real-time planner has).
+    budget_clock: thread_cpu
     penalty_initial: 100.0
     penalty_growth: 10.0
     penalty_rounds: 4
     nlp:
       max_poses: 31
       clearance: true
+  # The objective's shared energy terms (experiments/energy_context_factory.h), built for every
+  # planning call by `g2dp simulate`; a grid term needs a cost volume, e.g.
+  #   refiner.energy.occupancy=constant_velocity 'refiner.energy.terms=[{name: grid}]'
+  energy:
+    occupancy: none
+    terms:
+      - {name: drivable_area, weight: 1.0}

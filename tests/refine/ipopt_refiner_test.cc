@@ -14,13 +14,7 @@ namespace {
 
 using testing::AddStaticObstacle;
 using testing::MakeStraightScene;
-
-RefineRequest RequestOf(const testing::RefineScene& scene) {
-  RefineRequest request;
-  request.sample = &scene.sample;
-  request.input = &scene.input;
-  return request;
-}
+using testing::RequestOf;
 
 double MaxPoseError(const Trajectory& a, const Trajectory& b) {
   double worst = 0.0;

@@ -12,13 +12,7 @@ namespace {
 
 using testing::AddStaticObstacle;
 using testing::MakeStraightScene;
-
-RefineRequest RequestOf(const testing::RefineScene& scene) {
-  RefineRequest request;
-  request.sample = &scene.sample;
-  request.input = &scene.input;
-  return request;
-}
+using testing::RequestOf;
 
 TEST(NloptRefinerTest, NothingToFixReturnsTheSample) {
   auto scene = MakeStraightScene(8.0);

@@ -25,6 +25,13 @@ Trajectory RolloutSample(const Pose2& start, double speed, double accel, double 
   return t;
 }
 
+RefineRequest RequestOf(const RefineScene& scene) {
+  RefineRequest request;
+  request.sample = &scene.sample;
+  request.input = &scene.input;
+  return request;
+}
+
 std::unique_ptr<RefineScene> MakeStraightScene(double speed) {
   auto scene = std::make_unique<RefineScene>();
   scene->input.ego.pose = Pose2{100.0, 50.0, 0.3};

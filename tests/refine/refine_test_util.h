@@ -9,6 +9,7 @@
 #include "core/planner.h"
 #include "core/trajectory.h"
 #include "refine/clearance.h"
+#include "refine/refiner.h"
 
 namespace g2dp::testing {
 
@@ -23,6 +24,9 @@ struct RefineScene {
 // curvature: a sample that is exactly dynamically feasible.
 Trajectory RolloutSample(const Pose2& start, double speed, double accel, double curvature,
                          int num_poses, double dt);
+
+// The request refining the scene's sample (no candidates, no energies).
+RefineRequest RequestOf(const RefineScene& scene);
 
 // A scene with the ego at (100, 50, 0.3) moving at `speed`, sample = straight constant speed.
 std::unique_ptr<RefineScene> MakeStraightScene(double speed);

@@ -13,13 +13,7 @@ namespace {
 
 using testing::AddStaticObstacle;
 using testing::MakeStraightScene;
-
-RefineRequest RequestOf(const testing::RefineScene& scene) {
-  RefineRequest request;
-  request.sample = &scene.sample;
-  request.input = &scene.input;
-  return request;
-}
+using testing::RequestOf;
 
 TEST(NlpLayoutTest, OffsetsPartitionVariablesAndRows) {
   const NlpLayout l = NlpLayout::Make(31, 7);
