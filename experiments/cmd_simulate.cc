@@ -1,9 +1,16 @@
-// `g2dp simulate --suite PATH|NAME --planner NAME --mode nr,r [--threads N] [--out DIR]
-// [--limit N] [--config FILE] [--save-logs] [key=value ...]`: closed-loop evaluation of a planner
-// on a scenario suite in parallel workers. One CSV row per (scenario, mode) is appended as soon
-// as it finishes, so an interrupted run resumes by skipping the rows already there; a scenario
-// that throws becomes a "failed" row with its error. Overrides address the config tree
-// {planner: <planner options>, simulator: <SimulatorOptions>}, e.g. planner.idm.target_velocity=8.
+// `g2dp simulate --suite PATH|NAME --planner NAME [--refiner NAME] --mode nr,r [--threads N]
+// [--out DIR] [--limit N] [--config FILE] [--save-logs] [key=value ...]`: closed-loop evaluation
+// of a planner on a scenario suite in parallel workers. One CSV row per (scenario, mode) is
+// appended as soon as it finishes, so an interrupted run resumes by skipping the rows already
+// there; a scenario that throws becomes a "failed" row with its error. Overrides address the
+// config tree {planner: <planner options>, simulator: <SimulatorOptions>, refiner: <refiner>},
+// e.g. planner.idm.target_velocity=8 or refiner.pdm.speed_fractions=[0.5,1.0].
+//
+// Refinement ("+ref."): `--refiner pdm` (or `refiner.type=pdm`) wraps the planner in a
+// RefinedPlanner (experiments/refined_planner.h) whose refiner options come from
+// experiments/configs/refine_<name>.yaml with the config's `refiner` section merged over it, and
+// whose energy terms come from `refiner.energy` (experiments/energy_context_factory.h). The rows,
+// the result folder and the summary table name the pair, e.g. planner "idm+pdm".
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -19,6 +26,7 @@
 #include "evaluation/simulator.h"
 #include "experiments/commands.h"
 #include "experiments/planner_registry.h"
+#include "experiments/refined_planner.h"
 #include "experiments/result_table.h"
 #include "scenarios/scenario_io.h"
 
@@ -30,6 +38,7 @@ namespace fs = std::filesystem;
 struct SimulateArgs {
   std::string suite;
   std::string planner;
+  std::string refiner;
   std::string modes = "nr,r";
   int threads = 0;
   std::string out;
@@ -64,11 +73,11 @@ ConfigNode BuildConfig(const SimulateArgs& args) {
   ConfigNode root = args.config.empty() ? ConfigNode::FromString("{}", "<command line>")
                                         : ConfigNode::FromFile(args.config);
   root.ApplyOverrides(args.overrides);
-  const std::vector<std::string> known = {"planner", "simulator"};
+  const std::vector<std::string> known = {"planner", "simulator", "refiner"};
   for (const std::string& key : root.Keys()) {
-    if (key != "planner" && key != "simulator") {
+    if (key != "planner" && key != "simulator" && key != "refiner") {
       throw ConfigError(root.Where(key) + " is not a known section" + DidYouMean(key, known) +
-                        "; known: planner, simulator");
+                        "; known: planner, simulator, refiner");
     }
   }
   return root;
@@ -103,11 +112,19 @@ void RunSimulate(const SimulateArgs& args) {
   const SimulatorOptions sim_options = ReadOptions<SimulatorOptions>(config.Child("simulator"));
   const PlannerRegistry registry = BuiltinPlannerRegistry();
   const ConfigNode planner_config = config.Child("planner");
-  registry.Create(args.planner, planner_config);  // fails early on a bad name or config
+  const ConfigNode refiner_config = RefinerConfig(args.refiner, config.Child("refiner"));
+  const std::string refiner_name = refiner_config.yaml()["type"].as<std::string>();
+  const std::string planner_name =
+      refiner_name == "none" ? args.planner : args.planner + "+" + refiner_name;
+  auto make_planner = [&]() {
+    return WrapWithRefiner(registry.Create(args.planner, planner_config), refiner_config,
+                           MakeRefineEnergies(refiner_config.Child("energy")));
+  };
+  make_planner();  // fails early on a bad name or config
 
   const std::string suite_name = fs::path(suite_path).filename().string();
   const fs::path out_dir = args.out.empty()
-                               ? fs::path("results") / (suite_name + "_" + args.planner)
+                               ? fs::path("results") / (suite_name + "_" + planner_name)
                                : fs::path(args.out);
   fs::create_directories(out_dir);
   if (args.save_logs) fs::create_directories(out_dir / "logs");
@@ -121,9 +138,11 @@ void RunSimulate(const SimulateArgs& args) {
   {
     YAML::Node resolved;
     resolved["suite"] = suite_path;
-    resolved["planner_name"] = args.planner;
+    resolved["planner_name"] = planner_name;
     resolved["modes"] = args.modes;
     resolved["planner"] = config.Child("planner").yaml();
+    resolved["refiner_source"] = refiner_config.source();
+    resolved["refiner"] = refiner_config.yaml();
     resolved["simulator"] = WriteOptions(sim_options);
     std::ofstream prov((out_dir / "provenance.json").string());
     prov << ProvenanceJson(CurrentProvenance(args.command_line), YAML::Dump(resolved)).dump(2)
@@ -158,7 +177,7 @@ void RunSimulate(const SimulateArgs& args) {
         const std::string mode_name = SimulationModeToString(mode);
         if (done.count({id, mode_name})) continue;
         if (!read_error.empty()) {
-          record(FailedRow(id, mode_name, args.planner, read_error));
+          record(FailedRow(id, mode_name, planner_name, read_error));
           continue;
         }
         const auto start = std::chrono::steady_clock::now();
@@ -166,14 +185,14 @@ void RunSimulate(const SimulateArgs& args) {
           std::unique_ptr<Planner> planner;
           {  // yaml-cpp nodes are not safe to read from several threads at once
             std::lock_guard<std::mutex> lock(create_mutex);
-            planner = registry.Create(args.planner, planner_config);
+            planner = make_planner();
           }
           const SimulationResult result = simulator.RunAndEvaluate(scenario, *planner, mode);
           ResultRow row;
           row.scenario_id = id;
           row.scenario_type = scenario.type;
           row.mode = mode_name;
-          row.planner = args.planner;
+          row.planner = planner_name;
           row.scores = result.scores;
           row.planner_ms = 1e3 * result.log.MeanPlannerSeconds();
           row.wall_s =
@@ -184,7 +203,7 @@ void RunSimulate(const SimulateArgs& args) {
           }
           record(row);
         } catch (const std::exception& e) {
-          ResultRow row = FailedRow(id, mode_name, args.planner, e.what());
+          ResultRow row = FailedRow(id, mode_name, planner_name, e.what());
           row.scenario_type = scenario.type;
           record(row);
         }
@@ -219,11 +238,15 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--suite", args->suite, "suite folder / index file, or a name under data/suites")
       ->required();
   cmd->add_option("--planner", args->planner, "planner name (log_replay, idm, ...)")->required();
+  cmd->add_option("--refiner", args->refiner,
+                  "post-hoc refiner (none, pdm, ipopt, nlopt); options from "
+                  "experiments/configs/refine_<name>.yaml, then refiner.* overrides");
   cmd->add_option("--mode", args->modes, "comma-separated modes: nr, r")->capture_default_str();
   cmd->add_option("--threads", args->threads, "parallel workers (0: all cores)");
-  cmd->add_option("--out", args->out, "output folder (default results/<suite>_<planner>)");
+  cmd->add_option("--out", args->out,
+                  "output folder (default results/<suite>_<planner>[+<refiner>])");
   cmd->add_option("--limit", args->limit, "only the first N scenarios (0: all)");
-  cmd->add_option("--config", args->config, "YAML with planner: and simulator: sections");
+  cmd->add_option("--config", args->config, "YAML with planner:, simulator: and refiner: sections");
   cmd->add_flag("--save-logs", args->save_logs, "write each SimulationLog to <out>/logs");
   cmd->add_option("overrides", args->overrides, "dotted key=value config overrides");
   cmd->callback([args, &app] {

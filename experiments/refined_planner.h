@@ -4,6 +4,16 @@
 //
 //   RefinedPlanner planner(std::move(base), CreateRefiner(registry, config.Child("refiner")));
 //   Trajectory t = planner.Plan(input, &report);  // report.summary gains "refine: ..."
+//
+// The composition root's path from config (g2dp simulate --refiner pdm):
+//
+//   ConfigNode node = RefinerConfig("pdm", config.Child("refiner"));  // file + overrides
+//   planner = WrapWithRefiner(std::move(planner), node, MakeRefineEnergies(node.Child("energy")));
+//
+// Candidates: a planner implementing CandidateSource, or the `diffusion` planner itself
+// (DiffusionPlanner: its S samples of the last call), hands all of them to the refiner.
+// Fallback: when the refiner (or the energy factory) throws, or returns no usable trajectory, the
+// planner's trajectory is returned and the summary says so (status kFailed, returned_input).
 #pragma once
 
 #include <functional>
@@ -29,6 +39,11 @@ class CandidateSource {
 // null for none.
 using RefineEnergyFactory = std::function<std::unique_ptr<EnergyTerm>(const PlannerInput& input)>;
 
+// The energy factory of a `refiner.energy` node (experiments/energy_context_factory.h:
+// occupancy, cost_volume, context, terms); null when the node lists no terms. Throws ConfigError
+// on bad options. Each call of the returned factory builds the terms for one planning call.
+RefineEnergyFactory MakeRefineEnergies(const ConfigNode& energy_node);
+
 class RefinedPlanner : public Planner {
  public:
   // `planner` and `refiner` must not be null (std::invalid_argument otherwise).
@@ -43,11 +58,16 @@ class RefinedPlanner : public Planner {
   Planner& base() { return *planner_; }
 
  private:
+  // The candidates of the last base Plan call, or null when the planner exposes none.
+  const std::vector<Trajectory>* Candidates(const PlannerInput& input, int poses);
+  RefineResult RefineOrFallBack(const Trajectory& sample, const PlannerInput& input);
+
   std::unique_ptr<Planner> planner_;
   std::unique_ptr<Refiner> refiner_;
   RefineEnergyFactory energies_;
   std::string name_;
   RefineSummary last_summary_;
+  std::vector<Trajectory> diffusion_candidates_;
 };
 
 // The composition root's `--refiner` step: `planner` wrapped in a RefinedPlanner with the refiner
@@ -56,5 +76,13 @@ class RefinedPlanner : public Planner {
 std::unique_ptr<Planner> WrapWithRefiner(std::unique_ptr<Planner> planner,
                                          const ConfigNode& refiner_node,
                                          RefineEnergyFactory energies = nullptr);
+
+// The refiner node for `name` (none | pdm | ipopt | nlopt | any registered refiner):
+// the `refiner` map of the shipped file <dir>/refine_<name>.yaml when it exists (dir:
+// $G2DP_REFINE_CONFIG_DIR, else experiments/configs relative to the working directory), with
+// `overrides` (the config's `refiner` node, dotted overrides applied) merged over it key by key,
+// and `type` set to `name`. An empty `name` takes overrides.type (default none). Throws ConfigError
+// when overrides.type names another refiner than `name`.
+ConfigNode RefinerConfig(const std::string& name, const ConfigNode& overrides);
 
 }  // namespace g2dp

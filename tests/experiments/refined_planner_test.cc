@@ -1,0 +1,335 @@
+// RefinedPlanner, the refiner config resolution, refine energies from config, and
+// `g2dp simulate --refiner`.
+#include "experiments/refined_planner.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "evaluation/baseline_planners.h"
+#include "experiments/commands.h"
+#include "experiments/energy_context_factory.h"
+#include "experiments/result_table.h"
+#include "scenarios/scenario_io.h"
+
+namespace g2dp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A 2-lane straight road along +x, the ego on lane 1 at 8 m/s, a parked car ahead on its lane.
+Scenario StraightScenario(const std::string& id) {
+  Scenario s;
+  s.id = id;
+  s.type = "following_lane_with_lead";
+  s.history_frames = 5;
+  s.num_frames = 36;
+  for (int i = 0; i < 2; ++i) {
+    Lane lane;
+    lane.id = i + 1;
+    const double y = -1.75 - 3.5 * i;
+    lane.centerline = Polyline({{0, y}, {200, y}});
+    lane.left_boundary = {{0, y + 1.75}, {200, y + 1.75}};
+    lane.right_boundary = {{0, y - 1.75}, {200, y - 1.75}};
+    lane.speed_limit = 15.0;
+    s.map.lanes.push_back(lane);
+  }
+  s.map.lanes[0].right_neighbor = 2;
+  s.map.lanes[1].left_neighbor = 1;
+  s.map.drivable_area = {{{0, -7}, {200, -7}, {200, 0}, {0, 0}}};
+  s.map.BuildIndex();
+  Agent parked;
+  parked.id = 7;
+  parked.type = AgentType::kStaticObject;
+  for (int k = 0; k < s.num_frames; ++k) {
+    const double t = s.TimeOf(k);
+    parked.states.push_back({60, -1.75, 0, 0, 0, true});
+    EgoState e;
+    e.time = t;
+    e.pose = Pose2{10 + 8 * t, -1.75, 0};
+    e.vx = 8;
+    s.expert_log.push_back(e);
+  }
+  s.agents = {parked};
+  s.ego_initial = s.expert_log[s.start_frame()];
+  s.route.lane_ids = {1};
+  s.route.goal = Pose2{190, -1.75, 0};
+  return s;
+}
+
+// The planner input at the scenario's start frame (current states only).
+struct Fixture {
+  Scenario scenario = StraightScenario("refine_fixture");
+  VehicleParameters vehicle;
+  PlannerInput input;
+
+  Fixture() {
+    const int frame = scenario.start_frame();
+    input.frame = frame;
+    input.time = scenario.TimeOf(frame);
+    input.ego = scenario.ego_initial;
+    input.ego_history = {input.ego};
+    for (const Agent& agent : scenario.agents) {
+      ObservedAgent observed;
+      observed.id = agent.id;
+      observed.type = agent.type;
+      observed.length = agent.length;
+      observed.width = agent.width;
+      observed.history = {agent.states[frame]};
+      input.agents.push_back(observed);
+    }
+    input.map = &scenario.map;
+    input.route = &scenario.route;
+    input.vehicle = &vehicle;
+  }
+};
+
+std::string SourceConfigDir() { return std::string(G2DP_SOURCE_DIR) + "/experiments/configs"; }
+
+ConfigNode PdmNode() {
+  ::setenv("G2DP_REFINE_CONFIG_DIR", SourceConfigDir().c_str(), 1);
+  return RefinerConfig("pdm", ConfigNode());
+}
+
+// Records what it was asked, then behaves as `mode` says.
+class ScriptedRefiner : public Refiner {
+ public:
+  enum class Mode { kShift, kFail, kThrow, kEmpty };
+  explicit ScriptedRefiner(Mode mode) : mode_(mode) {}
+  std::string_view name() const override { return "scripted"; }
+  RefineResult Refine(const RefineRequest& request) override {
+    energies = static_cast<int>(request.energies.size());
+    candidates = request.candidates ? static_cast<int>(request.candidates->size()) : -1;
+    if (!request.energies.empty()) {
+      energy_ok = request.energies[0].term->Evaluate(*request.sample, &energy_value, nullptr);
+    }
+    switch (mode_) {
+      case Mode::kFail:
+        return ReturnInput(request, name(), RefineStatus::kFailed, "scripted failure");
+      case Mode::kThrow:
+        throw std::runtime_error("scripted exception");
+      case Mode::kEmpty:
+        return RefineResult{};
+      case Mode::kShift:
+        break;
+    }
+    RefineResult result;
+    result.trajectory = *request.sample;
+    for (size_t k = 1; k < result.trajectory.poses.size(); ++k) result.trajectory.poses[k].y += 0.5;
+    result.summary.refiner = "scripted";
+    result.summary.status = RefineStatus::kSuccess;
+    return result;
+  }
+  int energies = -2, candidates = -2;
+  bool energy_ok = false;
+  double energy_value = -1.0;
+
+ private:
+  Mode mode_;
+};
+
+// A planner that also exposes three candidates (as a diffusion planner's S samples).
+class ThreeCandidatePlanner : public Planner, public CandidateSource {
+ public:
+  std::string_view name() const override { return "three"; }
+  Trajectory Plan(const PlannerInput& input, PlannerReport*) override {
+    ConstantVelocityPlanner base;
+    Trajectory plan = base.Plan(input, nullptr);
+    candidates_.assign(3, plan);
+    return plan;
+  }
+  const std::vector<Trajectory>& LastCandidates() const override { return candidates_; }
+
+ private:
+  std::vector<Trajectory> candidates_;
+};
+
+TEST(RefinedPlannerTest, PdmAfterConstantVelocityStartsAtTheEgoAndReports) {
+  Fixture f;
+  auto planner = WrapWithRefiner(std::make_unique<ConstantVelocityPlanner>(), PdmNode());
+  EXPECT_EQ(planner->name(), "constant_velocity+pdm");
+  PlannerReport report;
+  const Trajectory plan = planner->Plan(f.input, &report);
+  ASSERT_GE(plan.size(), 2);
+  EXPECT_NEAR(plan.poses[0].x, f.input.ego.pose.x, 1e-6);
+  EXPECT_NEAR(plan.poses[0].y, f.input.ego.pose.y, 1e-6);
+  EXPECT_NEAR(plan.poses[0].heading, f.input.ego.pose.heading, 1e-6);
+  EXPECT_NE(report.summary.find("refine: pdm:"), std::string::npos) << report.summary;
+  const auto& refined = dynamic_cast<RefinedPlanner&>(*planner);
+  EXPECT_EQ(refined.last_summary().refiner, "pdm");
+  EXPECT_TRUE(refined.last_summary().ok()) << refined.last_summary().BriefReport();
+  EXPECT_GT(refined.last_summary().num_candidates, 1);  // pdm's proposals
+  EXPECT_FALSE(refined.last_summary().winner_name.empty());
+}
+
+TEST(RefinedPlannerTest, AFailingRefinerFallsBackToThePlannersTrajectory) {
+  Fixture f;
+  const Trajectory base = ConstantVelocityPlanner().Plan(f.input, nullptr);
+  for (auto mode : {ScriptedRefiner::Mode::kFail, ScriptedRefiner::Mode::kThrow,
+                    ScriptedRefiner::Mode::kEmpty}) {
+    RefinedPlanner planner(std::make_unique<ConstantVelocityPlanner>(),
+                           std::make_unique<ScriptedRefiner>(mode));
+    PlannerReport report;
+    const Trajectory plan = planner.Plan(f.input, &report);
+    ASSERT_EQ(plan.size(), base.size());
+    for (int k = 0; k < plan.size(); ++k) {
+      EXPECT_DOUBLE_EQ(plan.poses[k].x, base.poses[k].x);
+      EXPECT_DOUBLE_EQ(plan.poses[k].y, base.poses[k].y);
+    }
+    const RefineSummary& summary = planner.last_summary();
+    EXPECT_EQ(summary.status, RefineStatus::kFailed) << summary.BriefReport();
+    EXPECT_TRUE(summary.returned_input);
+    EXPECT_FALSE(summary.fallback_reason.empty());
+    EXPECT_NE(report.summary.find("input returned"), std::string::npos) << report.summary;
+  }
+}
+
+TEST(RefinedPlannerTest, PassesCandidatesAndConfiguredEnergies) {
+  Fixture f;
+  const ConfigNode energy = ConfigNode::FromString(
+      "terms:\n  - {name: drivable_area, weight: 2.0}\n  - {name: route, weight: 1.0}");
+  auto refiner = std::make_unique<ScriptedRefiner>(ScriptedRefiner::Mode::kShift);
+  ScriptedRefiner* seen = refiner.get();
+  RefinedPlanner planner(std::make_unique<ThreeCandidatePlanner>(), std::move(refiner),
+                         MakeRefineEnergies(energy));
+  const Trajectory plan = planner.Plan(f.input, nullptr);
+  EXPECT_EQ(seen->candidates, 3);
+  EXPECT_EQ(seen->energies, 1);  // one weighted sum
+  EXPECT_TRUE(seen->energy_ok);
+  EXPECT_GE(seen->energy_value, 0.0);
+  ASSERT_GE(plan.size(), 2);
+  EXPECT_NEAR(plan.poses[1].y, f.input.ego.pose.y + 0.5, 1e-9);  // the refined one came back
+
+  // A plain planner exposes no candidates; no energy node builds no energies.
+  auto plain = std::make_unique<ScriptedRefiner>(ScriptedRefiner::Mode::kShift);
+  seen = plain.get();
+  RefinedPlanner unrefined(std::make_unique<ConstantVelocityPlanner>(), std::move(plain),
+                           MakeRefineEnergies(ConfigNode()));
+  unrefined.Plan(f.input, nullptr);
+  EXPECT_EQ(seen->candidates, -1);
+  EXPECT_EQ(seen->energies, 0);
+}
+
+TEST(RefineEnergiesTest, BadTermsAndMissingCostVolumeAreConfigErrors) {
+  EXPECT_THROW(MakeRefineEnergies(ConfigNode::FromString("terms: [{name: gird}]")), ConfigError);
+  try {
+    MakeRefineEnergies(ConfigNode::FromString("terms: [{name: grid}]"));
+    FAIL() << "grid without occupancy accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("occupancy"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(MakeRefineEnergies(ConfigNode::FromString("termz: []")), ConfigError);
+}
+
+TEST(RefineEnergiesTest, GridTermBuildsItsCostVolumeWithThePredictor) {
+  Fixture f;
+  const ConfigNode node = ConfigNode::FromString(
+      "occupancy: constant_velocity\n"
+      "occupancy_options: {grid: {grid: {size_x: 140, size_y: 40, origin_x: -10, origin_y: -10}}}\n"
+      "cost_volume: {gamma: 1.0}\n"
+      "terms: [{name: grid, weight: 1.0}]");
+  EnergyContextFactory factory(ReadOptions<EnergySetupOptions>(node), node);
+  const EnergyContext context = factory.MakeContext(f.input);
+  ASSERT_NE(context.cost_volume, nullptr);
+  std::unique_ptr<WeightedSum> energy = factory.MakeEnergy(f.input);
+  ASSERT_NE(energy, nullptr);
+  // Driving into the parked car (46 m ahead of the ego) and staying there costs more than standing
+  // still on free road (psi = O here: gamma 1).
+  Trajectory still, ahead;
+  still.dt = ahead.dt = 0.1;
+  for (int k = 0; k <= 30; ++k) {
+    still.poses.push_back(Pose2{0, 0, 0});
+    ahead.poses.push_back(Pose2{std::min(46.0, 2.0 * k), 0, 0});
+  }
+  double e_still = 0.0, e_ahead = 0.0;
+  ASSERT_TRUE(energy->Evaluate(still, &e_still, nullptr));
+  ASSERT_TRUE(energy->Evaluate(ahead, &e_ahead, nullptr));
+  EXPECT_GT(e_ahead, e_still);
+}
+
+TEST(RefinerConfigTest, ShippedFileMergedWithOverrides) {
+  ::setenv("G2DP_REFINE_CONFIG_DIR", SourceConfigDir().c_str(), 1);
+  ConfigNode overrides;
+  overrides.ApplyOverride("pdm.horizon_steps=20");
+  const ConfigNode node = RefinerConfig("pdm", overrides);
+  EXPECT_EQ(node.yaml()["type"].as<std::string>(), "pdm");
+  EXPECT_EQ(node.yaml()["pdm"]["horizon_steps"].as<int>(), 20);
+  EXPECT_EQ(node.yaml()["pdm"]["speed_fractions"].size(), 5u);  // kept from the file
+  // refiner.type=ipopt alone selects the ipopt file.
+  ConfigNode by_type;
+  by_type.ApplyOverride("type=ipopt");
+  EXPECT_TRUE(RefinerConfig("", by_type).Has("ipopt"));
+  // Conflicting names, and none without a file.
+  EXPECT_THROW(RefinerConfig("pdm", by_type), ConfigError);
+  EXPECT_EQ(RefinerConfig("", ConfigNode()).yaml()["type"].as<std::string>(), "none");
+  auto planner = WrapWithRefiner(std::make_unique<ConstantVelocityPlanner>(),
+                                 RefinerConfig("none", ConfigNode()));
+  EXPECT_EQ(planner->name(), "constant_velocity");
+  EXPECT_THROW(WrapWithRefiner(std::make_unique<ConstantVelocityPlanner>(),
+                               RefinerConfig("pmd", ConfigNode())),
+               std::invalid_argument);
+}
+
+class SimulateRefinerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ::setenv("G2DP_REFINE_CONFIG_DIR", SourceConfigDir().c_str(), 1);
+    dir_ = fs::temp_directory_path() / ("g2dp_refined_sim_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "suite");
+    WriteScenario(StraightScenario("straight_a"), (dir_ / "suite/a.json").string());
+    WriteScenario(StraightScenario("straight_b"), (dir_ / "suite/b.json").string());
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  void Simulate(std::vector<std::string> args) {
+    CLI::App app{"g2dp"};
+    AddSimulateCommand(app);
+    std::reverse(args.begin(), args.end());
+    app.parse(args);
+  }
+  fs::path dir_;
+};
+
+TEST_F(SimulateRefinerTest, RefinerNamesTheRowsAndProvenance) {
+  const std::string out = (dir_ / "out").string();
+  Simulate({"simulate", "--suite", (dir_ / "suite").string(), "--planner", "constant_velocity",
+            "--refiner", "pdm", "--mode", "nr", "--threads", "1", "--limit", "2", "--out", out,
+            "refiner.pdm.speed_fractions=[0.5,1.0]", "simulator.duration=2.0"});
+  const std::vector<ResultRow> rows = ReadResultCsv(out + "/results.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const ResultRow& row : rows) {
+    EXPECT_EQ(row.planner, "constant_velocity+pdm");
+    EXPECT_EQ(row.status, "ok") << row.error;
+    EXPECT_EQ(row.mode, "nr");
+  }
+  std::ifstream prov(out + "/provenance.json");
+  std::stringstream text;
+  text << prov.rdbuf();
+  EXPECT_NE(text.str().find("constant_velocity+pdm"), std::string::npos);
+  EXPECT_NE(text.str().find("speed_fractions"), std::string::npos);  // the refiner config
+  EXPECT_NE(text.str().find("refine_pdm.yaml"), std::string::npos);  // and its source
+  std::ifstream summary(out + "/summary.md");
+  std::stringstream table;
+  table << summary.rdbuf();
+  EXPECT_NE(table.str().find("constant_velocity+pdm"), std::string::npos) << table.str();
+}
+
+TEST_F(SimulateRefinerTest, BadRefinerFailsBeforeAnyRow) {
+  const std::string out = (dir_ / "bad").string();
+  EXPECT_THROW(
+      Simulate({"simulate", "--suite", (dir_ / "suite").string(), "--planner", "constant_velocity",
+                "--refiner", "pdm", "--out", out, "refiner.pdm.speed_fractionz=[0.5]"}),
+      ConfigError);
+  EXPECT_FALSE(fs::exists(out + "/results.csv"));
+}
+
+}  // namespace
+}  // namespace g2dp
