@@ -128,6 +128,8 @@ int RunList(const std::string& dir) {
 }
 
 // The nuPlan metrics whose expert-log violations `stats` counts (a violation: value < 1).
+// progress_along_route is left out: it is the ratio of the replayed log's progress to the expert's
+// own, below 1 by the controller's tracking lag alone, so `stats` prints its mean instead.
 struct MetricField {
   const char* name;
   double MetricScores::*value;
@@ -137,7 +139,6 @@ constexpr MetricField kMetrics[] = {
     {"drivable_area_compliance", &MetricScores::drivable_area_compliance},
     {"driving_direction_compliance", &MetricScores::driving_direction_compliance},
     {"making_progress", &MetricScores::making_progress},
-    {"progress_along_route", &MetricScores::progress_along_route},
     {"ttc_within_bound", &MetricScores::ttc_within_bound},
     {"speed_limit_compliance", &MetricScores::speed_limit_compliance},
     {"comfort", &MetricScores::comfort}};
@@ -150,6 +151,7 @@ struct FileStats {
   double mean_speed = 0.0, max_speed = 0.0;
   bool imperfect = false, evaluated = false, any = false;
   bool violated[kNumMetrics] = {};
+  double progress = 1.0;  // progress_along_route
 };
 
 FileStats StatsOf(const std::string& file, bool metrics) {
@@ -172,6 +174,7 @@ FileStats StatsOf(const std::string& file, bool metrics) {
     const MetricScores s =
         Simulator().RunAndEvaluate(sc, planner, SimulationMode::kNonReactive).scores;
     f.evaluated = true;
+    f.progress = s.progress_along_route;
     for (int m = 0; m < kNumMetrics; ++m) {
       f.violated[m] = s.*kMetrics[m].value < 1.0;
       f.any = f.any || f.violated[m];
@@ -197,6 +200,7 @@ int RunStats(const std::string& dir, bool metrics, int threads) {
   std::map<std::string, TypeStats> by_type;
   // Violations per metric over all evaluated logs [0] and over the perfect (untagged) ones [1].
   int violated[2][kNumMetrics] = {}, any[2] = {}, evaluated[2] = {}, errors = 0;
+  double progress[2] = {};
   for (size_t i = 0; i < files.size(); ++i) {
     const FileStats& f = stats[i];
     if (!f.error.empty()) {
@@ -216,6 +220,7 @@ int RunStats(const std::string& dir, bool metrics, int threads) {
     for (int g = 0; g < (f.imperfect ? 1 : 2); ++g) {
       ++evaluated[g];
       any[g] += f.any ? 1 : 0;
+      progress[g] += f.progress;
       for (int m = 0; m < kNumMetrics; ++m) violated[g][m] += f.violated[m] ? 1 : 0;
     }
   }
@@ -243,6 +248,9 @@ int RunStats(const std::string& dir, bool metrics, int threads) {
     };
     for (int m = 0; m < kNumMetrics; ++m) line(kMetrics[m].name, violated[0][m], violated[1][m]);
     line("any", any[0], any[1]);
+    std::printf("  %-30s mean %.4f %17s %.4f\n", "progress_along_route",
+                progress[0] / std::max(1, evaluated[0]), "mean",
+                progress[1] / std::max(1, evaluated[1]));
     std::printf("  (%d logs evaluated, %d of them untagged)\n", evaluated[0], evaluated[1]);
   }
   std::printf("stats took %.1f s with %d threads\n",
