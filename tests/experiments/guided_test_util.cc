@@ -1,0 +1,88 @@
+#include "tests/experiments/guided_test_util.h"
+
+#include <torch/torch.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "diffusion/network_denoiser.h"
+#include "occupancy/log_input.h"
+#include "occupancy/occupancy_training.h"
+#include "occupancy/unet_model.h"
+#include "scenarios/scenario_generator.h"
+
+namespace g2dp::guided_testing {
+
+std::string TempDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+void WriteRandomDenoiser(const std::string& dir, bool history, int seed) {
+  torch::manual_seed(seed);
+  DenoiserNetOptions options;
+  options.hidden(32).heads(2).decoder_layers(1).mlp_ratio(2);
+  FeatureOptions features;
+  features.neighbour_history = history;
+  options.features(features);
+  DenoiserNet net(options);
+  torch::NoGradGuard no_grad;
+  for (torch::Tensor& p : net->parameters()) p.normal_(0.0, 0.05);
+  SaveDenoiserCheckpoint(net, dir);
+}
+
+void WriteRandomUNet(const std::string& dir, int seed) {
+  torch::manual_seed(seed);
+  OccupancyTrainConfig config;
+  config.model.raster.grid.size_x = config.model.raster.grid.size_y = 64;
+  config.model.raster.grid.resolution = 1.0;
+  config.model.raster.grid.origin_x = config.model.raster.grid.origin_y = -32.0;
+  config.model.unet.base_channels = 4;
+  config.model.unet.levels = 1;
+  UNet net(UNetInputChannels(config.model.raster), config.model.num_slices, config.model.unet);
+  std::filesystem::create_directories(dir);
+  torch::save(net, dir + "/model.pt");
+  std::ofstream(dir + "/config.yaml") << WriteOptions(config) << "\n";
+}
+
+const Checkpoints& SharedCheckpoints() {
+  static const Checkpoints* checkpoints = [] {
+    const std::string root = TempDir("g2dp_guided");
+    auto* c = new Checkpoints{root + "/denoiser", root + "/dagger", root + "/unet"};
+    WriteRandomDenoiser(c->denoiser, true, 1);
+    WriteRandomDenoiser(c->dagger, false, 2);
+    WriteRandomUNet(c->unet, 3);
+    return c;
+  }();
+  return *checkpoints;
+}
+
+ConfigNode CheckpointOverrides(const std::string& planner) {
+  const Checkpoints& c = SharedCheckpoints();
+  ConfigNode node;
+  node.ApplyOverride("diffusion.checkpoint=" + (planner == "grid_dagger" ? c.dagger : c.denoiser));
+  if (planner == "grid" || planner == "grid_dagger") {
+    node.ApplyOverride("occupancy_options.checkpoint=" + c.unet);
+  }
+  return node;
+}
+
+const Scenario& SharedScenario() {
+  static const Scenario* scenario = new Scenario(
+      SimulateScenario(GeneratorOptions(), "high_magnitude_speed", "guided_test", 3).scenario);
+  return *scenario;
+}
+
+PlannerInput SharedInput() {
+  const Scenario& s = SharedScenario();
+  return LogPlannerInput(s, s.start_frame() + 10);
+}
+
+void UseSourceGuidanceConfigs() {
+  setenv("G2DP_GUIDANCE_CONFIG_DIR", G2DP_SOURCE_DIR "/experiments/configs/guidance", 1);
+}
+
+}  // namespace g2dp::guided_testing

@@ -1,0 +1,42 @@
+// Inputs for the guided-planner tests: randomly initialised denoiser and occupancy U-Net
+// checkpoints in a temporary folder (no trained weights needed), a generated scenario, and the
+// overrides that point a named guidance config at those checkpoints.
+#pragma once
+
+#include <string>
+
+#include "core/config.h"
+#include "core/planner.h"
+#include "core/scenario.h"
+
+namespace g2dp::guided_testing {
+
+// A fresh folder under the system temp dir (removed and recreated).
+std::string TempDir(const std::string& name);
+
+// A small randomly initialised DenoiserNet (hidden 32, 1 decoder layer) saved with
+// SaveDenoiserCheckpoint into `dir`; `history` false gives the G2DP-dagger feature layout.
+void WriteRandomDenoiser(const std::string& dir, bool history, int seed);
+
+// A randomly initialised occupancy U-Net (base_channels 4, 1 level) on a 64 x 64 grid at 1 m
+// around the ego, written as `g2dp train occupancy` would (config.yaml + model.pt).
+void WriteRandomUNet(const std::string& dir, int seed);
+
+// Checkpoints shared by the tests of one process: <temp>/g2dp_guided/{denoiser, dagger, unet}.
+struct Checkpoints {
+  std::string denoiser, dagger, unet;
+};
+const Checkpoints& SharedCheckpoints();
+
+// Planner overrides for the named config: diffusion.checkpoint (the dagger one for
+// grid_dagger) and, for configs whose occupancy is unet, occupancy_options.checkpoint.
+ConfigNode CheckpointOverrides(const std::string& planner);
+
+// A generated high-speed scenario (deterministic) and the input at its start frame + 10.
+const Scenario& SharedScenario();
+PlannerInput SharedInput();
+
+// Points $G2DP_GUIDANCE_CONFIG_DIR at the source tree's experiments/configs/guidance.
+void UseSourceGuidanceConfigs();
+
+}  // namespace g2dp::guided_testing
