@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "guidance/guidance_strategy.h"
 #include "tests/experiments/guided_test_util.h"
@@ -87,8 +88,20 @@ TEST_F(GuidedPlannerFactoryTest, CheckpointPathsMatchTheDenoiserConfigs) {
   }
 }
 
-TEST_F(GuidedPlannerFactoryTest, MissingCheckpointNamesThePathAndTheCommand) {
-  // The tests run in the build folder, which holds no checkpoints/.
+// Runs in an empty folder, so the default checkpoints/ paths do not exist whatever the caller's
+// working directory holds.
+class MissingCheckpointTest : public GuidedPlannerFactoryTest {
+ protected:
+  void SetUp() override {
+    GuidedPlannerFactoryTest::SetUp();
+    previous_ = std::filesystem::current_path();
+    std::filesystem::current_path(guided_testing::TempDir("g2dp_no_checkpoints"));
+  }
+  void TearDown() override { std::filesystem::current_path(previous_); }
+  std::filesystem::path previous_;
+};
+
+TEST_F(MissingCheckpointTest, ErrorNamesThePathAndTheCommand) {
   ConfigNode dagger;
   dagger.ApplyOverride("occupancy_options.checkpoint=" + guided_testing::SharedCheckpoints().unet);
   const std::string error = ErrorOf("grid_dagger", dagger);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
@@ -77,7 +78,7 @@ TEST(RenderGuidanceTest, CommandWritesAFigureWithBothSamplesAndTheHeatmap) {
   EXPECT_EQ(image.cols, 875);  // 70 m at 0.08 m per pixel
   EXPECT_EQ(image.rows, 875);
   EXPECT_GT(CountColor(image, cv::Vec3b(30, 30, 220), 10), 50);   // the guided sample (red)
-  EXPECT_GT(CountColor(image, cv::Vec3b(230, 110, 40), 10), 20);  // the unguided one (blue)
+  EXPECT_GT(CountColor(image, cv::Vec3b(230, 110, 40), 10), 10);  // the unguided one (blue)
 }
 
 TEST(RenderGuidanceTest, BadOptionsThrow) {

@@ -1,0 +1,141 @@
+// The guidance cost of one planning call (issue 7 goal: grid-guided <= 1.10x unguided): the
+// diffusion planner with a randomly initialised denoiser of the shipped size
+// (experiments/configs/denoiser.yaml's model section, one LibTorch thread) on a val scenario,
+// unguided vs grid vs sparse guided as configured in experiments/configs/guidance, the cost volume
+// given (oracle occupancy on the default 200 x 200 x 30 grid at 0.5 m, built once) and the energy
+// context and hook built per call as the guided planner builds them. BM_GuidanceCostRatio runs
+// all modes interleaved per iteration and reports median thread-CPU times and their ratios. Run
+// from the repository root (configs and data/suites/val are read relative to it;
+// G2DP_BENCH_SCENARIO names another scenario file).
+#include <benchmark/benchmark.h>
+#include <time.h>
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "diffusion/diffusion_planner.h"
+#include "diffusion/network_denoiser.h"
+#include "guidance/energy_registry.h"
+#include "guidance/guidance_strategy.h"
+#include "occupancy/cost_volume_builder.h"
+#include "occupancy/log_input.h"
+#include "occupancy/oracle_predictor.h"
+#include "scenarios/scenario_io.h"
+
+namespace g2dp {
+namespace {
+
+const char* const kModes[] = {"unguided", "grid", "sparse_predicted", "sparse_oracle"};
+
+struct PlanFixture {
+  Scenario scenario;
+  PlannerInput input;
+  DenoiserNet net{nullptr};
+  std::shared_ptr<const CostVolume> volume;
+  EnergyRegistry energies{"energy term"};
+  GuidanceRegistry strategies{"guidance strategy"};
+  std::vector<ConfigNode> guidance;  // per kModes entry, the file's guidance section
+
+  PlanFixture() {
+    torch::set_num_threads(1);
+    const char* file = std::getenv("G2DP_BENCH_SCENARIO");
+    scenario = ReadScenario(
+        file != nullptr ? file : "data/suites/val/val_near_multiple_vehicles_0000.json.gz");
+    input = LogPlannerInput(scenario, scenario.start_frame() + 20);
+    net = DenoiserNet(ReadOptions<DenoiserNetOptions>(
+        ConfigNode::FromFile("experiments/configs/denoiser.yaml").Child("model")));
+    torch::manual_seed(1);
+    torch::NoGradGuard no_grad;
+    for (torch::Tensor& p : net->parameters()) p.normal_(0.0, 0.05);  // trained-like, non-zero
+    OraclePredictor oracle{OraclePredictorOptions{}};
+    CostVolumeBuilder builder(&oracle, CostVolumeOptions{});
+    volume = builder.Build(input);
+    RegisterBuiltinEnergies(energies);
+    RegisterBuiltinStrategies(strategies, energies);
+    for (const char* mode : kModes) {
+      guidance.push_back(
+          ConfigNode::FromFile(std::string("experiments/configs/guidance/") + mode + ".yaml")
+              .Child("guidance"));
+    }
+  }
+};
+
+PlanFixture& SharedPlan() {
+  static PlanFixture fixture;
+  return fixture;
+}
+
+// A diffusion planner whose hook is built per call as the guided planner builds it (context from
+// the input, the given cost volume, the mode's guidance section).
+struct ModePlanner {
+  std::unique_ptr<DiffusionPlanner> planner;
+  std::unique_ptr<SamplerHook> hook;
+
+  ModePlanner(PlanFixture& f, int mode) {
+    planner = std::make_unique<DiffusionPlanner>(DiffusionPlannerOptions{},
+                                                 std::make_unique<NetworkDenoiser>(f.net));
+    planner->Reset(f.scenario);
+    const bool oracle = std::string(kModes[mode]) == "sparse_oracle";
+    planner->SetHookProvider([this, &f, mode, oracle](const PlannerInput& in) {
+      hook.reset();
+      PlannerInput honest = in;
+      if (!oracle) honest.scenario = nullptr;
+      const EnergyContext ctx = MakeEnergyContext(honest, f.volume, 30, 0.1);
+      hook = MakeGuidance(f.strategies, ctx, f.guidance[mode]);
+      return hook.get();
+    });
+  }
+  Trajectory Plan(const PlannerInput& input) {
+    Trajectory plan = planner->Plan(input);
+    hook.reset();
+    return plan;
+  }
+};
+
+double ThreadCpuMs() {
+  timespec ts;
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+void BM_PlanningCall(benchmark::State& state) {
+  PlanFixture& f = SharedPlan();
+  ModePlanner planner(f, static_cast<int>(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(planner.Plan(f.input));
+  state.SetLabel(kModes[state.range(0)]);
+}
+BENCHMARK(BM_PlanningCall)->DenseRange(0, 3)->Unit(benchmark::kMillisecond);
+
+// All modes interleaved in every iteration (so machine load affects them alike); counters are
+// the median per-call thread CPU time of each mode over the iterations, and their ratios.
+void BM_GuidanceCostRatio(benchmark::State& state) {
+  PlanFixture& f = SharedPlan();
+  constexpr int kCount = sizeof(kModes) / sizeof(kModes[0]);
+  std::vector<std::unique_ptr<ModePlanner>> planners;
+  for (int m = 0; m < kCount; ++m) planners.push_back(std::make_unique<ModePlanner>(f, m));
+  std::vector<std::vector<double>> ms(kCount);
+  for (auto _ : state) {
+    for (int m = 0; m < kCount; ++m) {
+      const double start = ThreadCpuMs();
+      benchmark::DoNotOptimize(planners[m]->Plan(f.input));
+      ms[m].push_back(ThreadCpuMs() - start);
+    }
+  }
+  std::vector<double> median(kCount);
+  for (int m = 0; m < kCount; ++m) {
+    std::nth_element(ms[m].begin(), ms[m].begin() + ms[m].size() / 2, ms[m].end());
+    median[m] = ms[m][ms[m].size() / 2];
+    state.counters[std::string(kModes[m]) + "_ms"] = median[m];
+    if (m > 0) state.counters[std::string(kModes[m]) + "_vs_unguided"] = median[m] / median[0];
+  }
+}
+BENCHMARK(BM_GuidanceCostRatio)->Iterations(40)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace g2dp
+
+BENCHMARK_MAIN();
