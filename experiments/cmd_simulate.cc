@@ -249,9 +249,21 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_option("--config", args->config, "YAML with planner:, simulator: and refiner: sections");
   cmd->add_flag("--save-logs", args->save_logs, "write each SimulationLog to <out>/logs");
   cmd->add_option("overrides", args->overrides, "dotted key=value config overrides");
-  cmd->callback([args, &app] {
+  cmd->callback([args, cmd] {
+    // The parsed command, for provenance.json (CLI11 keeps no copy of the raw arguments).
     args->command_line = "g2dp simulate";
-    for (const std::string& s : app.remaining()) args->command_line += " " + s;
+    for (const CLI::Option* option : cmd->get_options()) {
+      if (option->count() == 0) continue;
+      const std::string name = option->get_name();
+      if (option->get_type_size() == 0) {  // a flag
+        args->command_line += " " + name;
+        continue;
+      }
+      const bool positional = name.rfind("-", 0) != 0;
+      for (const std::string& value : option->results()) {
+        args->command_line += (positional ? " " : " " + name + " ") + value;
+      }
+    }
     RunSimulate(*args);
   });
 }

@@ -316,6 +316,8 @@ TEST_F(SimulateRefinerTest, RefinerNamesTheRowsAndProvenance) {
   EXPECT_NE(text.str().find("constant_velocity+pdm"), std::string::npos);
   EXPECT_NE(text.str().find("speed_fractions"), std::string::npos);  // the refiner config
   EXPECT_NE(text.str().find("refine_pdm.yaml"), std::string::npos);  // and its source
+  EXPECT_NE(text.str().find("--refiner pdm"), std::string::npos);    // the command line
+  EXPECT_NE(text.str().find("refiner.pdm.speed_fractions=[0.5,1.0]"), std::string::npos);
   std::ifstream summary(out + "/summary.md");
   std::stringstream table;
   table << summary.rdbuf();
