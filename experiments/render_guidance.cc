@@ -75,7 +75,7 @@ void DrawPlan(BevCanvas& canvas, const Scenario& scenario, const Trajectory& pla
   if (plan.empty()) return;
   std::vector<Vec2> path;
   for (const Pose2& p : plan.poses) path.push_back(p.position());
-  canvas.DrawPolyline(path, Color{255, 255, 255}, 4);
+  if (dash_m <= 0.0) canvas.DrawPolyline(path, Color{255, 255, 255}, 4);  // halo, solid only
   canvas.DrawPolyline(path, color, 2, dash_m);
   for (const Pose2& p : plan.poses) canvas.DrawCircle(p.position(), 2.0, color);
   const Pose2 at = plan.PoseAtTime(plan.start_time + t);
@@ -115,8 +115,10 @@ cv::Mat RenderGuidance(const Scenario& scenario, int frame, const GuidanceSnapsh
   }
   const double slice_dt = snapshot.cost_volume ? snapshot.cost_volume->slice_dt() : 0.1;
   const double t = (options.tau == 0 ? 20 : options.tau) * slice_dt;
-  DrawPlan(canvas, scenario, snapshot.unguided, kUnguided, 1.0, t);
+  // The guided plan (solid) first, the unguided one (dashed) over it: where guidance barely
+  // moves the sample both stay visible, red in the dashes' gaps.
   DrawPlan(canvas, scenario, snapshot.guided, kGuided, 0.0, t);
+  DrawPlan(canvas, scenario, snapshot.unguided, kUnguided, 1.0, t);
   DrawGradient(canvas, snapshot, options.arrow_scale);
   canvas.DrawBox(scenario.ego_vehicle.BoxAt(ego), Color{40, 90, 200}, kInk, 0.8);
   canvas.DrawScaleBar();
