@@ -49,15 +49,6 @@ struct SimulateArgs {
   std::string command_line;
 };
 
-std::string ResolveSuite(const std::string& suite) {
-  if (fs::exists(suite)) return suite;
-  const std::string named = "data/suites/" + suite;
-  if (fs::exists(named)) return named;
-  throw std::invalid_argument("suite '" + suite + "' is neither a path nor a folder " + named +
-                              " (generate it with `g2dp scenarios generate --suite " + suite +
-                              "`)");
-}
-
 std::vector<SimulationMode> ParseModes(const std::string& text) {
   std::vector<SimulationMode> modes;
   std::stringstream in(text);
@@ -104,7 +95,7 @@ ResultRow FailedRow(const std::string& id, const std::string& mode, const std::s
 }
 
 void RunSimulate(const SimulateArgs& args) {
-  const std::string suite_path = ResolveSuite(args.suite);
+  const std::string suite_path = ResolveSuitePath(args.suite);
   std::vector<std::string> files = ListSuiteFiles(suite_path);
   if (args.limit > 0 && static_cast<int>(files.size()) > args.limit) files.resize(args.limit);
   const std::vector<SimulationMode> modes = ParseModes(args.modes);
