@@ -5,6 +5,7 @@
 #include <cmath>
 #include <memory>
 #include <stdexcept>
+#include <string>
 
 namespace g2dp {
 namespace {
@@ -169,9 +170,36 @@ SimulationLog Simulator::Run(const Scenario& scenario, Planner& planner,
   return log;
 }
 
+std::vector<Vec2> RouteReferenceCenters(const Scenario& scenario, double spacing) {
+  std::vector<const Lane*> lanes;
+  for (int id : scenario.route.lane_ids) {
+    const Lane* lane = scenario.map.FindLane(id);
+    if (lane == nullptr || lane->centerline.empty()) {
+      throw std::invalid_argument("scenario " + scenario.id + ": route lane " + std::to_string(id) +
+                                  " is not in the map or has no centreline");
+    }
+    lanes.push_back(lane);
+  }
+  std::vector<Vec2> centers;
+  if (lanes.empty()) return centers;
+  const Vec2 start = scenario.ego_vehicle.BoxAt(scenario.ego_initial.pose).center;
+  const Vec2 goal = scenario.ego_vehicle.BoxAt(scenario.route.goal).center;
+  const double s_start = lanes.front()->centerline.Project(start).arc_length;
+  const double s_goal = lanes.back()->centerline.Project(goal).arc_length;
+  centers.push_back(start);
+  for (size_t i = 0; i < lanes.size(); ++i) {
+    const Polyline& line = lanes[i]->centerline;
+    const double s0 = i == 0 ? s_start : 0.0;
+    const double s1 = i + 1 == lanes.size() ? s_goal : line.length();
+    for (double s = s0 + spacing; s < s1; s += spacing) centers.push_back(line.PointAt(s));
+    if (s1 > s0) centers.push_back(line.PointAt(s1));
+  }
+  return centers;
+}
+
 std::vector<Vec2> ExpertCenters(const Scenario& scenario, int iterations) {
   std::vector<Vec2> centers;
-  if (!scenario.has_expert_log()) return centers;
+  if (!scenario.has_expert_log()) return RouteReferenceCenters(scenario);
   const int start = scenario.start_frame();
   for (int i = 0; i < iterations && start + i < static_cast<int>(scenario.expert_log.size()); ++i) {
     centers.push_back(scenario.ego_vehicle.BoxAt(scenario.expert_log[start + i].pose).center);

@@ -53,8 +53,14 @@ class Simulator {
   SimulatorOptions options_;
 };
 
-// The ego states of the expert at every iteration of the run (start frame on); empty without log.
+// The expert's box centres at every iteration of the run (start frame on). Without an expert log
+// (CommonRoad), the route itself stands in for the expert: RouteReferenceCenters.
 std::vector<Vec2> ExpertCenters(const Scenario& scenario, int iterations);
+// Points every `spacing` m along the route lanes' centrelines, from the projection of the ego's
+// initial box centre on the first route lane to the projection of the goal's box centre on the
+// last one; the expert progress along them is the route distance from the start to the goal.
+// Empty when the route has no lanes; just the start point when the goal is not ahead of it.
+std::vector<Vec2> RouteReferenceCenters(const Scenario& scenario, double spacing = 0.5);
 // All metrics of a log against the scenario (its map and expert).
 MetricScores EvaluateLog(const Scenario& scenario, const MapIndex& map, const SimulationLog& log,
                          const MetricOptions& options = {});

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <stdexcept>
 
 #include "evaluation/baseline_planners.h"
 #include "tests/evaluation/test_scenes.h"
@@ -45,6 +46,65 @@ TEST(SimulatorTest, IdmPlannerFollowsSlowLead) {
   EXPECT_EQ(r.scores.no_at_fault_collisions, 1.0);
   EXPECT_EQ(r.scores.drivable_area_compliance, 1.0);
   EXPECT_GT(r.scores.progress_along_route, 0.4);
+}
+
+// Without an expert log (CommonRoad) the route from the start to the goal is the expert's path.
+Scenario WithoutExpertLog(double speed, double goal_x) {
+  Scenario s = testing::StraightScenario(speed, 0.0, 0.0);
+  s.expert_log.clear();
+  s.route.goal = {goal_x, 0.0, 0.0};
+  return s;
+}
+
+TEST(RouteReferenceTest, SpansTheRouteFromStartToGoalAcrossLanes) {
+  Scenario s = WithoutExpertLog(10.0, 120.0);
+  s.map.lanes = {testing::StraightLane(1, -100.0, 50.0, 0.0, 0, 15.0),
+                 testing::StraightLane(2, 50.0, 400.0, 0.0, 1, 15.0)};
+  s.map.lanes[0].successors = {2};
+  s.map.lanes[1].predecessors = {1};
+  s.map.BuildIndex();
+  s.route.lane_ids = {1, 2};
+  const std::vector<Vec2> c = RouteReferenceCenters(s, 0.5);
+  const double offset = s.ego_vehicle.rear_axle_to_center();
+  ASSERT_GE(c.size(), 2u);
+  EXPECT_NEAR(c.front().x(), offset, 1e-9);
+  EXPECT_NEAR(c.back().x(), 120.0 + offset, 1e-9);
+  double length = 0.0;
+  for (size_t i = 1; i < c.size(); ++i) {
+    const double step = (c[i] - c[i - 1]).norm();
+    EXPECT_LE(step, 0.5 + 1e-9) << i;
+    EXPECT_GT(c[i].x(), c[i - 1].x()) << i;
+    length += step;
+  }
+  EXPECT_NEAR(length, 120.0, 1e-6);
+  EXPECT_EQ(ExpertCenters(s, 151).size(), c.size());
+}
+
+TEST(RouteReferenceTest, GoalBehindTheStartGivesOnlyTheStart) {
+  EXPECT_EQ(RouteReferenceCenters(WithoutExpertLog(10.0, -20.0)).size(), 1u);
+  Scenario no_route = WithoutExpertLog(10.0, 50.0);
+  no_route.route.lane_ids.clear();
+  EXPECT_TRUE(RouteReferenceCenters(no_route).empty());
+  no_route.route.lane_ids = {99};
+  EXPECT_THROW(RouteReferenceCenters(no_route), std::invalid_argument);
+}
+
+TEST(RouteReferenceTest, StandingStillWithoutLogMakesNoProgress) {
+  // The expert goes 100 m to the goal; an ego that stands still made no progress: ratio
+  // max(G, 2) / max(E, 2) = 2 / 100 (it scored 1 before the route stood in for the missing log).
+  // One at 10 m/s reaches the goal.
+  const Scenario still = WithoutExpertLog(0.0, 100.0);
+  ConstantVelocityPlanner planner;
+  const SimulationResult r0 =
+      Simulator().RunAndEvaluate(still, planner, SimulationMode::kNonReactive);
+  EXPECT_NEAR(r0.scores.progress_along_route, 2.0 / 100.0, 1e-6);
+  EXPECT_EQ(r0.scores.making_progress, 0.0);
+  EXPECT_EQ(r0.scores.score, 0.0);
+  const Scenario moving = WithoutExpertLog(10.0, 100.0);
+  const SimulationResult r1 =
+      Simulator().RunAndEvaluate(moving, planner, SimulationMode::kNonReactive);
+  EXPECT_EQ(r1.scores.progress_along_route, 1.0);
+  EXPECT_EQ(r1.scores.making_progress, 1.0);
 }
 
 TEST(SimulatorTest, DeterministicAndReactive) {
