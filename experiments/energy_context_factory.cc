@@ -1,6 +1,7 @@
 // Per-call energy contexts and weighted sums from config (see energy_context_factory.h).
 #include "experiments/energy_context_factory.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace g2dp {
@@ -38,7 +39,21 @@ std::unique_ptr<OccupancyPredictor> MakeOccupancyPredictor(const std::string& na
                                                            const ConfigNode& options) {
   OccupancyPredictorRegistry predictors("occupancy predictor");
   RegisterBuiltinOccupancyPredictors(predictors);
-  return predictors.Create(name, options);
+  const std::vector<std::string> known = predictors.Names();
+  bool keyed = false;
+  if (options.IsMap()) {
+    for (const std::string& key : options.Keys()) {
+      keyed = keyed || std::find(known.begin(), known.end(), key) != known.end();
+    }
+  }
+  if (!keyed) return predictors.Create(name, options);
+  for (const std::string& key : options.Keys()) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) {
+      throw ConfigError(options.Where(key) + " mixes predictor options with per-predictor keys (" +
+                        JoinNames(known) + "); put it under one predictor");
+    }
+  }
+  return predictors.Create(name, options.Child(name));
 }
 
 EnergyContextFactory::EnergyContextFactory(const EnergySetupOptions& options,

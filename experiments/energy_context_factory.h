@@ -8,7 +8,7 @@
 //
 //   energy:
 //     occupancy: constant_velocity        # predictor of the cost volume, or none
-//     occupancy_options: {}
+//     occupancy_options: {unet: {checkpoint: checkpoints/occupancy_unet}}
 //     cost_volume: {gamma: 0.95}
 //     context: {max_neighbours: 32}
 //     terms:
@@ -64,6 +64,10 @@ bool TermsNeedOracle(const std::vector<EnergyTermSpec>& specs);
 bool TermsNeedCostVolume(const std::vector<EnergyTermSpec>& specs);
 
 // The occupancy predictor `name` built from `options` (throws what the registry throws).
+// `options` holds either that predictor's own options ({checkpoint: ...}) or options keyed by
+// predictor name ({unet: {checkpoint: ...}, constant_velocity: {...}}); keyed, `name` takes its
+// own entry (none: defaults), so that one file serves every predictor and `occupancy=oracle` can be
+// chosen on the command line of a file written for the U-Net.
 std::unique_ptr<OccupancyPredictor> MakeOccupancyPredictor(const std::string& name,
                                                            const ConfigNode& options);
 

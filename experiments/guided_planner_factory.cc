@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "diffusion/diffusion_planner.h"
+#include "experiments/energy_context_factory.h"
 #include "guidance/energy_registry.h"
 #include "guidance/guidance_strategy.h"
 #include "occupancy/occupancy_predictor.h"
@@ -33,24 +34,6 @@ YAML::Node Merge(const YAML::Node& base, const YAML::Node& overlay) {
 std::string GuidanceConfigDir() {
   const char* dir = std::getenv("G2DP_GUIDANCE_CONFIG_DIR");
   return dir != nullptr ? dir : "experiments/configs/guidance";
-}
-
-// Does any term read the logged futures (the only privileged input)?
-bool NeedsOracle(const std::vector<EnergyTermSpec>& specs) {
-  for (const EnergyTermSpec& spec : specs) {
-    if (spec.name == "sparse" && spec.options.Has("neighbours") &&
-        spec.options.yaml()["neighbours"].as<std::string>() == "oracle") {
-      return true;
-    }
-  }
-  return false;
-}
-
-bool NeedsCostVolume(const std::vector<EnergyTermSpec>& specs) {
-  for (const EnergyTermSpec& spec : specs) {
-    if (spec.name == "grid") return true;
-  }
-  return false;
 }
 
 // A missing denoiser checkpoint is an input error: name the path and the command that makes it.
@@ -88,17 +71,15 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
     context_options_ = guidance.context;
     const auto specs = ReadEnergyTermSpecs(
         ConfigNode(guidance.terms, config.source(), guidance_node_.PathOf("terms")), energies_);
-    uses_oracle_ = NeedsOracle(specs);
-    if (NeedsCostVolume(specs)) {
+    uses_oracle_ = TermsNeedOracle(specs);
+    if (TermsNeedCostVolume(specs)) {
       if (options_.occupancy == "none") {
         throw ConfigError(config.Where("occupancy") +
                           " is none, but the grid term needs a cost volume (set a predictor)");
       }
-      OccupancyPredictorRegistry predictors("occupancy predictor");
-      RegisterBuiltinOccupancyPredictors(predictors);
-      predictor_ = predictors.Create(options_.occupancy,
-                                     ConfigNode(options_.occupancy_options, config.source(),
-                                                config.PathOf("occupancy_options")));
+      predictor_ = MakeOccupancyPredictor(options_.occupancy,
+                                          ConfigNode(options_.occupancy_options, config.source(),
+                                                     config.PathOf("occupancy_options")));
       builder_ = std::make_unique<CostVolumeBuilder>(predictor_.get(), options_.cost_volume);
     }
     YAML::Node diffusion = YAML::Clone(options_.diffusion);

@@ -103,7 +103,8 @@ class MissingCheckpointTest : public GuidedPlannerFactoryTest {
 
 TEST_F(MissingCheckpointTest, ErrorNamesThePathAndTheCommand) {
   ConfigNode dagger;
-  dagger.ApplyOverride("occupancy_options.checkpoint=" + guided_testing::SharedCheckpoints().unet);
+  dagger.ApplyOverride("occupancy_options.unet.checkpoint=" +
+                       guided_testing::SharedCheckpoints().unet);
   const std::string error = ErrorOf("grid_dagger", dagger);
   EXPECT_NE(error.find("checkpoints/denoiser_dagger"), std::string::npos) << error;
   EXPECT_NE(error.find("g2dp train denoiser --config experiments/configs/denoiser_dagger.yaml"),
@@ -138,7 +139,7 @@ TEST_F(GuidedPlannerFactoryTest, DottedOverridesReachGuidanceOptions) {
   ASSERT_TRUE(guidance.terms.IsSequence());
   EXPECT_EQ(guidance.terms[0]["name"].as<std::string>(), "grid");
   EXPECT_EQ(guidance.terms[0]["options"]["k"].as<int>(), 15);
-  EXPECT_EQ(options.occupancy_options["checkpoint"].as<std::string>(),
+  EXPECT_EQ(options.occupancy_options["unet"]["checkpoint"].as<std::string>(),
             guided_testing::SharedCheckpoints().unet);
 }
 
@@ -161,6 +162,28 @@ TEST_F(GuidedPlannerFactoryTest, OverridesChangeThePlanAsTheyShould) {
   EXPECT_TRUE(SamePoses(off.unguided, guided.unguided));  // same seed, same call
   const GuidanceSnapshot outside = snapshot({"guidance.window=[20,21]"});
   EXPECT_TRUE(SamePoses(outside.guided, outside.unguided));
+}
+
+TEST_F(GuidedPlannerFactoryTest, OccupancyOptionsArePerPredictor) {
+  // The grid file keeps the U-Net's options under `unet`, so another predictor can be chosen on
+  // the command line; that predictor reads only its own entry.
+  const PlannerInput input = SharedInput();
+  for (const char* predictor : {"oracle", "constant_velocity"}) {
+    ConfigNode overrides = CheckpointOverrides("grid");
+    overrides.ApplyOverride(std::string("occupancy=") + predictor);
+    auto planner = MakeGuidedPlanner("grid", GuidedPlannerConfig("grid", overrides));
+    planner->Reset(SharedScenario());
+    EXPECT_NE(planner->Snapshot(input).cost_volume, nullptr) << predictor;
+  }
+  ConfigNode own = CheckpointOverrides("grid");
+  own.ApplyOverrides(
+      {"occupancy=constant_velocity", "occupancy_options.constant_velocity.sigma0=x"});
+  EXPECT_NE(ErrorOf("grid", own).find("sigma0"), std::string::npos) << ErrorOf("grid", own);
+  ConfigNode mixed = CheckpointOverrides("grid");
+  mixed.ApplyOverride("occupancy_options.checkpoint=elsewhere");
+  const std::string error = ErrorOf("grid", mixed);
+  EXPECT_NE(error.find("occupancy_options.checkpoint"), std::string::npos) << error;
+  EXPECT_NE(error.find("mixes predictor options"), std::string::npos) << error;
 }
 
 TEST_F(GuidedPlannerFactoryTest, UnknownKeysAreErrorsNamingThem) {

@@ -65,7 +65,7 @@ ConfigNode CheckpointOverrides(const std::string& planner) {
   ConfigNode node;
   node.ApplyOverride("diffusion.checkpoint=" + (planner == "grid_dagger" ? c.dagger : c.denoiser));
   if (planner == "grid" || planner == "grid_dagger") {
-    node.ApplyOverride("occupancy_options.checkpoint=" + c.unet);
+    node.ApplyOverride("occupancy_options.unet.checkpoint=" + c.unet);
   }
   return node;
 }

@@ -67,7 +67,7 @@ TEST(RenderGuidanceTest, CommandWritesAFigureWithBothSamplesAndTheHeatmap) {
                                    "--out",
                                    out,
                                    "diffusion.checkpoint=" + checkpoints.denoiser,
-                                   "occupancy_options.checkpoint=" + checkpoints.unet,
+                                   "occupancy_options.unet.checkpoint=" + checkpoints.unet,
                                    "guidance.scale=1.0"};
   std::reverse(argv.begin(), argv.end());  // CLI11 parses a reversed vector
   ASSERT_NO_THROW(app.parse(argv));

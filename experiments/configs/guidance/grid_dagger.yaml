@@ -11,7 +11,8 @@
 # (counted from 1) are [7, 8] = t 0.0536 and 0.0181, Diffusion Planner's 0.005 < t < 0.1.
 model: dagger
 occupancy: unet
-occupancy_options: {checkpoint: checkpoints/occupancy_unet}
+occupancy_options:  # per predictor; `planner.occupancy=oracle` or constant_velocity need none
+  unet: {checkpoint: checkpoints/occupancy_unet}
 cost_volume: {gamma: 0.95}
 guidance:
   strategy: weighted_sum
