@@ -22,6 +22,7 @@ bool ExpertStyle::IsValid(std::string* error) const {
   if (jerk_limit <= 0.0 || urgent_jerk < jerk_limit)
     return fail("need 0 < jerk_limit <= urgent_jerk");
   if (curve_lat_accel <= 0.0 || max_yaw_rate <= 0.0) return fail("curve limits must be > 0");
+  if (max_steering_rate < 0.0) return fail("max_steering_rate must be >= 0 (0: no cap)");
   if (lane_change_time < 2.0) return fail("lane_change_time must be >= 2 s");
   return true;
 }
@@ -176,7 +177,12 @@ double ExpertDriver::Step(TrafficSim& sim, Actor& ego, int /*frame*/, double t) 
       if (o.actor == wait_behind) o.gap -= 8.0;
     }
   }
-  const double v0 = sim.CurveSpeed(ego, ego.idm.desired_speed, style_.max_yaw_rate);
+  TrafficSim::CurveLimits limits;
+  limits.lat_accel = style_.curve_lat_accel;
+  limits.yaw_rate = style_.max_yaw_rate;
+  limits.steer_rate = style_.max_steering_rate;
+  limits.decel = 0.5 * style_.comfort_decel;  // the jerk limit delays the braking onset
+  const double v0 = sim.ExpertCurveSpeed(ego, ego.idm.desired_speed, limits);
   const double a_cmd = IdmAccel(ego.idm, ego.v, v0, obstacles);
   const double dt = sim.dt();
   const double j_down = a_cmd < -2.5 ? style_.urgent_jerk : style_.jerk_limit;

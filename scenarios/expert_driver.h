@@ -2,7 +2,8 @@
 // the plans of everyone else (their paths, lateral manoeuvres and speeds), from which it predicts
 // their positions up to `privileged_horizon` seconds ahead (pedestrians 4 s) and treats those as
 // leads too. It follows its route, keeps an IDM gap with its own headway, yields to pedestrians,
-// stops for red lights, slows for curves (lateral acceleration and yaw-rate caps), changes lanes
+// stops for red lights, slows for curves (lateral-acceleration, yaw-rate and steering-rate caps,
+// so that the closed-loop LQR tracker can follow its log), changes lanes
 // when its plan or a lane drop asks for it and the gap is safe, and nudges around parked vehicles
 // when the oncoming lane is clear for long enough.
 //
@@ -31,6 +32,7 @@ struct ExpertStyle {
   double urgent_jerk = 3.0;         // m/s^3
   double curve_lat_accel = 2.2;     // m/s^2
   double max_yaw_rate = 0.65;       // rad/s
+  double max_steering_rate = 0.35;  // rad/s, caps the speed where the path's curvature changes
   double lateral_bias = 0.0;        // m, left positive
   double lane_change_time = 5.0;    // s
   double privileged_horizon = 2.0;  // s
@@ -49,6 +51,8 @@ struct ExpertStyle {
     v("urgent_jerk", urgent_jerk, "jerk limit when stopping urgently (m/s^3)");
     v("curve_lat_accel", curve_lat_accel, "lateral acceleration taken in curves (m/s^2)");
     v("max_yaw_rate", max_yaw_rate, "yaw-rate cap in curves (rad/s)");
+    v("max_steering_rate", max_steering_rate,
+      "steering-rate cap where curvature changes, L v |dk/ds| / (1 + (L k)^2) (rad/s)");
     v("lateral_bias", lateral_bias, "offset from the lane centre (m)");
     v("lane_change_time", lane_change_time, "duration of a lane change (s)");
     v("privileged_horizon", privileged_horizon, "how far ahead others' plans are used (s)");

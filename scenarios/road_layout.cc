@@ -132,6 +132,9 @@ bool IntersectionOptions::IsValid(std::string* error) const {
     }
   }
   if (arm_length < 40.0) return fail("arm_length must be >= 40 m");
+  if (min_turn_radius < 0.0 || min_turn_radius > 40.0) {
+    return fail("min_turn_radius must be in [0, 40] m");
+  }
   if (speed_limit <= 0.0) return fail("speed_limit must be > 0");
   return true;
 }
@@ -377,20 +380,29 @@ RoadLayout BuildRoad(const RoadOptions& o) {
 
 namespace {
 
-// Quintic Bezier from p0 (direction t0) to p5 (direction t5) with zero end curvature.
+// Smallest radius of QuinticConnector's 90-degree turn over its tangent leg (h = 0.3 leg):
+// measured 0.853 for legs of 3 to 10 m (the shape scales with the leg).
+constexpr double kQuinticRadiusPerLeg = 0.85;
+
+// Quintic Bezier from p0 (direction t0) to p5 (direction t5) with zero end curvature. Each end's
+// control points lie 0.3 and 0.6 of its own tangent leg (the distance to where the two tangent
+// lines meet) along its tangent; chord / 2.5 when they do not meet ahead.
 std::vector<Vec2> QuinticConnector(const Vec2& p0, const Vec2& t0, const Vec2& p5, const Vec2& t5) {
   const double chord = (p5 - p0).norm();
-  double leg = chord / 2.5;
-  // Distance to the intersection of the two tangent lines, when they meet ahead.
+  double leg0 = chord / 2.5, leg5 = chord / 2.5;
   const double denom = t0.x() * t5.y() - t0.y() * t5.x();
   if (std::abs(denom) > 0.2) {
     const Vec2 r = p5 - p0;
-    const double a = (r.x() * t5.y() - r.y() * t5.x()) / denom;
-    if (a > 0.0) leg = a;
+    const double a0 = (r.x() * t5.y() - r.y() * t5.x()) / denom;
+    const double a5 = (t0.x() * r.y() - t0.y() * r.x()) / denom;
+    if (a0 > 0.0 && a5 > 0.0) {
+      leg0 = a0;
+      leg5 = a5;
+    }
   }
-  const double h = 0.3 * leg;
-  const std::array<Vec2, 6> c = {p0,          p0 + h * t0, p0 + 2.0 * h * t0, p5 - 2.0 * h * t5,
-                                 p5 - h * t5, p5};
+  const double h0 = 0.3 * leg0, h5 = 0.3 * leg5;
+  const std::array<Vec2, 6> c = {
+      p0, p0 + h0 * t0, p0 + 2.0 * h0 * t0, p5 - 2.0 * h5 * t5, p5 - h5 * t5, p5};
   const int count = std::max(8, static_cast<int>(std::ceil(chord * 1.6 / 0.5)));
   std::vector<Vec2> pts;
   const double binom[6] = {1, 5, 10, 10, 5, 1};
@@ -417,7 +429,11 @@ RoadLayout BuildIntersection(const IntersectionOptions& o, const SignalPlan& sig
   double max_half = 0.0;
   for (int a = 0; a < o.arms; ++a)
     max_half = std::max(max_half, std::max(o.lanes_in[a], o.lanes_out[a]) * w);
-  const double r0 = max_half + 1.5 + (o.crosswalks ? 5.0 : 0.0);
+  // Core radius: room for the crosswalks, and a right-turn connector from the outermost lane
+  // (tangent leg at least r0 - max_half + w / 2) whose quintic's smallest radius,
+  // kQuinticRadiusPerLeg x leg, is at least min_turn_radius.
+  const double r0 = std::max(max_half + 1.5 + (o.crosswalks ? 5.0 : 0.0),
+                             max_half - 0.5 * w + o.min_turn_radius / kQuinticRadiusPerLeg);
   layout.core_radius = r0;
   const double angles[4] = {0.0, 0.5 * kPi, kPi, 1.5 * kPi};
   std::vector<Vec2> hull_pts;

@@ -84,6 +84,11 @@ struct IntersectionOptions {
   double rotation = 0.0;  // rad
   bool crosswalks = true;
   bool walkways = true;
+  // Smallest centreline radius of a right turn (m); it sets the core's size. nuPlan's LQR tracker
+  // lags tighter turns: at the 5 to 10 m of a tight core, 14 of 20 val right-turn experts left the
+  // road once tracked in closed loop (1 of 20 at 15 m). With unequal lane counts in and out the
+  // turn comes out up to 12 % tighter.
+  double min_turn_radius = 15.0;
 
   template <typename V>
   void Visit(V& v) {
@@ -96,6 +101,7 @@ struct IntersectionOptions {
     v("rotation", rotation, "rotation of the whole layout (rad)");
     v("crosswalks", crosswalks, "crosswalks on every arm");
     v("walkways", walkways, "walkways along every arm");
+    v("min_turn_radius", min_turn_radius, "smallest right-turn centreline radius (m)");
   }
   bool IsValid(std::string* error) const;
 };

@@ -211,6 +211,26 @@ double TrafficSim::CurveSpeed(const Actor& self, double v0, double max_yaw_rate)
   return v0;
 }
 
+double TrafficSim::ExpertCurveSpeed(const Actor& self, double v0, const CurveLimits& limits) const {
+  const double preview = self.v * self.v / (2.0 * limits.decel) + 20.0;
+  const LanePath& path = *self.path;
+  for (double ds = 0.0; ds <= preview; ds += 0.5) {
+    const double s = self.s + ds;
+    const double kappa = std::abs(path.CurvatureAt(s));
+    double vc = v0;
+    if (kappa > 1e-4) {
+      vc = std::min({vc, std::sqrt(limits.lat_accel / kappa), limits.yaw_rate / kappa});
+    }
+    const double dkappa = std::abs(path.CurvatureAt(s + 1.0) - path.CurvatureAt(s - 1.0)) / 2.0;
+    if (limits.steer_rate > 0.0 && dkappa > 1e-5) {
+      const double lk = limits.wheel_base * kappa;
+      vc = std::min(vc, limits.steer_rate * (1.0 + lk * lk) / (limits.wheel_base * dkappa));
+    }
+    v0 = std::min(v0, std::sqrt(vc * vc + 2.0 * limits.decel * ds));
+  }
+  return v0;
+}
+
 std::shared_ptr<const LanePath> TrafficSim::NeighborPath(int lane_id, int direction) const {
   const auto key = std::make_pair(lane_id, direction);
   auto cached = neighbor_paths_.find(key);

@@ -139,6 +139,19 @@ class TrafficSim {
   // Curve-capped desired speed of `self` (see the file comment); `max_yaw_rate` > 0 also caps
   // v |kappa| (rad/s).
   double CurveSpeed(const Actor& self, double v0, double max_yaw_rate) const;
+  // The stricter cap the expert ego drives by, so that the LQR tracker of the closed-loop
+  // simulation can follow its log: for every point ds ahead (0.5 m steps over the braking preview)
+  // the curve speed vc = min(sqrt(a_lat / k), yaw_rate / k, steer_rate (1 + (L k)^2) / (L |dk/ds|))
+  // (the last keeps L v dk/ds / (1 + (L k)^2), the steering rate of a bicycle with wheel base L on
+  // the path, below steer_rate) must stay reachable at `decel`: v0 <= sqrt(vc^2 + 2 decel ds).
+  struct CurveLimits {
+    double lat_accel = 2.2;     // m/s^2
+    double yaw_rate = 0.65;     // rad/s
+    double steer_rate = 0.35;   // rad/s; <= 0: none
+    double wheel_base = 3.089;  // m
+    double decel = 1.0;         // m/s^2 of the preview
+  };
+  double ExpertCurveSpeed(const Actor& self, double v0, const CurveLimits& limits) const;
   // The path continuing in the lane next to `lane_id` (+1 left, -1 right); nullptr when none.
   std::shared_ptr<const LanePath> NeighborPath(int lane_id, int direction) const;
   // Tries a lane change of `self` onto `target` with the given follower-deceleration limit and

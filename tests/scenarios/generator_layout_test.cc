@@ -1,7 +1,11 @@
 // Road layouts, signal plans and lane paths: known answers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "scenarios/lane_path.h"
 #include "scenarios/road_layout.h"
@@ -92,6 +96,45 @@ TEST(RoadLayout, IntersectionConnectorsAndLights) {
   EXPECT_EQ(layout.FindMovement(1, Turn::kStraight), nullptr);
   ASSERT_FALSE(layout.map.traffic_lights.empty());
   for (const TrafficLight& light : layout.map.traffic_lights) EXPECT_EQ(light.states.size(), 171u);
+}
+
+// The smallest centreline radius of a right-turn connector, sampled every 0.25 m.
+double SmallestRightTurnRadius(const RoadLayout& layout) {
+  double smallest = 1e9;
+  for (const RoadLayout::Movement& m : layout.movements) {
+    if (m.turn != Turn::kRight) continue;
+    const Polyline& line = layout.map.FindLane(m.connector)->centerline;
+    for (double s = 0.0; s <= line.length(); s += 0.25) {
+      smallest = std::min(smallest, 1.0 / std::max(1e-9, std::abs(line.CurvatureAt(s))));
+    }
+  }
+  return smallest;
+}
+
+TEST(RoadLayout, RightTurnsKeepTheMinimumRadius) {
+  // The core grows until the tightest right turn (outermost lanes) has min_turn_radius; the
+  // quintic's radius per leg is 0.853, the layout assumes 0.85. With unequal lane counts in and
+  // out the two legs differ and the turn comes out up to 12 % tighter.
+  SignalPlan plan;
+  plan.green = {10.0, 10.0, 10.0, 10.0};
+  for (const auto& [in, out, crosswalks] : std::vector<std::tuple<int, int, bool>>{
+           {1, 1, true}, {1, 1, false}, {3, 2, true}, {2, 1, false}}) {
+    IntersectionOptions o;
+    o.lanes_in.assign(4, in);
+    o.lanes_out.assign(4, out);
+    o.crosswalks = crosswalks;
+    const double r15 = SmallestRightTurnRadius(BuildIntersection(o, plan));
+    EXPECT_GE(r15, (in == out ? 0.97 : 0.88) * o.min_turn_radius)
+        << in << " " << out << " " << crosswalks;
+    EXPECT_LE(r15, 1.6 * o.min_turn_radius) << in << " " << out << " " << crosswalks;
+    o.min_turn_radius = 0.0;  // the old core: crosswalk room only, right turns of 3 to 10 m
+    EXPECT_LT(SmallestRightTurnRadius(BuildIntersection(o, plan)), 0.7 * r15);
+  }
+  IntersectionOptions bad;
+  bad.min_turn_radius = -1.0;
+  std::string error;
+  EXPECT_FALSE(bad.IsValid(&error));
+  EXPECT_NE(error.find("min_turn_radius"), std::string::npos) << error;
 }
 
 TEST(SignalPlan, SplitPhases) {

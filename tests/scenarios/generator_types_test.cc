@@ -39,6 +39,9 @@ TEST_P(GeneratorTypeTest, GeneratesValidScenarioWithItsSituation) {
   EXPECT_TRUE(CheckGeneratedScenario(sc, {}).empty());
   EXPECT_TRUE(RedLightViolations(sc).empty());
   EXPECT_EQ(ComfortViolation(ExpertComfortSeries(sc)), "");
+  // Curves are taken within the sampled experts' yaw-rate caps (at most 0.7 rad/s), so that the
+  // closed-loop tracker can follow the log.
+  for (const EgoState& e : sc.expert_log) EXPECT_LE(std::abs(e.yaw_rate), 0.72) << e.time;
   std::string why;
   EXPECT_TRUE(BuiltinScenarioTypes().Create(type)->check(sc, g.facts, &why)) << why;
   // The scene model: boundaries, roadblocks, topology, drivable area, index built.
