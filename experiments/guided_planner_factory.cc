@@ -96,6 +96,7 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
 
   std::string_view name() const override { return name_; }
   void Reset(const Scenario& scenario) override { planner_->Reset(scenario); }
+  const DiffusionPlanner& diffusion() const override { return *planner_; }
 
   Trajectory Plan(const PlannerInput& input, PlannerReport* report) override {
     Trajectory plan = planner_->Plan(input, report);

@@ -24,6 +24,8 @@
 
 namespace g2dp {
 
+class DiffusionPlanner;
+
 struct GuidedPlannerOptions {
   std::string model = "g2dp";      // checkpoint family; diffusion.checkpoint defaults to
                                    // checkpoints/denoiser_<model>
@@ -81,6 +83,8 @@ class GuidedPlanner : public Planner {
  public:
   // Plans `input` unguided, then guided (both with the call's seed), keeping the cost volume.
   virtual GuidanceSnapshot Snapshot(const PlannerInput& input) = 0;
+  // The sampler inside; its last call's S samples are the candidates a refiner scores.
+  virtual const DiffusionPlanner& diffusion() const = 0;
 };
 
 // A guided planner from an already merged config (GuidedPlannerOptions); `name` is its name.

@@ -8,6 +8,7 @@
 #include "diffusion/diffusion_planner.h"
 #include "experiments/config_merge.h"
 #include "experiments/energy_context_factory.h"
+#include "experiments/guided_planner_factory.h"
 
 namespace g2dp {
 namespace {
@@ -45,7 +46,11 @@ const std::vector<Trajectory>* RefinedPlanner::Candidates(const PlannerInput& in
   if (const auto* source = dynamic_cast<const CandidateSource*>(planner_.get())) {
     return source->LastCandidates().empty() ? nullptr : &source->LastCandidates();
   }
-  if (const auto* diffusion = dynamic_cast<const DiffusionPlanner*>(planner_.get())) {
+  const auto* diffusion = dynamic_cast<const DiffusionPlanner*>(planner_.get());
+  if (const auto* guided = dynamic_cast<const GuidedPlanner*>(planner_.get())) {
+    diffusion = &guided->diffusion();
+  }
+  if (diffusion != nullptr) {
     DiffusionCandidates(*diffusion, input, poses, &diffusion_candidates_);
     return diffusion_candidates_.empty() ? nullptr : &diffusion_candidates_;
   }

@@ -10,8 +10,9 @@
 //   ConfigNode node = RefinerConfig("pdm", config.Child("refiner"));  // file + overrides
 //   planner = WrapWithRefiner(std::move(planner), node, MakeRefineEnergies(node.Child("energy")));
 //
-// Candidates: a planner implementing CandidateSource, or the `diffusion` planner itself
-// (DiffusionPlanner: its S samples of the last call), hands all of them to the refiner.
+// Candidates: a planner implementing CandidateSource, the `diffusion` planner itself, or a guided
+// planner (unguided, grid, sparse_*: its sampler) hands all S samples of its last call to the
+// refiner.
 // Fallback: when the refiner (or the energy factory) throws, or returns no usable trajectory, the
 // planner's trajectory is returned and the summary says so (status kFailed, returned_input).
 #pragma once

@@ -17,8 +17,10 @@
 #include "evaluation/baseline_planners.h"
 #include "experiments/commands.h"
 #include "experiments/energy_context_factory.h"
+#include "experiments/planner_registry.h"
 #include "experiments/result_table.h"
 #include "scenarios/scenario_io.h"
+#include "tests/experiments/guided_test_util.h"
 
 namespace g2dp {
 namespace {
@@ -216,6 +218,21 @@ TEST(RefinedPlannerTest, PassesCandidatesAndConfiguredEnergies) {
   unrefined.Plan(f.input, nullptr);
   EXPECT_EQ(seen->candidates, -1);
   EXPECT_EQ(seen->energies, 0);
+}
+
+TEST(RefinedPlannerTest, GuidedPlannersHandTheirSamplesToTheRefiner) {
+  // --planner unguided|grid|sparse_* --refiner X: the guided planner's S samples reach the refiner.
+  guided_testing::UseSourceGuidanceConfigs();
+  ConfigNode overrides = guided_testing::CheckpointOverrides("unguided");
+  overrides.ApplyOverride("diffusion.num_samples=3");
+  auto refiner = std::make_unique<ScriptedRefiner>(ScriptedRefiner::Mode::kShift);
+  ScriptedRefiner* seen = refiner.get();
+  RefinedPlanner planner(BuiltinPlannerRegistry().Create("unguided", overrides),
+                         std::move(refiner));
+  planner.Reset(guided_testing::SharedScenario());
+  const Trajectory plan = planner.Plan(guided_testing::SharedInput(), nullptr);
+  ASSERT_GE(plan.size(), 2);
+  EXPECT_EQ(seen->candidates, 3);
 }
 
 TEST(RefineEnergiesTest, BadTermsAndMissingCostVolumeAreConfigErrors) {
