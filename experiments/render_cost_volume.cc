@@ -32,6 +32,17 @@ bool RenderCostVolumeOptions::IsValid(std::string* error) const {
   return true;
 }
 
+GridPlacement CostVolumePlacement(const CostVolume& volume, const Pose2& ego) {
+  const GridSpec& g = volume.spec();
+  GridPlacement placement;
+  placement.frame = ego;
+  placement.origin_x = g.CellCenterX(0);
+  placement.origin_y = g.CellCenterY(0);
+  placement.col_step = g.resolution;
+  placement.row_step = g.resolution;  // CostVolume rows run along +y
+  return placement;
+}
+
 namespace {
 
 void DrawPanel(BevCanvas& canvas, const Scenario& scenario, int frame, const Pose2& ego,
@@ -39,12 +50,7 @@ void DrawPanel(BevCanvas& canvas, const Scenario& scenario, int frame, const Pos
                const RenderCostVolumeOptions& options) {
   const GridSpec& g = volume.spec();
   DrawScenarioMap(canvas, scenario, frame);
-  GridPlacement placement;
-  placement.frame = ego;
-  placement.origin_x = g.CellCenterX(0);
-  placement.origin_y = g.CellCenterY(0);
-  placement.col_step = g.resolution;
-  placement.row_step = g.resolution;  // CostVolume rows run along +y
+  const GridPlacement placement = CostVolumePlacement(volume, ego);
   HeatmapStyle style;
   style.alpha = options.alpha;
   style.transparent_below = options.transparent_below;

@@ -10,6 +10,7 @@
 
 #include "core/scenario.h"
 #include "core/trajectory.h"
+#include "experiments/bev_canvas.h"
 #include "occupancy/cost_volume.h"
 
 namespace g2dp {
@@ -29,6 +30,10 @@ struct RenderCostVolumeOptions {
   }
   bool IsValid(std::string* error) const;
 };
+
+// Where a cost volume in the ego frame `ego` lies on a BevCanvas: cell centres, steps, and rows
+// along +y (shared by every figure that draws psi).
+GridPlacement CostVolumePlacement(const CostVolume& volume, const Pose2& ego);
 
 // Panels side by side. `volume` is in the ego frame `ego` (global pose of the planning call);
 // `trajectory` is global (empty: none); the map and agents come from `scenario` at `frame`.

@@ -12,6 +12,7 @@
 
 #include "experiments/bev_canvas.h"
 #include "experiments/commands.h"
+#include "experiments/render_cost_volume.h"
 #include "experiments/render_scenario.h"
 #include "occupancy/cost_volume.h"
 #include "occupancy/log_input.h"
@@ -50,12 +51,7 @@ const Color kInk{0, 0, 0};
 void DrawHeat(BevCanvas& canvas, const CostVolume& volume, const Pose2& ego,
               const RenderGuidanceOptions& options) {
   const GridSpec& g = volume.spec();
-  GridPlacement placement;
-  placement.frame = ego;
-  placement.origin_x = g.CellCenterX(0);
-  placement.origin_y = g.CellCenterY(0);
-  placement.col_step = g.resolution;
-  placement.row_step = g.resolution;  // CostVolume rows run along +y
+  const GridPlacement placement = CostVolumePlacement(volume, ego);
   HeatmapStyle style;
   style.alpha = options.alpha;
   style.transparent_below = 0.0;
