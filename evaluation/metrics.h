@@ -186,6 +186,23 @@ struct MetricScores {
   double max_overspeed = 0.0;
   std::string comfort_violation;
 };
+// A metric of MetricScores by its column name (results CSV, tables).
+struct MetricField {
+  const char* name;
+  double MetricScores::*value;
+};
+// The eight metrics of section 2 in the tables' order: the four multipliers, then the weighted.
+inline constexpr std::array<MetricField, 8> kMetricFields = {{
+    {"no_at_fault_collisions", &MetricScores::no_at_fault_collisions},
+    {"drivable_area_compliance", &MetricScores::drivable_area_compliance},
+    {"driving_direction_compliance", &MetricScores::driving_direction_compliance},
+    {"making_progress", &MetricScores::making_progress},
+    {"progress_along_route", &MetricScores::progress_along_route},
+    {"ttc_within_bound", &MetricScores::ttc_within_bound},
+    {"speed_limit_compliance", &MetricScores::speed_limit_compliance},
+    {"comfort", &MetricScores::comfort},
+}};
+
 // Product of the four multipliers x (5 progress + 5 ttc + 4 speed + 2 comfort) / 16.
 double ScenarioScore(const MetricScores& s);
 MetricScores EvaluateMetrics(const MetricInput& in, const ExpertRoute& expert,

@@ -130,19 +130,10 @@ int RunList(const std::string& dir) {
 // The nuPlan metrics whose expert-log violations `stats` counts (a violation: value < 1).
 // progress_along_route is left out: it is the ratio of the replayed log's progress to the expert's
 // own, below 1 by the controller's tracking lag alone, so `stats` prints its mean instead.
-struct MetricField {
-  const char* name;
-  double MetricScores::*value;
-};
-constexpr MetricField kMetrics[] = {
-    {"no_at_fault_collisions", &MetricScores::no_at_fault_collisions},
-    {"drivable_area_compliance", &MetricScores::drivable_area_compliance},
-    {"driving_direction_compliance", &MetricScores::driving_direction_compliance},
-    {"making_progress", &MetricScores::making_progress},
-    {"ttc_within_bound", &MetricScores::ttc_within_bound},
-    {"speed_limit_compliance", &MetricScores::speed_limit_compliance},
-    {"comfort", &MetricScores::comfort}};
-constexpr int kNumMetrics = sizeof(kMetrics) / sizeof(kMetrics[0]);
+bool CountsViolations(const MetricField& m) {
+  return std::string(m.name) != "progress_along_route";
+}
+constexpr int kNumMetrics = kMetricFields.size();
 
 // What `stats` learns from one scenario file.
 struct FileStats {
@@ -176,7 +167,7 @@ FileStats StatsOf(const std::string& file, bool metrics) {
     f.evaluated = true;
     f.progress = s.progress_along_route;
     for (int m = 0; m < kNumMetrics; ++m) {
-      f.violated[m] = s.*kMetrics[m].value < 1.0;
+      f.violated[m] = CountsViolations(kMetricFields[m]) && s.*kMetricFields[m].value < 1.0;
       f.any = f.any || f.violated[m];
     }
   } catch (const std::exception& e) {
@@ -246,7 +237,11 @@ int RunStats(const std::string& dir, bool metrics, int threads) {
                   100.0 * all / std::max(1, evaluated[0]), perfect,
                   100.0 * perfect / std::max(1, evaluated[1]));
     };
-    for (int m = 0; m < kNumMetrics; ++m) line(kMetrics[m].name, violated[0][m], violated[1][m]);
+    for (int m = 0; m < kNumMetrics; ++m) {
+      if (CountsViolations(kMetricFields[m])) {
+        line(kMetricFields[m].name, violated[0][m], violated[1][m]);
+      }
+    }
     line("any", any[0], any[1]);
     std::printf("  %-30s mean %.4f %17s %.4f\n", "progress_along_route",
                 progress[0] / std::max(1, evaluated[0]), "mean",

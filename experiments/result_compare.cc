@@ -6,19 +6,19 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
+
+#include "evaluation/metrics.h"
 
 namespace g2dp {
 namespace {
 
-const char* const kColumns[] = {"score",
-                                "no_at_fault_collisions",
-                                "drivable_area_compliance",
-                                "driving_direction_compliance",
-                                "making_progress",
-                                "progress_along_route",
-                                "ttc_within_bound",
-                                "speed_limit_compliance",
-                                "comfort"};
+// The score, then the eight metrics.
+std::vector<const char*> Columns() {
+  std::vector<const char*> c = {"score"};
+  for (const MetricField& m : kMetricFields) c.push_back(m.name);
+  return c;
+}
 
 std::string Format(const char* pattern, double value) {
   char buffer[32];
@@ -64,15 +64,15 @@ std::string MarkdownComparisonTable(const std::vector<NamedRows>& variants,
   }
   std::ostringstream out;
   out << "| Variant (" << mode << ") | N |";
-  for (const char* c : kColumns) out << " " << c << " |";
+  for (const char* c : Columns()) out << " " << c << " |";
   out << "\n|---|---:|";
-  for (size_t k = 0; k < std::size(kColumns); ++k) out << "---:|";
+  for (size_t k = 0; k < Columns().size(); ++k) out << "---:|";
   out << "\n";
   const Aggregate base = AggregateShared(variants.front(), mode, ids);
   for (size_t i = 0; i < variants.size(); ++i) {
     const Aggregate a = i == 0 ? base : AggregateShared(variants[i], mode, ids);
     out << "| " << variants[i].label << " | " << a.scenarios << " |";
-    for (const char* c : kColumns) {
+    for (const char* c : Columns()) {
       const double value = a.metrics.at(c);
       out << " " << Format("%.2f", value);
       if (i > 0) out << " (" << Format("%+.2f", value - base.metrics.at(c)) << ")";

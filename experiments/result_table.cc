@@ -11,28 +11,21 @@
 namespace g2dp {
 namespace {
 
-// Metric columns: name and accessor.
-struct MetricColumn {
-  const char* name;
-  double MetricScores::*field;
-};
-const MetricColumn kMetricColumns[] = {
-    {"score", &MetricScores::score},
-    {"no_at_fault_collisions", &MetricScores::no_at_fault_collisions},
-    {"drivable_area_compliance", &MetricScores::drivable_area_compliance},
-    {"driving_direction_compliance", &MetricScores::driving_direction_compliance},
-    {"making_progress", &MetricScores::making_progress},
-    {"progress_along_route", &MetricScores::progress_along_route},
-    {"ttc_within_bound", &MetricScores::ttc_within_bound},
-    {"speed_limit_compliance", &MetricScores::speed_limit_compliance},
-    {"comfort", &MetricScores::comfort},
-    {"min_ttc", &MetricScores::min_ttc},
-    {"ego_progress", &MetricScores::ego_progress},
-    {"expert_progress", &MetricScores::expert_progress},
-    {"max_backward", &MetricScores::max_backward},
-    {"max_overspeed", &MetricScores::max_overspeed},
-};
-constexpr int kAveraged = 9;  // the first 9 columns are averaged into the tables
+// The CSV's metric columns: the score, the eight metrics (averaged into the tables), details.
+const std::vector<MetricField>& Columns() {
+  static const std::vector<MetricField> columns = [] {
+    std::vector<MetricField> c = {{"score", &MetricScores::score}};
+    c.insert(c.end(), kMetricFields.begin(), kMetricFields.end());
+    c.insert(c.end(), {{"min_ttc", &MetricScores::min_ttc},
+                       {"ego_progress", &MetricScores::ego_progress},
+                       {"expert_progress", &MetricScores::expert_progress},
+                       {"max_backward", &MetricScores::max_backward},
+                       {"max_overspeed", &MetricScores::max_overspeed}});
+    return c;
+  }();
+  return columns;
+}
+constexpr int kAveraged = 1 + kMetricFields.size();  // score and metrics, in the tables
 
 std::string Quote(const std::string& s) {
   std::string out = "\"";
@@ -97,14 +90,14 @@ std::string Fixed(double v) {
 
 std::string CsvHeader() {
   std::string h = "scenario_id,scenario_type,mode,planner,status,error";
-  for (const MetricColumn& c : kMetricColumns) h += std::string(",") + c.name;
+  for (const MetricField& c : Columns()) h += std::string(",") + c.name;
   return h + ",collisions,at_fault_collisions,comfort_violation,planner_ms,wall_s";
 }
 
 std::string CsvRow(const ResultRow& r) {
   std::string line = Quote(r.scenario_id) + "," + Quote(r.scenario_type) + "," + r.mode + "," +
                      Quote(r.planner) + "," + r.status + "," + Quote(r.error);
-  for (const MetricColumn& c : kMetricColumns) line += "," + Number(r.scores.*c.field);
+  for (const MetricField& c : Columns()) line += "," + Number(r.scores.*c.value);
   line += "," + std::to_string(r.scores.collisions) + "," +
           std::to_string(r.scores.at_fault_collisions) + "," + Quote(r.scores.comfort_violation) +
           "," + Number(r.planner_ms) + "," + Number(r.wall_s);
@@ -136,7 +129,7 @@ std::vector<ResultRow> ReadResultCsv(const std::string& path) {
     r.error = f[5];
     try {
       size_t k = 6;
-      for (const MetricColumn& c : kMetricColumns) r.scores.*c.field = ParseNumber(f[k++]);
+      for (const MetricField& c : Columns()) r.scores.*c.value = ParseNumber(f[k++]);
       r.scores.collisions = std::stoi(f[k++]);
       r.scores.at_fault_collisions = std::stoi(f[k++]);
       r.scores.comfort_violation = f[k++];
@@ -157,7 +150,7 @@ Aggregate AggregateRows(const std::vector<ResultRow>& rows) {
     const bool ok = r.status == "ok";
     if (!ok) ++a.failed;
     for (int k = 0; k < kAveraged; ++k) {
-      a.metrics[kMetricColumns[k].name] += ok ? r.scores.*kMetricColumns[k].field : 0.0;
+      a.metrics[Columns()[k].name] += ok ? r.scores.*Columns()[k].value : 0.0;
     }
   }
   if (a.scenarios == 0) return a;
@@ -196,7 +189,7 @@ std::string MarkdownBreakdown(const std::vector<ResultRow>& rows) {
           << all.scenarios << " scenarios"
           << (all.failed ? ", " + std::to_string(all.failed) + " failed" : "")
           << "\n\n| Type | N |";
-      for (int k = 0; k < kAveraged; ++k) out << " " << kMetricColumns[k].name << " |";
+      for (int k = 0; k < kAveraged; ++k) out << " " << Columns()[k].name << " |";
       out << "\n|---|---:|";
       for (int k = 0; k < kAveraged; ++k) out << "---:|";
       out << "\n";
@@ -207,7 +200,7 @@ std::string MarkdownBreakdown(const std::vector<ResultRow>& rows) {
         const Aggregate a = AggregateRows(typed);
         out << "| " << type << " | " << a.scenarios << " |";
         for (int k = 0; k < kAveraged; ++k)
-          out << " " << Fixed(a.metrics.at(kMetricColumns[k].name)) << " |";
+          out << " " << Fixed(a.metrics.at(Columns()[k].name)) << " |";
         out << "\n";
       }
     }
