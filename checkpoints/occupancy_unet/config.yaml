@@ -17,11 +17,12 @@ model:
     levels: 2
     input_skip: true
     prior: 0.01
+    cv_prior: true
 train:
   train_suite: data/suites/train
   val_suite: data/suites/val
   output: checkpoints/occupancy_unet
-  epochs: 6
+  epochs: 5
   steps_per_epoch: 600
   batch_size: 4
   learning_rate: 0.002
