@@ -1,5 +1,5 @@
 # grid: G2DP, dense cost-volume guidance (paper section III.C): top-K (K = 15) footprint cost per
-# step on psi_tau, summed over tau, lambda = 0.5 in steps 8-9 of 10.
+# step on psi_tau, summed over tau, lambda = 20 (see below) in steps 8-9 of 10.
 # Keys (GuidedPlannerOptions, experiments/guided_planner_factory.h): `model` names the denoiser
 # checkpoint checkpoints/denoiser_<model> (g2dp: 2 s neighbour histories, trained by
 # experiments/configs/denoiser.yaml; dagger: current states only, the paper's G2DP-dagger, by
@@ -16,7 +16,11 @@ occupancy_options:  # per predictor; `planner.occupancy=oracle` or constant_velo
 cost_volume: {gamma: 0.95}
 guidance:
   strategy: weighted_sum
-  scale: 0.5
+  # lambda: 20, not the paper's 0.5. In g2dp's normalised state space (positions / 20 m) with psi
+  # in [0, 1], lambda sigma_t^2 / alpha_t grad E moves the sample by centimetres at 0.5; on the full
+  # `hard` suite (NR, oracle occupancy) 0.5 changed no score, 20 gave +1.79 score / +2.38
+  # collisions / -5.36 comfort and 50 gave +1.53 / +2.98 / -10.71 (docs/guidance.md).
+  scale: 20.0
   window: [7, 8]
   injection: x0_straight_through
   inner_steps: 1
