@@ -39,13 +39,14 @@ sampler:
 train_suite: data/suites/train
 val_suite: data/suites/val
 output_dir: checkpoints/denoiser_g2dp
-epochs: 4
+epochs: 3
 batch_size: 128
 learning_rate: 0.00050000000000000001
 weight_decay: 0.01
 warmup_steps: 200
 grad_clip: 5
 ema_decay: 0.999
+ema_warmup: false
 seed: 3407
 threads: 2
 frame_stride: 4
