@@ -139,7 +139,9 @@ TEST(GuidanceStrategyTest, DefaultWindowIsThePapersStepsEightAndNine) {
   for (int step = 0; step <= 10; ++step) {
     EXPECT_EQ(hook->ActiveAt(StepAt(step, 0.05)), step == 7 || step == 8) << step;
   }
-  EXPECT_DOUBLE_EQ(hook->Scale(StepAt(7, 0.05)), 0.5);
+  // The shipped lambda is 20, not the paper's 0.5 (experiments/configs/guidance/grid.yaml says
+  // why).
+  EXPECT_DOUBLE_EQ(hook->Scale(StepAt(7, 0.05)), 20.0);
   EXPECT_EQ(hook->injection(), InjectionForm::kX0StraightThrough);
   EXPECT_EQ(hook->inner_steps(), 1);
 }
@@ -229,7 +231,11 @@ TEST(GuidanceStrategyTest, GridGuidanceMovesAStraightPathAwayFromAnObstacle) {
     const double d2 = (x - 15.0) * (x - 15.0) + (y + 0.6) * (y + 0.6);
     return std::exp(-d2 / (2.0 * 1.5 * 1.5));
   });
-  auto grid = MakeGuidance(Builtins().strategies, ctx, GuidanceFile("grid").Child("guidance"));
+  // At the paper's lambda 0.5 each correction is a small descent step; the shipped 20 overshoots
+  // a bump this steep (1.5 m wide) in one step.
+  ConfigNode file = GuidanceFile("grid");
+  file.ApplyOverride("guidance.scale=0.5");
+  auto grid = MakeGuidance(Builtins().strategies, ctx, file.Child("guidance"));
   auto none = MakeGuidance(Builtins().strategies, ctx, GuidanceFile("unguided").Child("guidance"));
   const Trajectory straight = testing::StraightTrajectory(5.0);  // reaches x = 15 m
   const std::vector<double> original = Normalise(straight);
