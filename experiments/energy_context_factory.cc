@@ -40,18 +40,17 @@ std::unique_ptr<OccupancyPredictor> MakeOccupancyPredictor(const std::string& na
   OccupancyPredictorRegistry predictors("occupancy predictor");
   RegisterBuiltinOccupancyPredictors(predictors);
   const std::vector<std::string> known = predictors.Names();
-  bool keyed = false;
-  if (options.IsMap()) {
-    for (const std::string& key : options.Keys()) {
-      keyed = keyed || std::find(known.begin(), known.end(), key) != known.end();
-    }
+  std::vector<std::string> unknown;  // keys that name no predictor
+  const std::vector<std::string> keys =
+      options.IsMap() ? options.Keys() : std::vector<std::string>{};
+  for (const std::string& key : keys) {
+    if (std::find(known.begin(), known.end(), key) == known.end()) unknown.push_back(key);
   }
-  if (!keyed) return predictors.Create(name, options);
-  for (const std::string& key : options.Keys()) {
-    if (std::find(known.begin(), known.end(), key) == known.end()) {
-      throw ConfigError(options.Where(key) + " mixes predictor options with per-predictor keys (" +
-                        JoinNames(known) + "); put it under one predictor");
-    }
+  if (unknown.size() == keys.size()) return predictors.Create(name, options);  // not keyed
+  if (!unknown.empty()) {
+    throw ConfigError(options.Where(unknown.front()) +
+                      " mixes predictor options with per-predictor keys (" + JoinNames(known) +
+                      "); put it under one predictor");
   }
   return predictors.Create(name, options.Child(name));
 }

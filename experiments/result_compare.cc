@@ -14,10 +14,13 @@ namespace g2dp {
 namespace {
 
 // The score, then the eight metrics.
-std::vector<const char*> Columns() {
-  std::vector<const char*> c = {"score"};
-  for (const MetricField& m : kMetricFields) c.push_back(m.name);
-  return c;
+const std::vector<const char*>& Columns() {
+  static const std::vector<const char*> columns = [] {
+    std::vector<const char*> c = {"score"};
+    for (const MetricField& m : kMetricFields) c.push_back(m.name);
+    return c;
+  }();
+  return columns;
 }
 
 std::string Format(const char* pattern, double value) {
