@@ -50,12 +50,37 @@ bool DenoiserTrainerOptions::IsValid(std::string* error) const {
   if (epochs < 1 || batch_size < 1 || frame_stride < 1 || threads < 1 || log_every < 1) {
     return fail("epochs, batch_size, frame_stride, threads and log_every must be >= 1");
   }
+  if (lr_schedule != "constant" && lr_schedule != "cosine") {
+    return fail("lr_schedule must be constant or cosine, got '" + lr_schedule + "'");
+  }
+  if (lr_decay_from_epoch < 0 || lr_decay_from_epoch >= epochs) {
+    return fail("lr_decay_from_epoch must be in [0, epochs), got " +
+                std::to_string(lr_decay_from_epoch));
+  }
+  if (!(min_lr_fraction >= 0.0 && min_lr_fraction <= 1.0)) {
+    return fail("min_lr_fraction must be in [0, 1]");
+  }
   if (!(learning_rate > 0.0) || weight_decay < 0.0 || !(grad_clip > 0.0) || warmup_steps < 0) {
     return fail("need learning_rate > 0, weight_decay >= 0, grad_clip > 0, warmup_steps >= 0");
   }
   if (!(ema_decay >= 0.0 && ema_decay < 1.0)) return fail("ema_decay must be in [0, 1)");
   if (max_val_samples < 0 || time_budget_s < 0.0) return fail("negative limit");
   return model.IsValid(error) && augmentation.IsValid(error) && sampler.IsValid(error);
+}
+
+double LearningRateAt(const DenoiserTrainerOptions& options, int64_t step, int steps_per_epoch) {
+  const double warm = options.warmup_steps > 0
+                          ? std::min(1.0, static_cast<double>(step) / options.warmup_steps)
+                          : 1.0;
+  double decay = 1.0;
+  const double progress = static_cast<double>(step) / std::max(1, steps_per_epoch);
+  const double from = options.lr_decay_from_epoch;
+  if (options.lr_schedule == "cosine" && progress > from) {
+    const double u = std::min(1.0, (progress - from) / std::max(1e-9, options.epochs - from));
+    const double f = options.min_lr_fraction;
+    decay = f + (1.0 - f) * 0.5 * (1.0 + std::cos(M_PI * u));
+  }
+  return options.learning_rate * (0.1 + 0.9 * warm) * decay;
 }
 
 std::vector<Scenario> DenoiserTrainer::LoadSuite(const std::string& suite) {
@@ -160,12 +185,10 @@ double DenoiserTrainer::Step(const std::vector<int>& indices, std::uint64_t step
   }
   net_->train();
   const Batch batch = MakeBatch(train_, train_index_, indices, step_seed, true);
-  const double warm = options_.warmup_steps > 0
-                          ? std::min(1.0, static_cast<double>(step_) / options_.warmup_steps)
-                          : 1.0;
+  const int steps_per_epoch = (num_train_samples() + options_.batch_size - 1) / options_.batch_size;
+  const double lr = LearningRateAt(options_, step_, steps_per_epoch);
   for (auto& group : optimizer_->param_groups()) {
-    static_cast<torch::optim::AdamWOptions&>(group.options())
-        .lr(options_.learning_rate * (0.1 + 0.9 * warm));
+    static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
   }
   optimizer_->zero_grad();
   torch::Tensor loss = Loss(net_, batch, step_seed);

@@ -1,11 +1,11 @@
 // Trains the denoiser on expert logs (paper III.D / reference_planners.md 2.1 and 2.7): every
 // usable frame of every scenario of the train suite, with state-perturbation augmentation; x_t =
 // alpha_t x0 + sigma_t z on the future poses only (pose 0 clean), t ~ U[1e-3, 1]; loss = mean over
-// future poses and the 4 channels of (x0_hat - x0)^2; AdamW with linear warm-up then constant
-// rate, gradient-norm clipping and an EMA of the weights. After every epoch the EMA model is
-// validated on the val suite (loss and open-loop ADE / FDE in metres of the sampled plan against
-// the expert) and saved; training resumes from the last finished epoch. Deterministic for a given
-// seed and thread count.
+// future poses and the 4 channels of (x0_hat - x0)^2; AdamW with linear warm-up, then a constant
+// rate or a cosine decay (LearningRateAt), gradient-norm clipping and an EMA of the weights. After
+// every epoch the EMA model is validated on the val suite (loss and open-loop ADE / FDE in metres
+// of the sampled plan against the expert) and saved; training resumes from the last finished epoch.
+// Deterministic for a given seed and thread count.
 #pragma once
 
 #include <functional>
@@ -31,6 +31,9 @@ struct DenoiserTrainerOptions {
   double learning_rate = 5e-4;
   double weight_decay = 1e-2;
   int warmup_steps = 200;
+  std::string lr_schedule = "cosine";  // "constant" or "cosine"
+  int lr_decay_from_epoch = 0;         // cosine: constant rate before this epoch, then decay
+  double min_lr_fraction = 0.05;       // cosine: rate at the end of the last epoch / learning_rate
   double grad_clip = 5.0;
   double ema_decay = 0.999;
   bool ema_warmup = true;  // d_k = min(ema_decay, (1 + k) / (10 + k)); false: d_k = ema_decay
@@ -54,6 +57,9 @@ struct DenoiserTrainerOptions {
     v("learning_rate", learning_rate, "AdamW learning rate after warm-up");
     v("weight_decay", weight_decay, "AdamW weight decay");
     v("warmup_steps", warmup_steps, "linear warm-up from 0.1 x learning_rate");
+    v("lr_schedule", lr_schedule, "after warm-up: constant | cosine");
+    v("lr_decay_from_epoch", lr_decay_from_epoch, "cosine: epoch where the decay starts");
+    v("min_lr_fraction", min_lr_fraction, "cosine: final rate / learning_rate");
     v("grad_clip", grad_clip, "max gradient norm");
     v("ema_decay", ema_decay, "EMA decay of the weights");
     v("ema_warmup", ema_warmup, "warm the decay up as min(d, (1 + k) / (10 + k)) at step k");
@@ -66,6 +72,12 @@ struct DenoiserTrainerOptions {
   }
   bool IsValid(std::string* error) const;
 };
+
+// The rate at optimiser step `step` (0-based, counted over all epochs) with `steps_per_epoch`
+// steps an epoch: lr0 (0.1 + 0.9 min(1, step / warmup_steps)) d(p), p = step / steps_per_epoch
+// the epoch progress, e0 = lr_decay_from_epoch, E = epochs; d = 1 for "constant" or p <= e0, else
+// d = f + (1 - f) (1 + cos(pi min(1, (p - e0) / (E - e0)))) / 2 with f = min_lr_fraction.
+double LearningRateAt(const DenoiserTrainerOptions& options, int64_t step, int steps_per_epoch);
 
 struct EpochMetrics {
   int epoch = 0;

@@ -9,6 +9,9 @@ batch_size: 128
 learning_rate: 5.0e-4
 weight_decay: 1.0e-2
 warmup_steps: 200
+lr_schedule: cosine    # after warm-up; constant until lr_decay_from_epoch
+lr_decay_from_epoch: 0
+min_lr_fraction: 0.05
 grad_clip: 5.0
 ema_decay: 0.999
 seed: 3407

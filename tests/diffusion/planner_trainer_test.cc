@@ -116,7 +116,9 @@ DenoiserTrainerOptions TinyTraining(const std::string& dir) {
 }
 
 TEST(DenoiserTrainerTest, LossFallsOnARepeatedBatch) {
-  DenoiserTrainer trainer(TinyTraining(""), Scenarios(), {});
+  DenoiserTrainerOptions options = TinyTraining("");
+  options.lr_schedule = "constant";  // 30 steps are far past the end of the tiny run's cosine
+  DenoiserTrainer trainer(options, Scenarios(), {});
   std::vector<int> batch;
   for (int i = 0; i < std::min(16, trainer.num_train_samples()); ++i) batch.push_back(i);
   ASSERT_GE(batch.size(), 8u);
@@ -165,6 +167,36 @@ double EmaLagAfterTwentySteps(bool warmup) {
 TEST(DenoiserTrainerTest, EmaWarmupFollowsTheTrainedWeightsEarly) {
   EXPECT_LT(EmaLagAfterTwentySteps(true), 0.25);
   EXPECT_GT(EmaLagAfterTwentySteps(false), 0.8);
+}
+
+TEST(DenoiserTrainerTest, LearningRateWarmsUpHoldsThenDecaysByCosine) {
+  DenoiserTrainerOptions o;
+  o.learning_rate = 1e-3;
+  o.warmup_steps = 100;
+  o.epochs = 4;
+  o.lr_decay_from_epoch = 2;
+  o.min_lr_fraction = 0.1;
+  const int per_epoch = 1000;
+  EXPECT_NEAR(LearningRateAt(o, 0, per_epoch), 1e-4, 1e-12);     // 0.1 lr0 at step 0
+  EXPECT_NEAR(LearningRateAt(o, 50, per_epoch), 5.5e-4, 1e-12);  // halfway through warm-up
+  EXPECT_NEAR(LearningRateAt(o, 1999, per_epoch), 1e-3, 1e-12);  // constant until epoch 2
+  // Halfway through the decay (epoch 3): f + (1 - f) / 2.
+  EXPECT_NEAR(LearningRateAt(o, 3000, per_epoch), 1e-3 * 0.55, 1e-12);
+  EXPECT_NEAR(LearningRateAt(o, 4000, per_epoch), 1e-4, 1e-12);  // f lr0 at the end
+  EXPECT_NEAR(LearningRateAt(o, 9000, per_epoch), 1e-4, 1e-12);  // and after it
+  for (int s = 2000; s < 4000; s += 100) {
+    EXPECT_GT(LearningRateAt(o, s, per_epoch), LearningRateAt(o, s + 100, per_epoch)) << s;
+  }
+  o.lr_schedule = "constant";
+  EXPECT_NEAR(LearningRateAt(o, 3000, per_epoch), 1e-3, 1e-12);
+  std::string error;
+  o.lr_schedule = "linear";
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("linear"), std::string::npos) << error;
+  o.lr_schedule = "cosine";
+  o.lr_decay_from_epoch = 4;
+  EXPECT_FALSE(o.IsValid(&error));
+  EXPECT_NE(error.find("lr_decay_from_epoch"), std::string::npos) << error;
 }
 
 TEST(DenoiserTrainerTest, RunIsDeterministicAndResumes) {
