@@ -26,15 +26,6 @@ double SpeedLimitAt(const PlannerInput& input, double fallback) {
   return lane && lane->speed_limit > 0.0 ? lane->speed_limit : fallback;
 }
 
-Trajectory PosesOf(const std::vector<EgoState>& states, double dt, double start_time) {
-  Trajectory t;
-  t.dt = dt;
-  t.start_time = start_time;
-  t.poses.reserve(states.size());
-  for (const EgoState& s : states) t.poses.push_back(s.pose);
-  return t;
-}
-
 }  // namespace
 
 struct PdmRefiner::Proposal {
@@ -42,6 +33,7 @@ struct PdmRefiner::Proposal {
   Trajectory trajectory;            // what the controller tracks (global frame)
   const Trajectory* raw = nullptr;  // the original when this is a raw sample / candidate
   const Polyline* path = nullptr;   // the path it follows (null for raw)
+  bool shifted = false;             // on a laterally offset path
   std::vector<EgoState> simulated;
   PdmProposalScore score;
 };
@@ -71,6 +63,7 @@ bool PdmRefinerOptions::IsValid(std::string* error) const {
     return fail("score weights must be >= 0 with a positive sum");
   }
   if (!(brake_decel > 0.0)) return fail("brake_decel must be > 0");
+  if (!(min_progress >= 0.0)) return fail("min_progress must be >= 0");
   if (!idm.IsValid(error) || !metrics.IsValid(error)) return false;
   return controller.tracker.IsValid(error) && controller.bicycle.IsValid(error);
 }
@@ -109,21 +102,33 @@ void PdmRefiner::BuildProposals(const RefineRequest& request, int steps,
     out->push_back(std::move(p));
   };
   if (options_.include_sample) add_raw("sample", *request.sample);
-  // Paths live in paths_ so proposals can point at them.
+  // Paths live in paths_ so proposals can point at them. They are ordered by |offset| (sample
+  // path before centreline at equal offset): the argmax keeps the first of equal scores, so an
+  // offset path wins only when it scores strictly higher than the unshifted ones.
   paths_.clear();
   const Polyline centerline =
       RouteCenterline(input, options_.centerline_behind, options_.centerline_ahead);
-  if (!centerline.empty()) {
-    for (double offset : options_.centerline_offsets) {
-      paths_.push_back(MakeProposalPath(OffsetName("centerline", offset),
-                                        OffsetPath(centerline, offset), objects, input, vehicle));
-    }
-  }
   const double extension = limit * options_.dt * steps + 10.0;
   const Polyline sample_path = SamplePath(*request.sample, extension);
-  for (double offset : options_.sample_offsets) {
-    paths_.push_back(MakeProposalPath(OffsetName("sample_path", offset),
-                                      OffsetPath(sample_path, offset), objects, input, vehicle));
+  struct Shift {
+    double offset;
+    bool on_sample;
+  };
+  shifted_paths_.clear();
+  std::vector<Shift> shifts;
+  for (double offset : options_.sample_offsets) shifts.push_back({offset, true});
+  if (!centerline.empty()) {
+    for (double offset : options_.centerline_offsets) shifts.push_back({offset, false});
+  }
+  std::stable_sort(shifts.begin(), shifts.end(), [](const Shift& a, const Shift& b) {
+    return std::abs(a.offset) < std::abs(b.offset);
+  });
+  for (const Shift& shift : shifts) {
+    const Polyline& base = shift.on_sample ? sample_path : centerline;
+    paths_.push_back(
+        MakeProposalPath(OffsetName(shift.on_sample ? "sample_path" : "centerline", shift.offset),
+                         OffsetPath(base, shift.offset), objects, input, vehicle));
+    shifted_paths_.push_back(shift.offset != 0.0);
   }
   const bool candidates = options_.include_candidates && request.candidates;
   if (candidates) {
@@ -134,9 +139,11 @@ void PdmRefiner::BuildProposals(const RefineRequest& request, int steps,
                                         SamplePath(c, extension), objects, input, vehicle));
     }
   }
-  for (const ProposalPath& path : paths_) {
+  for (size_t i = 0; i < paths_.size(); ++i) {
+    const ProposalPath& path = paths_[i];
     for (double fraction : options_.speed_fractions) {
       Proposal p;
+      p.shifted = i < shifted_paths_.size() && shifted_paths_[i];
       char suffix[32];
       std::snprintf(suffix, sizeof(suffix), "@%.1f", fraction);
       p.name = path.name + suffix;
@@ -195,13 +202,34 @@ void PdmRefiner::ScoreProposals(const RefineRequest& request, std::vector<Propos
   const double weights = options_.progress_weight + options_.ttc_weight + options_.comfort_weight;
   for (Proposal& p : *proposals) {
     PdmProposalScore& s = p.score;
-    const double progress =
-        best_progress < 0.1 ? 1.0 : std::max(0.0, s.progress * s.multiplier) / best_progress;
+    const double progress = best_progress < options_.min_progress
+                                ? 1.0
+                                : std::max(0.0, s.progress * s.multiplier) / best_progress;
     s.score = s.multiplier *
               (options_.progress_weight * progress + options_.ttc_weight * s.ttc +
                options_.comfort_weight * s.comfort) /
               weights;
   }
+}
+
+int PdmRefiner::SelectWinner(const std::vector<Proposal>& proposals) const {
+  // The best safe unshifted progress (safe: multipliers 1 and TTC 1; -1 when none is safe).
+  double safe_progress = -1.0;
+  for (const Proposal& p : proposals) {
+    if (!p.shifted && p.score.multiplier == 1.0 && p.score.ttc == 1.0) {
+      safe_progress = std::max(safe_progress, p.score.progress);
+    }
+  }
+  auto eligible = [&](const Proposal& p) {
+    return !options_.evasive_offsets || !p.shifted || safe_progress < 0.0 ||
+           p.score.progress * p.score.multiplier > safe_progress + options_.offset_min_gain;
+  };
+  int best = -1;
+  for (int i = 0; i < static_cast<int>(proposals.size()); ++i) {
+    if (!eligible(proposals[i])) continue;
+    if (best < 0 || proposals[i].score.score > proposals[best].score.score) best = i;
+  }
+  return std::max(best, 0);
 }
 
 RefineResult PdmRefiner::Refine(const RefineRequest& request) {
@@ -213,10 +241,7 @@ RefineResult PdmRefiner::Refine(const RefineRequest& request) {
   std::vector<Proposal> proposals;
   BuildProposals(request, steps, &proposals);
   ScoreProposals(request, &proposals);
-  int best = 0;
-  for (int i = 1; i < static_cast<int>(proposals.size()); ++i) {
-    if (proposals[i].score.score > proposals[best].score.score) best = i;
-  }
+  const int best = SelectWinner(proposals);
   scores_.clear();
   for (const Proposal& p : proposals) scores_.push_back(p.score);
   const Proposal& winner = proposals[best];
@@ -241,7 +266,8 @@ RefineResult PdmRefiner::Refine(const RefineRequest& request) {
     result.trajectory = *winner.raw;
     summary.returned_input = winner.raw == request.sample;
   } else {
-    result.trajectory = PosesOf(winner.simulated, options_.dt, request.sample->start_time);
+    result.trajectory = winner.trajectory;  // the proposal, as PDM-Closed outputs it
+    result.trajectory.start_time = request.sample->start_time;
   }
   summary.time_ms = SteadyNowMs() - start;
   return result;

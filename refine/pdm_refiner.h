@@ -8,8 +8,17 @@
 // evaluation layer's metric functions over `horizon_steps`:
 //   score = (collisions x drivable x direction) x (w_p progress + w_t TTC + w_c comfort) / sum(w),
 // with progress = raw progress along the centreline x multipliers, divided by the best (1 when
-// the best is below 0.1 m). The argmax wins; if it is a raw trajectory it is output unchanged,
-// otherwise its simulated poses are. Emergency brake as PDM-Closed: when the winner's first
+// the best is below `min_progress`: nuPlan's progress threshold of 2 m, where PDM-Closed uses
+// 0.1 m). The first argmax wins (proposals are ordered raw sample, then paths by |offset|). With
+// `evasive_offsets` (default) a proposal on a laterally offset path competes only when no
+// unshifted proposal is safe (multipliers 1 and TTC 1), or when it gains more than
+// `offset_min_gain` metres of progress over the best safe unshifted one (passing an obstacle that
+// blocks the lane): offsets are for avoiding, not for the progress an inner offset gains on a
+// curve or by slipping past a leader at a crawl (which made IDM + pdm cut right turns off the
+// road and swerve at intersections); false gives PDM-Closed's plain argmax. If the winner is a raw
+// trajectory it is output unchanged, otherwise the proposal itself is (IDM along its path, as
+// PDM-Closed outputs it; the simulated rollout would add the tracker's lag a second time when the
+// simulator tracks it). Emergency brake as PDM-Closed: when the winner's first
 // at-fault collision is within `brake_time` s and the ego speed is at most `brake_max_speed`,
 // a braking trajectory along the winner's path is returned instead.
 //
@@ -44,6 +53,9 @@ struct PdmRefinerOptions {
   double progress_weight = 5.0;
   double ttc_weight = 5.0;
   double comfort_weight = 2.0;
+  double min_progress = 2.0;     // m: below this best progress every proposal's progress is 1
+  bool evasive_offsets = true;   // offset paths must buy safety or offset_min_gain of progress
+  double offset_min_gain = 1.5;  // m of progress over the best safe unshifted proposal
   bool emergency_brake = true;
   double brake_time = 2.0;       // s
   double brake_max_speed = 5.0;  // m/s
@@ -71,6 +83,9 @@ struct PdmRefinerOptions {
     v("progress_weight", progress_weight, "weight of progress in the score");
     v("ttc_weight", ttc_weight, "weight of TTC in the score");
     v("comfort_weight", comfort_weight, "weight of comfort in the score");
+    v("min_progress", min_progress, "m: progress counts only when the best passes it");
+    v("evasive_offsets", evasive_offsets, "offset paths compete only for safety or a large gain");
+    v("offset_min_gain", offset_min_gain, "m of progress an offset must gain over the unshifted");
     v("emergency_brake", emergency_brake, "PDM-Closed's emergency brake");
     v("brake_time", brake_time, "brake when the winner collides within this (s)");
     v("brake_max_speed", brake_max_speed, "... and the ego is at most this fast (m/s)");
@@ -106,6 +121,7 @@ class PdmRefiner : public Refiner {
   struct Proposal;
   void BuildProposals(const RefineRequest& request, int steps, std::vector<Proposal>* out);
   void ScoreProposals(const RefineRequest& request, std::vector<Proposal>* proposals);
+  int SelectWinner(const std::vector<Proposal>& proposals) const;
   const MapIndex* IndexFor(const Map* map);
 
   PdmRefinerOptions options_;
@@ -115,6 +131,7 @@ class PdmRefiner : public Refiner {
   std::unique_ptr<Map> empty_map_;
   // Per-call state shared by BuildProposals and ScoreProposals.
   std::vector<ProposalPath> paths_;
+  std::vector<bool> shifted_paths_;  // per path: laterally offset
   std::vector<std::vector<TrackedObject>> objects_;
   Polyline centerline_;  // progress is measured along it (the sample path without a route)
 };

@@ -132,6 +132,86 @@ TEST(PdmRefinerTest, CandidatesCompeteAsRawTrajectoriesAndPaths) {
   EXPECT_EQ(result.summary.num_candidates, 21 + 2 * 5 + 2);
 }
 
+// A one-lane road, 4 m wide, turning right on an arc of `radius` m about the origin from (0, r).
+std::unique_ptr<RoadScene> MakeRightCurve(double speed, double radius) {
+  auto scene = MakeRoad(speed, 10.0);
+  Lane& lane = scene->map.lanes[0];
+  // A straight lead-in from x = -20, then the arc.
+  std::vector<Vec2> center = {{-20.0, radius}, {-10.0, radius}},
+                    left = {{-20.0, radius + 2.0}, {-10.0, radius + 2.0}},
+                    right = {{-20.0, radius - 2.0}, {-10.0, radius - 2.0}};
+  for (int i = 0; i <= 60; ++i) {
+    const double a = kPi / 2 - i * (kPi / 2) / 60;  // from the top of the circle, clockwise
+    const Vec2 u(std::cos(a), std::sin(a));
+    center.push_back(radius * u);
+    left.push_back((radius + 2.0) * u);
+    right.push_back((radius - 2.0) * u);
+  }
+  lane.centerline = Polyline(center);
+  lane.left_boundary = left;
+  lane.right_boundary = right;
+  scene->map.drivable_area = {lane.AsPolygon()};
+  scene->map.BuildIndex();
+  scene->input.ego.pose = Pose2{0.0, radius, 0.0};
+  scene->sample = testing::RolloutSample(scene->input.ego.pose, speed, 0.0, -1.0 / radius, 31, 0.1);
+  return scene;
+}
+
+TEST(PdmRefinerTest, PathsAreOrderedByOffsetAfterTheSample) {
+  auto scene = MakeRoad(8.0, 10.0);
+  PdmRefiner refiner(PdmRefinerOptions{});
+  refiner.Refine(RequestOf(*scene));
+  const std::vector<PdmProposalScore>& s = refiner.last_scores();
+  ASSERT_EQ(s.size(), 21u);
+  EXPECT_EQ(s[1].name, "sample_path+0.0m@0.2");
+  EXPECT_EQ(s[6].name, "centerline+0.0m@0.2");
+  EXPECT_EQ(s[11].name, "sample_path-1.0m@0.2");
+  EXPECT_EQ(s[16].name, "sample_path+1.0m@0.2");
+}
+
+TEST(PdmRefinerTest, OnACurveOffsetsDoNotWinByCuttingTheCorner) {
+  auto scene = MakeRightCurve(8.0, 40.0);
+  PdmRefinerOptions plain;
+  plain.evasive_offsets = false;
+  PdmRefiner argmax(plain);
+  const RefineResult cut = argmax.Refine(RequestOf(*scene));
+  // PDM's plain argmax: the inner path (right of a right turn) gains centreline progress.
+  EXPECT_NE(cut.summary.winner_name.find("-1.0m"), std::string::npos) << cut.summary.winner_name;
+  PdmRefiner evasive(PdmRefinerOptions{});
+  const RefineResult kept = evasive.Refine(RequestOf(*scene));
+  EXPECT_EQ(kept.summary.winner_name.find("1.0m"), std::string::npos) << kept.summary.winner_name;
+  EXPECT_LT(kept.summary.objective_after, cut.summary.objective_after);
+}
+
+TEST(PdmRefinerTest, AnOffsetPassesAnObstacleThatBlocksHalfTheLane) {
+  auto scene = MakeRoad(8.0, 10.0);
+  // A parked car across the left half of the lane: the unshifted paths see it as a leader and
+  // stop (safe, little progress); the path 1 m to the right passes it.
+  AddAgent(scene.get(), 50.0, 1.6, 0.0, AgentType::kStaticObject);
+  PdmRefiner refiner(PdmRefinerOptions{});
+  const RefineResult result = refiner.Refine(RequestOf(*scene));
+  EXPECT_NE(result.summary.winner_name.find("-1.0m"), std::string::npos)
+      << result.summary.winner_name;
+  const OrientedBox obstacle{Vec2(50.0, 1.6), 0.0, 4.5, 2.0};
+  for (const Pose2& pose : result.trajectory.poses) {
+    EXPECT_GT(SignedDistance(scene->vehicle.BoxAt(pose), obstacle), 0.0);
+  }
+}
+
+TEST(PdmRefinerTest, TheWinningProposalIsOutputNotItsTrackedRollout) {
+  auto scene = MakeRoad(8.0, 10.0);
+  AddAgent(scene.get(), 42.0, 0.0, 0.0, AgentType::kStaticObject);
+  PdmRefiner refiner(PdmRefinerOptions{});
+  const RefineResult result = refiner.Refine(RequestOf(*scene));
+  ASSERT_FALSE(result.summary.returned_input);
+  // An IDM proposal lies exactly on its path (here the lane centre, y = 0); a tracked rollout
+  // would not start from the path when the ego is off it, but on this road both are y = 0, so
+  // check the timing instead: the output has the sample's start time and dt.
+  EXPECT_EQ(result.trajectory.start_time, scene->sample.start_time);
+  EXPECT_EQ(result.trajectory.dt, scene->sample.dt);
+  for (const Pose2& pose : result.trajectory.poses) EXPECT_NEAR(pose.y, 0.0, 1e-9);
+}
+
 TEST(PdmRefinerTest, InvalidOptionsThrow) {
   PdmRefinerOptions options;
   options.speed_fractions = {0.5, -1.0};
