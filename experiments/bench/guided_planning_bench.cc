@@ -96,6 +96,21 @@ struct ModePlanner {
   }
 };
 
+// The per-call set-up a guided call adds before sampling: the energy context (neighbour futures,
+// ego-frame map) and the hook with its terms, for each mode.
+void BM_GuidanceSetUp(benchmark::State& state) {
+  PlanFixture& f = SharedPlan();
+  const int mode = static_cast<int>(state.range(0));
+  PlannerInput honest = f.input;
+  if (std::string(kModes[mode]) != "sparse_oracle") honest.scenario = nullptr;
+  for (auto _ : state) {
+    const EnergyContext ctx = MakeEnergyContext(honest, f.volume, 30, 0.1);
+    benchmark::DoNotOptimize(MakeGuidance(f.strategies, ctx, f.guidance[mode]));
+  }
+  state.SetLabel(kModes[mode]);
+}
+BENCHMARK(BM_GuidanceSetUp)->DenseRange(1, 3)->Unit(benchmark::kMicrosecond);
+
 double ThreadCpuMs() {
   timespec ts;
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
