@@ -70,8 +70,14 @@ void TwoStageController::Rollout(const EgoState& state, const Trajectory& trajec
                                  double dt, std::vector<EgoState>* out) {
   out->resize(steps + 1);
   (*out)[0] = state;
+  tracker_.Fit(trajectory);
   for (int k = 0; k < steps; ++k) {
-    (*out)[k + 1] = Step((*out)[k], trajectory, state.time + (k + 1) * dt);
+    const EgoState& now = (*out)[k];
+    const double next_time = state.time + (k + 1) * dt;
+    const TrackerCommand command = tracker_.TrackFitted(now.time, now);
+    (*out)[k + 1] =
+        PropagateBicycle(now, command, next_time - now.time, vehicle_, options_.bicycle);
+    (*out)[k + 1].time = next_time;
   }
 }
 

@@ -50,6 +50,7 @@ class TwoStageController {
   EgoState Step(const EgoState& state, const Trajectory& trajectory, double next_time);
   // Rolls the controller out along `trajectory` from `state` for `steps` steps of `dt`, writing
   // steps + 1 states (the first is `state`) into `out` (resized; reuse it to avoid allocation).
+  // Identical to repeated Step calls; the tracker fits the trajectory's profiles once.
   void Rollout(const EgoState& state, const Trajectory& trajectory, int steps, double dt,
                std::vector<EgoState>* out);
 

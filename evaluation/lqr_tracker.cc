@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace g2dp {
 namespace {
@@ -126,7 +127,8 @@ void LqrTracker::FitCurvature() {
   curvature_.assign(rhs_.begin(), rhs_.end());
 }
 
-double LqrTracker::LateralCommand(const double x0[3], double v0, double accel) {
+double LqrTracker::LateralCommand(const double x0[3], double v0, double accel,
+                                  const std::vector<double>& ref_curvature) const {
   const double dt = options_.discretization_time;
   double a[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   double b[3] = {0, 0, 0};
@@ -145,7 +147,7 @@ double LqrTracker::LateralCommand(const double x0[3], double v0, double accel) {
     b[2] += dt;
     g[0] += a01 * g[1];
     g[1] += a12 * g[2];
-    g[1] += -v * ref_curvature_[k] * dt;
+    g[1] += -v * ref_curvature[k] * dt;
   }
   double e[3];
   for (int r = 0; r < 3; ++r) e[r] = a[r][0] * x0[0] + a[r][1] * x0[1] + a[r][2] * x0[2] + g[r];
@@ -161,16 +163,26 @@ double LqrTracker::LateralCommand(const double x0[3], double v0, double accel) {
 }
 
 TrackerCommand LqrTracker::Track(double time, const EgoState& state, const Trajectory& trajectory) {
+  Fit(trajectory);
+  return TrackFitted(time, state);
+}
+
+void LqrTracker::Fit(const Trajectory& trajectory) {
+  Resample(trajectory);
+  FitVelocity();
+  FitCurvature();
+  fitted_ = &trajectory;
+}
+
+TrackerCommand LqrTracker::TrackFitted(double time, const EgoState& state) {
+  if (fitted_ == nullptr) throw std::logic_error("LqrTracker::TrackFitted before Fit");
   TrackerCommand command;
-  const Pose2 ref = trajectory.PoseAtTime(time);
+  const Pose2 ref = fitted_->PoseAtTime(time);
   const double ex = state.pose.x - ref.x;
   const double ey = state.pose.y - ref.y;
   const double x0[3] = {-ex * std::sin(ref.heading) + ey * std::cos(ref.heading),
                         WrapAngle(state.pose.heading - ref.heading), state.steering_angle};
   const double v0 = state.vx;
-  Resample(trajectory);
-  FitVelocity();
-  FitCurvature();
   const int m = static_cast<int>(velocity_.size());
   const double dt = options_.discretization_time;
   const double v_ref =
@@ -188,7 +200,7 @@ TrackerCommand LqrTracker::Track(double time, const EgoState& state, const Traje
   const double q = options_.q_longitudinal;
   command.acceleration =
       -(b_lon * q) / (b_lon * q * b_lon + options_.r_longitudinal) * (v0 - v_ref);
-  command.steering_rate = LateralCommand(x0, v0, command.acceleration);
+  command.steering_rate = LateralCommand(x0, v0, command.acceleration, ref_curvature_);
   return command;
 }
 

@@ -70,6 +70,13 @@ class LqrTracker {
   // The trajectory needs at least 2 poses.
   TrackerCommand Track(double time, const EgoState& state, const Trajectory& trajectory);
 
+  // The same command split in two, for tracking one trajectory over many steps (a rollout):
+  // Fit resamples `trajectory` and fits its velocity and curvature profiles, which depend on the
+  // trajectory alone; TrackFitted is Track against the last fitted trajectory (which must still
+  // be alive). Track(t, s, traj) == (Fit(traj), TrackFitted(t, s)).
+  void Fit(const Trajectory& trajectory);
+  TrackerCommand TrackFitted(double time, const EgoState& state);
+
   // The fitted profiles of the last call (for tests): v_k and kappa_k at the resampled times.
   const std::vector<double>& velocity_profile() const { return velocity_; }
   const std::vector<double>& curvature_profile() const { return curvature_; }
@@ -79,7 +86,8 @@ class LqrTracker {
   void Resample(const Trajectory& trajectory);
   void FitVelocity();
   void FitCurvature();
-  double LateralCommand(const double x0[3], double v0, double accel);
+  double LateralCommand(const double x0[3], double v0, double accel,
+                        const std::vector<double>& ref_curvature) const;
 
   LqrTrackerOptions options_;
   double wheel_base_;
@@ -88,6 +96,7 @@ class LqrTracker {
   std::vector<Pose2> poses_;
   std::vector<double> velocity_, curvature_, ref_curvature_;
   std::vector<double> band_, rhs_;
+  const Trajectory* fitted_ = nullptr;  // the trajectory of the last Fit
 };
 
 // Solves the symmetric positive-definite banded system H x = rhs in place (rhs becomes x). `band`

@@ -145,10 +145,21 @@ TEST(TwoStageControllerTest, RolloutMatchesSteps) {
   std::vector<EgoState> out;
   a.Rollout(testing::Ego(0, 0, 0, 0, 7), ref, 20, 0.1, &out);
   ASSERT_EQ(out.size(), 21u);
+  // The rollout fits the reference once; stepping refits it every step: bit-identical states.
   EgoState s = testing::Ego(0, 0, 0, 0, 7);
-  for (int k = 0; k < 20; ++k) s = b.Step(s, ref, 0.1 * (k + 1));
-  EXPECT_EQ(out.back().pose.x, s.pose.x);
-  EXPECT_EQ(out.back().pose.y, s.pose.y);
+  for (int k = 0; k < 20; ++k) {
+    s = b.Step(s, ref, 0.1 * (k + 1));
+    EXPECT_EQ(out[k + 1].pose.x, s.pose.x) << k;
+    EXPECT_EQ(out[k + 1].pose.y, s.pose.y) << k;
+    EXPECT_EQ(out[k + 1].pose.heading, s.pose.heading) << k;
+    EXPECT_EQ(out[k + 1].vx, s.vx) << k;
+    EXPECT_EQ(out[k + 1].steering_angle, s.steering_angle) << k;
+  }
+}
+
+TEST(LqrTrackerTest, TrackFittedNeedsAFit) {
+  LqrTracker tracker;
+  EXPECT_THROW(tracker.TrackFitted(0.0, testing::Ego(0, 0, 0, 0, 7)), std::logic_error);
 }
 
 TEST(BandedSolverTest, MatchesDenseSolution) {
