@@ -26,12 +26,15 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(G2dpDependencies)
 
-# The git revision and build type are recorded in every result file.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-                OUTPUT_VARIABLE G2DP_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT G2DP_GIT_REVISION)
-  set(G2DP_GIT_REVISION "unknown")
-endif()
+# The git revision and build type are recorded in every result file. The revision header is
+# regenerated at every build (cmake/GitRevision.cmake), not frozen at configure time.
+set(G2DP_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+add_custom_target(g2dp_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}
+          -DOUTPUT=${G2DP_GENERATED_DIR}/g2dp_git_revision.h
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${G2DP_GENERATED_DIR}/g2dp_git_revision.h
+  COMMENT "git revision")
 
 # g2dp_library(name DEPS ...): the folder's *.cc files as library g2dp_<name>, linked PUBLIC to
 # DEPS. A folder without sources yet becomes an INTERFACE library with the same dependencies.

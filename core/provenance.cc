@@ -7,9 +7,7 @@
 #include <fstream>
 #include <thread>
 
-#ifndef G2DP_GIT_REVISION
-#define G2DP_GIT_REVISION "unknown"
-#endif
+#include "g2dp_git_revision.h"  // generated at build time (cmake/GitRevision.cmake)
 #ifndef G2DP_BUILD_TYPE
 #define G2DP_BUILD_TYPE "unknown"
 #endif

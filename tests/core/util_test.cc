@@ -56,7 +56,9 @@ TEST(RngTest, DeterministicAndDistinct) {
 
 TEST(ProvenanceTest, FieldsAndJson) {
   const Provenance p = CurrentProvenance("g2dp eval --suite val");
-  EXPECT_FALSE(p.git_revision.empty());
+  // 12 hex digits of HEAD at build time, "-dirty" when tracked files differed; "unknown" outside git.
+  EXPECT_TRUE(std::regex_match(p.git_revision, std::regex(R"(([0-9a-f]{12}(-dirty)?)|unknown)")))
+      << p.git_revision;
   EXPECT_NE(p.build_type, "unknown");  // set from CMAKE_BUILD_TYPE
   EXPECT_FALSE(p.host.empty());
   EXPECT_FALSE(p.cpu.empty());
