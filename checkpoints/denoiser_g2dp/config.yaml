@@ -39,11 +39,14 @@ sampler:
 train_suite: data/suites/train
 val_suite: data/suites/val
 output_dir: checkpoints/denoiser_g2dp
-epochs: 3
+epochs: 4
 batch_size: 128
 learning_rate: 0.00050000000000000001
 weight_decay: 0.01
 warmup_steps: 200
+lr_schedule: cosine
+lr_decay_from_epoch: 3
+min_lr_fraction: 0.050000000000000003
 grad_clip: 5
 ema_decay: 0.999
 ema_warmup: false
@@ -52,4 +55,4 @@ threads: 2
 frame_stride: 4
 max_val_samples: 256
 log_every: 50
-time_budget_s: 4500
+time_budget_s: 0
