@@ -3,6 +3,15 @@ include(GoogleTest)
 set(G2DP_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Recorded driving data (read in place, never copied)")
 
+# Test properties: one BLAS thread; under the sanitizers every UBSan finding aborts the test
+# (UBSan only prints by default, which a passing test would hide). ENVIRONMENT_MODIFICATION
+# (CMake >= 3.22) because gtest_discover_tests splits a two-entry ENVIRONMENT list.
+set(G2DP_TEST_PROPERTIES TIMEOUT 600 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+if(G2DP_SANITIZE)
+  list(APPEND G2DP_TEST_PROPERTIES ENVIRONMENT_MODIFICATION
+       "UBSAN_OPTIONS=set:halt_on_error=1:print_stacktrace=1")
+endif()
+
 function(g2dp_tests folder)
   file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc
        ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_util.cc)
@@ -16,7 +25,7 @@ function(g2dp_tests folder)
       G2DP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" G2DP_SHARED_DATA_DIR="${G2DP_SHARED_DATA_DIR}")
   gtest_discover_tests(g2dp_${folder}_tests WORKING_DIRECTORY ${PROJECT_BINARY_DIR}
                        DISCOVERY_TIMEOUT 120
-                       PROPERTIES TIMEOUT 600 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+                       PROPERTIES ${G2DP_TEST_PROPERTIES})
 endfunction()
 
 g2dp_tests(core g2dp_core)
