@@ -56,7 +56,8 @@ TEST(RngTest, DeterministicAndDistinct) {
 
 TEST(ProvenanceTest, FieldsAndJson) {
   const Provenance p = CurrentProvenance("g2dp eval --suite val");
-  // 12 hex digits of HEAD at build time, "-dirty" when tracked files differed; "unknown" outside git.
+  // 12 hex digits of HEAD at build time, "-dirty" when tracked files differed; "unknown" outside
+  // a git checkout.
   EXPECT_TRUE(std::regex_match(p.git_revision, std::regex(R"(([0-9a-f]{12}(-dirty)?)|unknown)")))
       << p.git_revision;
   EXPECT_NE(p.build_type, "unknown");  // set from CMAKE_BUILD_TYPE
