@@ -1,5 +1,6 @@
 #include "diffusion/diffusion_planner.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -19,6 +20,33 @@ double MsSince(std::chrono::steady_clock::time_point start) {
 
 }  // namespace
 
+void HeadingsAlongPath(EgoCentricStates* states, const PathHeadingOptions& options, double dt) {
+  const Eigen::Index last = states->rows() - 1;
+  const double span = options.full_speed - options.min_speed;
+  for (Eigen::Index k = 1; k <= last; ++k) {
+    const Eigen::Index from = std::max<Eigen::Index>(k - options.stencil, 0);
+    const Eigen::Index to = std::min<Eigen::Index>(k + options.stencil, last);
+    const double dx = (*states)(to, 0) - (*states)(from, 0);
+    const double dy = (*states)(to, 1) - (*states)(from, 1);
+    const double chord = std::hypot(dx, dy);
+    const double speed = chord / (static_cast<double>(to - from) * dt);
+    const double w = std::clamp((speed - options.min_speed) / span, 0.0, 1.0);
+    if (w == 0.0) continue;
+    const double c = (1.0 - w) * (*states)(k, 2) + w * dx / chord;
+    const double s = (1.0 - w) * (*states)(k, 3) + w * dy / chord;
+    const double norm = std::hypot(c, s);
+    if (norm == 0.0) continue;
+    (*states)(k, 2) = c / norm;
+    (*states)(k, 3) = s / norm;
+  }
+}
+
+bool PathHeadingOptions::IsValid(std::string* error) const {
+  if (stencil >= 1 && min_speed >= 0 && full_speed > min_speed) return true;
+  if (error) *error = "path_heading needs stencil >= 1 and 0 <= min_speed < full_speed";
+  return false;
+}
+
 bool DiffusionPlannerOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& message) {
     if (error) *error = message;
@@ -32,7 +60,10 @@ bool DiffusionPlannerOptions::IsValid(std::string* error) const {
     return fail("name either checkpoint or torchscript, not both");
   }
   if (threads < 0) return fail("threads must be >= 0");
-  return sampler.IsValid(error) && features.IsValid(error);
+  if (heading != "model" && heading != "path") {
+    return fail("heading must be model or path, got '" + heading + "'");
+  }
+  return path_heading.IsValid(error) && sampler.IsValid(error) && features.IsValid(error);
 }
 
 DiffusionPlanner::DiffusionPlanner(const DiffusionPlannerOptions& options,
@@ -104,6 +135,7 @@ Trajectory DiffusionPlanner::Candidate(int s, const PlannerInput& input) const {
       states(p, c) = x[p * 4 + c] * NormalisedState::kStd[c] + NormalisedState::kMean[c];
     }
   }
+  if (options_.heading == "path") HeadingsAlongPath(&states, options_.path_heading, 0.1);
   return Trajectory::FromEgoCentric(states, input.ego.pose, 0.1, input.time);
 }
 

@@ -23,6 +23,20 @@
 
 namespace g2dp {
 
+struct PathHeadingOptions {
+  int stencil = 2;          // poses each side of the chord
+  double min_speed = 5.0;   // m/s; chord speeds below keep the sampled heading
+  double full_speed = 8.0;  // m/s; chord speeds above take the path's direction
+
+  template <typename V>
+  void Visit(V& v) {
+    v("stencil", stencil, "poses each side of the chord that gives a pose's direction");
+    v("min_speed", min_speed, "m/s; below, the sampled heading stays");
+    v("full_speed", full_speed, "m/s; above, the heading is the path's direction");
+  }
+  bool IsValid(std::string* error) const;
+};
+
 struct DiffusionPlannerOptions {
   std::string checkpoint;   // directory with model.pt + model.yaml (built-in network)
   std::string torchscript;  // or an external TorchScript denoiser (docs/denoiser_contract.md)
@@ -32,6 +46,11 @@ struct DiffusionPlannerOptions {
   int seed = 0;
   std::string select = "first";
   int threads = 1;  // LibTorch intra-op threads set on construction (0 = leave as is)
+  // Headings of the output poses: "path" (blended towards the direction of travel of the sampled
+  // positions, see HeadingsAlongPath) or "model" (the sampled cos / sin, as Diffusion Planner
+  // outputs them). docs/diffusion.md has the closed-loop comparison.
+  std::string heading = "path";
+  PathHeadingOptions path_heading;
 
   template <typename V>
   void Visit(V& v) {
@@ -43,9 +62,20 @@ struct DiffusionPlannerOptions {
     v("seed", seed, "base seed; per call DeriveSeed(seed, scenario id, frame)");
     v("select", select, "candidate choice: first | lowest_energy | medoid");
     v("threads", threads, "LibTorch intra-op threads (0 = unchanged)");
+    v("heading", heading, "output headings: model (sampled cos / sin) | path (from positions)");
+    v("path_heading", path_heading, "heading=path: stencil and blend speeds");
   }
   bool IsValid(std::string* error) const;
 };
+
+// Headings of poses 1..T blended towards the direction of travel of the sampled positions:
+//   c_k = p_{min(k+h, T)} - p_{max(k-h, 0)},  u_k = |c_k| / ((min(k+h, T) - max(k-h, 0)) dt),
+//   w_k = clamp((u_k - min_speed) / (full_speed - min_speed), 0, 1),
+//   (cos, sin)_k <- normalise((1 - w_k) (cos, sin)_k + w_k c_k / |c_k|).
+// Pose 0 (the current ego pose) keeps its heading. A tracker that, like nuPlan's LQR, takes its
+// curvature from heading differences then follows the sampled path where the sample moves fast
+// enough for its positions to define a direction; at a crawl the sampled headings stay.
+void HeadingsAlongPath(EgoCentricStates* states, const PathHeadingOptions& options, double dt);
 
 // Returns the hook for one planning call (owned by the caller; nullptr = unguided).
 using HookProvider = std::function<SamplerHook*(const PlannerInput& input)>;

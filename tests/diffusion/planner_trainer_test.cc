@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "diffusion/denoiser_trainer.h"
@@ -113,6 +114,61 @@ DenoiserTrainerOptions TinyTraining(const std::string& dir) {
   options.threads = 1;
   options.log_every = 1000;
   return options;
+}
+
+// Poses on a circle of radius 50 m driven at `speed`, with every sampled heading set to 0.
+EgoCentricStates ArcWithZeroHeadings(double speed) {
+  EgoCentricStates states(31, 4);
+  for (int k = 0; k < 31; ++k) {
+    const double a = speed * 0.1 * k / 50.0;
+    states.row(k) << 50.0 * std::sin(a), 50.0 - 50.0 * std::cos(a), 1.0, 0.0;
+  }
+  return states;
+}
+
+TEST(HeadingsAlongPathTest, FastPosesTakeThePathTangent) {
+  EgoCentricStates states = ArcWithZeroHeadings(10.0);
+  HeadingsAlongPath(&states, PathHeadingOptions{}, 0.1);
+  EXPECT_EQ(states(0, 2), 1.0);  // pose 0 is the current pose
+  EXPECT_EQ(states(0, 3), 0.0);
+  for (int k = 1; k < 31; ++k) {
+    const double tangent = 10.0 * 0.1 * k / 50.0;
+    // A central chord over +-2 poses is the tangent exactly on a circle; the one-sided chords at
+    // both ends lag or lead by half their arc angle (<= 2 poses x 0.02 rad).
+    const double tolerance = (k >= 2 && k <= 28) ? 1e-9 : 0.021;
+    EXPECT_NEAR(std::atan2(states(k, 3), states(k, 2)), tangent, tolerance) << "pose " << k;
+    EXPECT_NEAR(std::hypot(states(k, 2), states(k, 3)), 1.0, 1e-12);
+  }
+}
+
+TEST(HeadingsAlongPathTest, SlowPosesKeepTheSampledHeadingAndMidSpeedsBlend) {
+  EgoCentricStates slow = ArcWithZeroHeadings(4.5);  // below min_speed = 5 m/s
+  const EgoCentricStates sampled = slow;
+  HeadingsAlongPath(&slow, PathHeadingOptions{}, 0.1);
+  EXPECT_EQ(slow, sampled);
+
+  EgoCentricStates mid = ArcWithZeroHeadings(6.5);  // halfway between 5 and 8 m/s
+  HeadingsAlongPath(&mid, PathHeadingOptions{}, 0.1);
+  for (int k = 5; k <= 25; k += 10) {
+    const double tangent = 6.5 * 0.1 * k / 50.0;
+    const double heading = std::atan2(mid(k, 3), mid(k, 2));
+    EXPECT_GT(heading, 0.0);
+    EXPECT_LT(heading, tangent);
+    // Chord speed is 6.5 cos(chord angle / 2) ~ 6.5: w ~ 1/2, the bisector of 0 and the tangent.
+    EXPECT_NEAR(heading, 0.5 * tangent, 1e-3);
+  }
+}
+
+TEST(HeadingsAlongPathTest, BadOptionsAreRejectedByName) {
+  DiffusionPlannerOptions options;
+  options.heading = "positions";
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("heading must be model or path"), std::string::npos);
+  options.heading = "path";
+  options.path_heading.full_speed = 1.0;  // below min_speed
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("path_heading"), std::string::npos);
 }
 
 TEST(DenoiserTrainerTest, LossFallsOnARepeatedBatch) {
