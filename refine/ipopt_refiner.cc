@@ -246,6 +246,13 @@ bool IpoptRefinerOptions::IsValid(std::string* error) const {
   }
   if (print_level < 0 || print_level > 12) return fail("print_level must be in 0..12");
   if (mumps_mem_percent < 0) return fail("mumps_mem_percent must be >= 0");
+  if (mumps_scaling != 0 && mumps_scaling != 77 && (mumps_scaling < -2 || mumps_scaling > 8)) {
+    return fail("mumps_scaling must be in -2..8 or 77, got " + std::to_string(mumps_scaling));
+  }
+  if (mumps_pivot_order < 0 || mumps_pivot_order > 7) {
+    return fail("mumps_pivot_order must be in 0..7, got " + std::to_string(mumps_pivot_order));
+  }
+  if (min_refinement_steps < 0) return fail("min_refinement_steps must be >= 0");
   return true;
 }
 
@@ -274,7 +281,10 @@ class IpoptRefiner::Impl {
     options->SetStringValue("linear_solver", o.linear_solver);
     if (o.linear_solver == "mumps") {
       options->SetIntegerValue("mumps_mem_percent", o.mumps_mem_percent);
+      options->SetIntegerValue("mumps_scaling", o.mumps_scaling);
+      options->SetIntegerValue("mumps_pivot_order", o.mumps_pivot_order);
     }
+    options->SetIntegerValue("min_refinement_steps", o.min_refinement_steps);
     options->SetStringValue("derivative_test", o.derivative_test);
     options->SetNumericValue("derivative_test_tol", o.derivative_test_tol);
     options->SetNumericValue("derivative_test_perturbation", o.derivative_test_perturbation);

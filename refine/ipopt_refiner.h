@@ -29,13 +29,24 @@ struct IpoptRefinerOptions {
   std::string hessian = "analytic";   // analytic | limited-memory
   int limited_memory_history = 6;     // L-BFGS pairs
   std::string mu_strategy = "monotone";
-  double mu_init = 1e-2;     // small: the warm start is usually close to the solution
-  double bound_push = 1e-6;  // Ipopt's bound_push and bound_frac
+  double mu_init = 1e-2;  // small: the warm start is usually close to the solution
+  // Ipopt's bound_push and bound_frac. 0.1 rather than "as close to the warm start as possible":
+  // a sample through an obstacle starts infeasible in its clearance rows, and slacks started at
+  // the bounds made the first ~25 iterations crawl at step sizes 1e-8..1e-2 (refine_bench
+  // obstacle: 42 iterations at 1e-6, 14 at 0.1; the clean sample takes 3 either way).
+  double bound_push = 0.1;
   std::string linear_solver = "mumps";
   // MUMPS workspace over its estimate, in percent (Ipopt's default 1000). Small: our KKT systems
   // are small and a 10x workspace is allocated and page-faulted on every factorization (~30% of
   // an obstacle solve, refine_bench); Ipopt grows it by itself when MUMPS asks for more.
   int mumps_mem_percent = 5;
+  // Per-factorization overhead dominates on these small KKT systems (~1000 rows, ~2000
+  // non-zeros): no scaling (instead of MUMPS' automatic choice), AMD ordering, and no iterative
+  // refinement step unless the residual asks for one together cut an obstacle solve by ~1/3
+  // (refine_bench).
+  int mumps_scaling = 0;                 // Ipopt's mumps_scaling (77: MUMPS chooses)
+  int mumps_pivot_order = 0;             // Ipopt's mumps_pivot_order (0: AMD, 7: MUMPS chooses)
+  int min_refinement_steps = 0;          // Ipopt's min_refinement_steps (its default 1)
   std::string derivative_test = "none";  // none | first-order
   double derivative_test_tol = 1e-4;
   double derivative_test_perturbation = 1e-7;
@@ -57,6 +68,9 @@ struct IpoptRefinerOptions {
     v("bound_push", bound_push, "how far Ipopt pushes the warm start into the bounds");
     v("linear_solver", linear_solver, "Ipopt linear solver (mumps in Debian's build)");
     v("mumps_mem_percent", mumps_mem_percent, "MUMPS workspace over its estimate (%)");
+    v("mumps_scaling", mumps_scaling, "MUMPS scaling: 0 none, 77 automatic (Ipopt's default)");
+    v("mumps_pivot_order", mumps_pivot_order, "MUMPS ordering: 0 AMD, 7 automatic");
+    v("min_refinement_steps", min_refinement_steps, "iterative refinement steps per solve");
     v("derivative_test", derivative_test, "none | first-order: Ipopt's derivative checker");
     v("derivative_test_tol", derivative_test_tol, "relative error flagged by the checker");
     v("derivative_test_perturbation", derivative_test_perturbation, "finite-difference step");

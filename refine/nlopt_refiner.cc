@@ -215,6 +215,7 @@ nlopt_result RunNlopt(nlopt_algorithm algorithm, CondensedProblem* problem, nlop
   }
   nlopt_set_ftol_rel(opt, o.ftol_rel);
   nlopt_set_xtol_rel(opt, o.xtol_rel);
+  nlopt_set_ftol_abs(opt, o.ftol_abs);
   nlopt_set_maxeval(opt, std::max(1, max_eval));
   for (size_t j = 0; j < x->size(); ++j) (*x)[j] = std::clamp((*x)[j], lo[j], hi[j]);
   double f = 0.0;
@@ -246,7 +247,9 @@ bool NloptRefinerOptions::IsValid(std::string* error) const {
   if (budget_clock != "wall" && budget_clock != "thread_cpu") {
     return fail("budget_clock must be wall or thread_cpu, not '" + budget_clock + "'");
   }
-  if (!(ftol_rel >= 0.0 && xtol_rel >= 0.0)) return fail("ftol_rel and xtol_rel must be >= 0");
+  if (!(ftol_rel >= 0.0 && xtol_rel >= 0.0 && ftol_abs >= 0.0)) {
+    return fail("ftol_rel, xtol_rel and ftol_abs must be >= 0");
+  }
   if (!(penalty_initial > 0.0 && penalty_growth >= 1.0) || penalty_rounds < 1) {
     return fail("need penalty_initial > 0, penalty_growth >= 1, penalty_rounds >= 1");
   }

@@ -29,6 +29,9 @@ struct NloptRefinerOptions {
   std::string budget_clock = "wall";  // wall | thread_cpu (nlp_refine.h BudgetClock)
   double ftol_rel = 1e-7;
   double xtol_rel = 1e-7;
+  // Absolute objective tolerance: a sample with nothing to fix starts at J ~ 0, where a relative
+  // tolerance never triggers (SLSQP spent its whole 300-evaluation budget there, 30 ms).
+  double ftol_abs = 1e-9;
   double penalty_initial = 100.0;
   double penalty_growth = 10.0;
   int penalty_rounds = 4;
@@ -42,6 +45,7 @@ struct NloptRefinerOptions {
     v("budget_clock", budget_clock, "wall | thread_cpu: the clock of max_time_ms");
     v("ftol_rel", ftol_rel, "relative objective tolerance");
     v("xtol_rel", xtol_rel, "relative step tolerance");
+    v("ftol_abs", ftol_abs, "absolute objective tolerance");
     v("penalty_initial", penalty_initial, "rho_0 of lbfgs_penalty");
     v("penalty_growth", penalty_growth, "rho factor per round");
     v("penalty_rounds", penalty_rounds, "rounds of lbfgs_penalty");

@@ -53,6 +53,9 @@ TEST(IpoptRefinerTest, AvoidsAStaticObstacleOnThePath) {
   const Trajectory ego = result.trajectory.InFrame(scene->input.ego.pose);
   EXPECT_GT(MinClearance(ego, scene->vehicle, obstacles), 0.0);
   EXPECT_LT(result.summary.constraint_violation, 1e-4);
+  // The infeasible warm start does not crawl: 42 iterations with slacks started at the bounds
+  // (bound_push 1e-6), 14 with the default 0.1.
+  EXPECT_LE(result.summary.iterations, 25) << result.summary.BriefReport();
   EXPECT_LT(testing::MaxAbsAccel(result.trajectory), 5.5);
   for (double v : result.trajectory.Speeds()) EXPECT_GT(v, -0.05);
   EXPECT_NEAR(result.trajectory.poses[0].x, scene->input.ego.pose.x, 1e-9);
@@ -149,6 +152,12 @@ TEST(IpoptRefinerTest, DerivativeCheckerCatchesAWrongGradient) {
 TEST(IpoptRefinerTest, BadOptionsThrowAtConstruction) {
   IpoptRefinerOptions options;
   options.derivative_test = "second-order";
+  EXPECT_THROW(IpoptRefiner{options}, std::invalid_argument);
+  options.derivative_test = "none";
+  options.mumps_pivot_order = 9;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("mumps_pivot_order"), std::string::npos) << error;
   EXPECT_THROW(IpoptRefiner{options}, std::invalid_argument);
 }
 

@@ -26,6 +26,9 @@ TEST(NloptRefinerTest, NothingToFixReturnsTheSample) {
     EXPECT_LT((result.trajectory.poses[k].position() - scene->sample.poses[k].position()).norm(),
               0.05);
   }
+  // It stops at once: J ~ 0 at the sample, where only the absolute tolerance can trigger (the
+  // relative ones alone ran SLSQP to its 300-evaluation budget).
+  EXPECT_LE(result.summary.iterations, 30) << result.summary.BriefReport();
 }
 
 TEST(NloptRefinerTest, SlsqpAvoidsAStaticObstacleOnThePath) {
