@@ -185,8 +185,7 @@ double DenoiserTrainer::Step(const std::vector<int>& indices, std::uint64_t step
   }
   net_->train();
   const Batch batch = MakeBatch(train_, train_index_, indices, step_seed, true);
-  const int steps_per_epoch = (num_train_samples() + options_.batch_size - 1) / options_.batch_size;
-  const double lr = LearningRateAt(options_, step_, steps_per_epoch);
+  const double lr = LearningRateAt(options_, step_, steps_per_epoch());
   for (auto& group : optimizer_->param_groups()) {
     static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
   }

@@ -104,6 +104,10 @@ class DenoiserTrainer {
   EpochMetrics Validate(DenoiserNet& net);
 
   int num_train_samples() const { return static_cast<int>(train_index_.size()); }
+  // ceil(train samples / batch size): the last batch of an epoch may be short.
+  int steps_per_epoch() const {
+    return (num_train_samples() + options_.batch_size - 1) / options_.batch_size;
+  }
   DenoiserNet& net() { return net_; }
   DenoiserNet& ema() { return ema_; }
 

@@ -69,7 +69,7 @@ std::vector<EpochMetrics> DenoiserTrainer::Run(const std::string& resolved_confi
   std::ofstream loss_csv(dir + "/loss.csv", std::ios::app);
   std::ofstream val_csv(dir + "/val.csv", std::ios::app);
   const int n = num_train_samples();
-  const int steps_per_epoch = (n + options_.batch_size - 1) / options_.batch_size;
+  const int steps_per_epoch = this->steps_per_epoch();
   const int total_steps = steps_per_epoch * (options_.epochs - start_epoch);
   const Clock::time_point start = Clock::now();
   std::vector<EpochMetrics> metrics;

@@ -37,6 +37,7 @@ std::vector<std::vector<TrackedObject>> PredictObjects(const PlannerInput& input
 struct ProposalPath {
   std::string name;  // e.g. "centerline+1.0"
   Polyline path;
+  double lateral_offset = 0.0;  // m, left positive, from the path it was offset from
   // Per step, the leaders on the path: arc length of the centre, half length, speed along path.
   struct Leader {
     double s = 0.0;

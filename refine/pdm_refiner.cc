@@ -114,7 +114,6 @@ void PdmRefiner::BuildProposals(const RefineRequest& request, int steps,
     double offset;
     bool on_sample;
   };
-  shifted_paths_.clear();
   std::vector<Shift> shifts;
   for (double offset : options_.sample_offsets) shifts.push_back({offset, true});
   if (!centerline.empty()) {
@@ -128,7 +127,7 @@ void PdmRefiner::BuildProposals(const RefineRequest& request, int steps,
     paths_.push_back(
         MakeProposalPath(OffsetName(shift.on_sample ? "sample_path" : "centerline", shift.offset),
                          OffsetPath(base, shift.offset), objects, input, vehicle));
-    shifted_paths_.push_back(shift.offset != 0.0);
+    paths_.back().lateral_offset = shift.offset;
   }
   const bool candidates = options_.include_candidates && request.candidates;
   if (candidates) {
@@ -143,7 +142,7 @@ void PdmRefiner::BuildProposals(const RefineRequest& request, int steps,
     const ProposalPath& path = paths_[i];
     for (double fraction : options_.speed_fractions) {
       Proposal p;
-      p.shifted = i < shifted_paths_.size() && shifted_paths_[i];
+      p.shifted = path.lateral_offset != 0.0;
       char suffix[32];
       std::snprintf(suffix, sizeof(suffix), "@%.1f", fraction);
       p.name = path.name + suffix;

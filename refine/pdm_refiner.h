@@ -131,7 +131,6 @@ class PdmRefiner : public Refiner {
   std::unique_ptr<Map> empty_map_;
   // Per-call state shared by BuildProposals and ScoreProposals.
   std::vector<ProposalPath> paths_;
-  std::vector<bool> shifted_paths_;  // per path: laterally offset
   std::vector<std::vector<TrackedObject>> objects_;
   Polyline centerline_;  // progress is measured along it (the sample path without a route)
 };
