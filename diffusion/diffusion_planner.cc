@@ -41,6 +41,14 @@ void HeadingsAlongPath(EgoCentricStates* states, const PathHeadingOptions& optio
   }
 }
 
+void HoldInsteadOfReversing(EgoCentricStates* states) {
+  for (Eigen::Index k = 1; k < states->rows(); ++k) {
+    const double along = ((*states)(k, 0) - (*states)(k - 1, 0)) * (*states)(k - 1, 2) +
+                         ((*states)(k, 1) - (*states)(k - 1, 1)) * (*states)(k - 1, 3);
+    if (along < 0.0) states->row(k) = states->row(k - 1);
+  }
+}
+
 bool PathHeadingOptions::IsValid(std::string* error) const {
   if (stencil >= 1 && min_speed >= 0 && full_speed > min_speed) return true;
   if (error) *error = "path_heading needs stencil >= 1 and 0 <= min_speed < full_speed";
@@ -135,6 +143,7 @@ Trajectory DiffusionPlanner::Candidate(int s, const PlannerInput& input) const {
       states(p, c) = x[p * 4 + c] * NormalisedState::kStd[c] + NormalisedState::kMean[c];
     }
   }
+  if (!options_.allow_reverse) HoldInsteadOfReversing(&states);
   if (options_.heading == "path") HeadingsAlongPath(&states, options_.path_heading, 0.1);
   return Trajectory::FromEgoCentric(states, input.ego.pose, 0.1, input.time);
 }

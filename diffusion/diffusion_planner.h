@@ -51,6 +51,9 @@ struct DiffusionPlannerOptions {
   // outputs them). docs/diffusion.md has the closed-loop comparison.
   std::string heading = "path";
   PathHeadingOptions path_heading;
+  // false: a pose that would move backwards along the previous pose's heading holds the previous
+  // position instead (HoldInsteadOfReversing); the benchmark has no manoeuvre that reverses.
+  bool allow_reverse = false;
 
   template <typename V>
   void Visit(V& v) {
@@ -64,6 +67,7 @@ struct DiffusionPlannerOptions {
     v("threads", threads, "LibTorch intra-op threads (0 = unchanged)");
     v("heading", heading, "output headings: model (sampled cos / sin) | path (from positions)");
     v("path_heading", path_heading, "heading=path: stencil and blend speeds");
+    v("allow_reverse", allow_reverse, "false: backward steps of the sample hold position");
   }
   bool IsValid(std::string* error) const;
 };
@@ -76,6 +80,12 @@ struct DiffusionPlannerOptions {
 // curvature from heading differences then follows the sampled path where the sample moves fast
 // enough for its positions to define a direction; at a crawl the sampled headings stay.
 void HeadingsAlongPath(EgoCentricStates* states, const PathHeadingOptions& options, double dt);
+
+// For k = 1..T: if (p_k - p_{k-1}) . (cos, sin)(theta_{k-1}) < 0, pose k takes pose k-1's
+// position and heading, so the plan stops where the sample would back up. At a standstill the
+// shipped denoiser samples the first poses up to ~0.2 m behind the ego, which nuPlan's LQR
+// tracks as a steady reverse at -0.2 m/s into the queue behind (val stationary_in_traffic).
+void HoldInsteadOfReversing(EgoCentricStates* states);
 
 // Returns the hook for one planning call (owned by the caller; nullptr = unguided).
 using HookProvider = std::function<SamplerHook*(const PlannerInput& input)>;

@@ -159,6 +159,27 @@ TEST(HeadingsAlongPathTest, SlowPosesKeepTheSampledHeadingAndMidSpeedsBlend) {
   }
 }
 
+TEST(HoldInsteadOfReversingTest, BackwardStepsHoldAndForwardOnesStay) {
+  // At a standstill: back 0.1 m per pose for two poses, then forward 0.3 m per pose.
+  EgoCentricStates states(6, 4);
+  const double x[6] = {0.0, -0.1, -0.2, 0.1, 0.4, 0.7};
+  for (int k = 0; k < 6; ++k) states.row(k) << x[k], 0.01 * k, 1.0, 0.0;
+  const EgoCentricStates sampled = states;
+  HoldInsteadOfReversing(&states);
+  EXPECT_EQ(states.row(1), sampled.row(0));
+  EXPECT_EQ(states.row(2), sampled.row(0));
+  for (int k = 3; k < 6; ++k) EXPECT_EQ(states.row(k), sampled.row(k)) << "pose " << k;
+
+  // Backwards is measured along the previous heading: a sideways step with the heading turned
+  // 90 degrees moves forward.
+  EgoCentricStates turning(2, 4);
+  turning.row(0) << 0.0, 0.0, 0.0, 1.0;
+  turning.row(1) << -0.05, 0.5, 0.0, 1.0;
+  const EgoCentricStates before = turning;
+  HoldInsteadOfReversing(&turning);
+  EXPECT_EQ(turning, before);
+}
+
 TEST(HeadingsAlongPathTest, BadOptionsAreRejectedByName) {
   DiffusionPlannerOptions options;
   options.heading = "positions";
