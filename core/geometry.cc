@@ -30,6 +30,32 @@ bool OnSegment(const Vec2& a, const Vec2& b, const Vec2& c) {
 
 }  // namespace
 
+Aabb Aabb::Of(const std::vector<Vec2>& points, double margin) {
+  Aabb box;
+  if (points.empty()) return box;
+  box.min_x = box.max_x = points[0].x();
+  box.min_y = box.max_y = points[0].y();
+  for (const Vec2& p : points) {
+    box.min_x = std::min(box.min_x, p.x());
+    box.max_x = std::max(box.max_x, p.x());
+    box.min_y = std::min(box.min_y, p.y());
+    box.max_y = std::max(box.max_y, p.y());
+  }
+  box.min_x -= margin;
+  box.min_y -= margin;
+  box.max_x += margin;
+  box.max_y += margin;
+  return box;
+}
+
+Aabb Aabb::Of(const Polygon& polygon) { return Of(polygon, 0.0); }
+
+double Aabb::SquaredDistance(const Vec2& p) const {
+  const double dx = std::max({0.0, min_x - p.x(), p.x() - max_x});
+  const double dy = std::max({0.0, min_y - p.y(), p.y() - max_y});
+  return dx * dx + dy * dy;
+}
+
 double WrapAngle(double angle) {
   double wrapped = std::fmod(angle + kPi, 2.0 * kPi);
   if (wrapped <= 0.0) wrapped += 2.0 * kPi;

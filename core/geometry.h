@@ -34,6 +34,23 @@ Pose2 ToGlobal(const Pose2& frame, const Pose2& local);
 // Moves a pose `distance` metres along its own heading (e.g. rear axle -> box centre).
 Pose2 AdvanceAlongHeading(const Pose2& pose, double distance);
 
+// Axis-aligned bounding box.
+struct Aabb {
+  double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
+  bool Contains(const Vec2& p, double margin = 0.0) const {
+    return p.x() >= min_x - margin && p.x() <= max_x + margin && p.y() >= min_y - margin &&
+           p.y() <= max_y + margin;
+  }
+  bool Overlaps(const Aabb& o, double margin = 0.0) const {
+    return min_x <= o.max_x + margin && o.min_x <= max_x + margin && min_y <= o.max_y + margin &&
+           o.min_y <= max_y + margin;
+  }
+  // Squared distance from p to the box (0 inside or on it).
+  double SquaredDistance(const Vec2& p) const;
+  static Aabb Of(const Polygon& polygon);
+  static Aabb Of(const std::vector<Vec2>& points, double margin);
+};
+
 // A rectangle of `length` along `heading` and `width` across it, centred at `center`.
 struct OrientedBox {
   Vec2 center = Vec2::Zero();

@@ -8,26 +8,6 @@
 
 namespace g2dp {
 
-Aabb Aabb::Of(const std::vector<Vec2>& points, double margin) {
-  Aabb box;
-  if (points.empty()) return box;
-  box.min_x = box.max_x = points[0].x();
-  box.min_y = box.max_y = points[0].y();
-  for (const Vec2& p : points) {
-    box.min_x = std::min(box.min_x, p.x());
-    box.max_x = std::max(box.max_x, p.x());
-    box.min_y = std::min(box.min_y, p.y());
-    box.max_y = std::max(box.max_y, p.y());
-  }
-  box.min_x -= margin;
-  box.min_y -= margin;
-  box.max_x += margin;
-  box.max_y += margin;
-  return box;
-}
-
-Aabb Aabb::Of(const Polygon& polygon) { return Of(polygon, 0.0); }
-
 MapIndex::MapIndex(const Map& map) : map_(&map) {
   lanes_.reserve(map.lanes.size());
   for (const Lane& lane : map.lanes) {

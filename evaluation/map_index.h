@@ -10,21 +10,6 @@
 
 namespace g2dp {
 
-// Axis-aligned bounding box.
-struct Aabb {
-  double min_x = 0.0, min_y = 0.0, max_x = 0.0, max_y = 0.0;
-  bool Contains(const Vec2& p, double margin = 0.0) const {
-    return p.x() >= min_x - margin && p.x() <= max_x + margin && p.y() >= min_y - margin &&
-           p.y() <= max_y + margin;
-  }
-  bool Overlaps(const Aabb& o, double margin = 0.0) const {
-    return min_x <= o.max_x + margin && o.min_x <= max_x + margin && min_y <= o.max_y + margin &&
-           o.min_y <= max_y + margin;
-  }
-  static Aabb Of(const Polygon& polygon);
-  static Aabb Of(const std::vector<Vec2>& points, double margin);
-};
-
 // One lane or lane connector ("route object" in nuPlan's terms), addressed by its index.
 struct LaneEntry {
   int id = -1;

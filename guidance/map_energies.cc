@@ -40,20 +40,25 @@ DrivableAreaEnergy::DrivableAreaEnergy(const EnergyContext& context, const Optio
   const double half_length = context.vehicle.length() / 2.0 + options.inflation;
   const double half_width = context.vehicle.width / 2.0 + options.inflation;
   const double center = context.vehicle.rear_axle_to_center();
+  bounds_.reserve(map_->drivable_area.size());
+  for (const Polygon& polygon : map_->drivable_area) bounds_.push_back(Aabb::Of(polygon));
   corners_ = {Vec2(center + half_length, half_width), Vec2(center - half_length, half_width),
               Vec2(center - half_length, -half_width), Vec2(center + half_length, -half_width)};
 }
 
 double DrivableAreaEnergy::DistanceOutside(const Vec2& point, Vec2* closest) const {
-  for (const Polygon& polygon : map_->drivable_area) {
-    if (Contains(polygon, point)) {
+  const std::vector<Polygon>& polygons = map_->drivable_area;
+  for (size_t i = 0; i < polygons.size(); ++i) {
+    if (bounds_[i].Contains(point, 1e-9) && Contains(polygons[i], point)) {
       *closest = point;
       return 0.0;
     }
   }
   double best = std::numeric_limits<double>::infinity();
   *closest = point;
-  for (const Polygon& polygon : map_->drivable_area) {
+  for (size_t j = 0; j < polygons.size(); ++j) {
+    if (bounds_[j].SquaredDistance(point) >= best) continue;  // no edge of it can be closer
+    const Polygon& polygon = polygons[j];
     const size_t n = polygon.size();
     for (size_t i = 0; i < n; ++i) {
       const Vec2 q = ClosestOnSegment(point, polygon[i], polygon[(i + 1) % n]);

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "core/agent.h"
 #include "core/energy.h"
@@ -41,6 +42,7 @@ class DrivableAreaEnergy : public EnergyTerm {
 
  private:
   std::shared_ptr<const EgoFrameMap> map_;
+  std::vector<Aabb> bounds_;     // parallel to map_->drivable_area: skips far polygons
   std::array<Vec2, 4> corners_;  // body frame, from the rear axle
 };
 

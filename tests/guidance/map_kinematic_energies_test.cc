@@ -1,6 +1,8 @@
 // Known values of the drivable-area, route, speed-limit and comfort terms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "guidance/kinematic_energies.h"
 #include "guidance/map_energies.h"
 #include "tests/guidance/guidance_test_util.h"
@@ -39,6 +41,28 @@ TEST(DrivableAreaEnergyTest, ZeroInsideSquaredDistanceOfCornersOutside) {
               future * 2 * (out + 0.2) * (out + 0.2), 1e-9);
   EXPECT_THROW(DrivableAreaEnergy(EnergyContext{}, DrivableAreaEnergy::Options{}),
                std::invalid_argument);
+}
+
+TEST(DrivableAreaEnergyTest, NearestPolygonWinsWhateverItsPlaceInTheList) {
+  // Polygons are culled by their bounding boxes: the answer must not depend on their order.
+  const Polygon far = {Vec2(50, 50), Vec2(60, 50), Vec2(60, 60), Vec2(50, 60)};
+  const Polygon near = {Vec2(0, 0), Vec2(10, 0), Vec2(10, 4), Vec2(0, 4)};
+  const Polygon tilted = {Vec2(20, -10), Vec2(30, -5), Vec2(28, 0), Vec2(18, -5)};
+  const Vec2 point(5.0, 7.0);  // 3 m above `near`
+  for (int order = 0; order < 3; ++order) {
+    EnergyContext ctx;
+    auto map = std::make_shared<EgoFrameMap>();
+    std::vector<Polygon> polygons = {far, tilted, near};
+    std::rotate(polygons.begin(), polygons.begin() + order, polygons.end());
+    map->drivable_area = polygons;
+    ctx.map = map;
+    DrivableAreaEnergy energy(ctx, DrivableAreaEnergy::Options{});
+    Vec2 closest;
+    EXPECT_NEAR(energy.DistanceOutside(point, &closest), 3.0, 1e-12) << "order " << order;
+    EXPECT_NEAR((closest - Vec2(5.0, 4.0)).norm(), 0.0, 1e-12);
+    EXPECT_EQ(energy.DistanceOutside(Vec2(24.0, -5.0), &closest), 0.0);  // inside `tilted`
+    EXPECT_EQ(closest, Vec2(24.0, -5.0));
+  }
 }
 
 TEST(RouteEnergyTest, SquaredLateralOffsetBeyondTheDeadband) {
