@@ -61,6 +61,7 @@ RefineResult RefinedPlanner::RefineOrFallBack(const Trajectory& sample, const Pl
   RefineRequest request;
   request.sample = &sample;
   request.input = &input;
+  request.previous = previous_.empty() ? nullptr : &previous_;
   std::string error;
   try {
     request.candidates = Candidates(input, sample.size());
@@ -75,6 +76,11 @@ RefineResult RefinedPlanner::RefineOrFallBack(const Trajectory& sample, const Pl
   return ReturnInput(request, refiner_->name(), RefineStatus::kFailed, error);
 }
 
+void RefinedPlanner::Reset(const Scenario& scenario) {
+  planner_->Reset(scenario);
+  previous_ = Trajectory{};
+}
+
 Trajectory RefinedPlanner::Plan(const PlannerInput& input, PlannerReport* report) {
   const Trajectory sample = planner_->Plan(input, report);
   RefineResult result = RefineOrFallBack(sample, input);
@@ -83,6 +89,7 @@ Trajectory RefinedPlanner::Plan(const PlannerInput& input, PlannerReport* report
     if (!report->summary.empty()) report->summary += "; ";
     report->summary += "refine: " + result.summary.BriefReport();
   }
+  previous_ = result.trajectory;
   return std::move(result.trajectory);
 }
 

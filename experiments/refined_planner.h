@@ -52,7 +52,8 @@ class RefinedPlanner : public Planner {
                  RefineEnergyFactory energies = nullptr);
 
   std::string_view name() const override { return name_; }
-  void Reset(const Scenario& scenario) override { planner_->Reset(scenario); }
+  // Also forgets the previous step's result (the refiner's warm start, RefineRequest::previous).
+  void Reset(const Scenario& scenario) override;
   Trajectory Plan(const PlannerInput& input, PlannerReport* report = nullptr) override;
 
   const RefineSummary& last_summary() const { return last_summary_; }
@@ -68,6 +69,7 @@ class RefinedPlanner : public Planner {
   RefineEnergyFactory energies_;
   std::string name_;
   RefineSummary last_summary_;
+  Trajectory previous_;  // what the last Plan call returned; empty after Reset
   std::vector<Trajectory> diffusion_candidates_;
 };
 

@@ -54,8 +54,8 @@ std::vector<ClearanceRow> BuildClearanceRows(const Trajectory& reference,
     const int n = std::min<int>(reference.size(), obstacle.boxes.size());
     for (int k = 1; k < n; ++k) {
       const OrientedBox& box = obstacle.boxes[k];
-      const OrientedBox ego_box = vehicle.BoxAt(reference.poses[k]);
-      if (SignedDistance(ego_box, box) >= options.activation) continue;
+      const Pose2& pose = reference.poses[k];
+      if (SignedDistance(vehicle.BoxAt(pose), box) >= options.activation) continue;
       for (double ego_offset : ego.offsets) {
         for (double agent_offset : agent.offsets) {
           ClearanceRow row;
@@ -63,7 +63,10 @@ std::vector<ClearanceRow> BuildClearanceRows(const Trajectory& reference,
           row.ego_offset = vehicle.rear_axle_to_center() + ego_offset;
           row.obstacle_center = box.center + agent_offset * box.Forward();
           row.min_distance = ego.radius + agent.radius + options.margin;
-          rows.push_back(row);
+          const double gap =
+              std::sqrt(ClearanceValue(row, pose, nullptr) + row.min_distance * row.min_distance) -
+              row.min_distance;
+          if (gap < options.activation) rows.push_back(row);
         }
       }
     }

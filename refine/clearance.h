@@ -54,7 +54,10 @@ struct ClearanceOptions {
 };
 
 // Rows for every pose k >= 1 and obstacle whose SAT distance to the ego box at reference pose k is
-// below `activation`: all ego-disc x agent-disc pairs.
+// below `activation`: the ego-disc x agent-disc pairs whose gap |c_e - c_a| - R at the reference is
+// below `activation` too (the closest pair always is: the discs cover the boxes). A pair farther
+// than that cannot bind unless the solution leaves the reference by more, which the box test
+// already assumes; dropping them halves the rows behind a lead car (its far discs, the ego's rear).
 std::vector<ClearanceRow> BuildClearanceRows(const Trajectory& reference,
                                              const VehicleParameters& vehicle,
                                              const std::vector<PredictedObstacle>& obstacles,

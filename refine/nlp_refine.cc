@@ -117,6 +117,7 @@ RefineResult FinishNlpRefine(const RefineRequest& request, std::string_view refi
     result.summary.energy_breakdown = EnergyBreakdown(request.energies, ego);
   }
   result.summary.solver_status = outcome.solver_status;
+  result.summary.warm_start = nlp.warm_start();
   result.summary.iterations = outcome.iterations;
   result.summary.evaluations = nlp.evaluations();
   result.summary.objective_before = objective_before;

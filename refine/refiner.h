@@ -59,6 +59,7 @@ struct RefineSummary {
   std::string fallback_reason;        // why the input was returned (empty otherwise)
   int derivative_check_errors = -1;   // Ipopt derivative checker errors (-1: not run)
   std::string energy_breakdown;       // per-term energy values at the result, when known
+  std::string warm_start;             // NLP refiners: where the solver started (sample | previous)
 
   // kSuccess, kApproximate, kBudgetExceeded (a refined trajectory came back) or kSkipped.
   bool ok() const;
@@ -84,6 +85,9 @@ struct RefineRequest {
   // All S sampled candidates (global frame), optional; pdm scores them as extra proposals.
   const std::vector<Trajectory>* candidates = nullptr;
   std::vector<WeightedEnergy> energies;  // shared energy terms, evaluated in the ego frame
+  // What this refiner returned on the previous planning step of the same scenario (global frame,
+  // its own start_time), for warm starts; null at a scenario's first step.
+  const Trajectory* previous = nullptr;
 };
 
 class Refiner {

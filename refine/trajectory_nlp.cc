@@ -14,6 +14,25 @@ double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), 
 
 double Excess(double v, double lo, double hi) { return std::max({0.0, lo - v, v - hi}); }
 
+// `previous` at the pose times of `reference`, headings unwrapped; past its last pose it goes on
+// at its last speed along its last heading.
+Trajectory Retimed(const Trajectory& previous, const Trajectory& reference) {
+  Trajectory out = reference;
+  const double end_time = previous.start_time + previous.duration();
+  const int n = previous.size();
+  const Vec2 last_step = previous.poses[n - 1].position() - previous.poses[n - 2].position();
+  const double end_speed = last_step.norm() / previous.dt;
+  for (int k = 0; k < out.size(); ++k) {
+    const double t = reference.start_time + k * reference.dt;
+    Pose2 p = previous.PoseAtTime(t);
+    if (t > end_time) p = AdvanceAlongHeading(previous.poses.back(), end_speed * (t - end_time));
+    if (k > 0)
+      p.heading = out.poses[k - 1].heading + WrapAngle(p.heading - out.poses[k - 1].heading);
+    out.poses[k] = p;
+  }
+  return out;
+}
+
 }  // namespace
 
 bool TrajectoryNlpOptions::IsValid(std::string* error) const {
@@ -57,6 +76,9 @@ NlpScene MakeNlpScene(const RefineRequest& request, const TrajectoryNlpOptions& 
     scene.obstacles = PredictConstantVelocity(input, origin, scene.reference.size(),
                                               scene.reference.dt, options.clearance_range);
   }
+  if (options.warm_start_previous && request.previous && request.previous->size() >= 2) {
+    scene.previous = Retimed(request.previous->InFrame(origin), scene.reference);
+  }
   return scene;
 }
 
@@ -76,12 +98,12 @@ TrajectoryNlp::TrajectoryNlp(const TrajectoryNlpOptions& options, NlpScene scene
   ref_speeds_[0] = scene_.speed;
   SetupBounds();
   SetupJacobianStructure();
-  SetupInitialGuess();
   SetupHessianStructure();
   grad_.assign(num_variables(), 0.0);
   g_.assign(num_constraints(), 0.0);
   jac_.assign(jacobian_nonzeros(), 0.0);
   poses_ = scene_.reference;
+  SetupInitialGuess();
 }
 
 void TrajectoryNlp::SetupBounds() {
@@ -156,27 +178,52 @@ void TrajectoryNlp::SetupJacobianStructure() {
   }
 }
 
-void TrajectoryNlp::SetupInitialGuess() {
+std::vector<double> TrajectoryNlp::GuessFrom(const Trajectory& poses,
+                                             const std::vector<double>& speeds) const {
   const NlpLayout& l = layout_;
-  x_init_.assign(l.num_variables, 0.0);
-  x_init_[l.V(0)] = scene_.speed;
+  std::vector<double> x(l.num_variables, 0.0);
+  x[l.V(0)] = scene_.speed;
   for (int k = 1; k < l.num_poses; ++k) {
-    const Pose2& p = scene_.reference.poses[k];
-    x_init_[l.X(k)] = p.x;
-    x_init_[l.Y(k)] = p.y;
-    x_init_[l.Theta(k)] = p.heading;
-    x_init_[l.V(k)] = Clamp(ref_speeds_[k], x_lo_[l.V(k)], x_hi_[l.V(k)]);
+    const Pose2& p = poses.poses[k];
+    x[l.X(k)] = p.x;
+    x[l.Y(k)] = p.y;
+    x[l.Theta(k)] = p.heading;
+    x[l.V(k)] = Clamp(speeds[k], x_lo_[l.V(k)], x_hi_[l.V(k)]);
   }
   for (int k = 0; k < l.intervals(); ++k) {
-    const double a = (x_init_[l.V(k + 1)] - x_init_[l.V(k)]) / dt_;
-    const double dx = x_init_[l.X(k + 1)] - x_init_[l.X(k)];
-    const double dy = x_init_[l.Y(k + 1)] - x_init_[l.Y(k)];
+    const double a = (x[l.V(k + 1)] - x[l.V(k)]) / dt_;
+    const double dx = x[l.X(k + 1)] - x[l.X(k)];
+    const double dy = x[l.Y(k + 1)] - x[l.Y(k)];
     const double dist = std::hypot(dx, dy);
-    const double dtheta = x_init_[l.Theta(k + 1)] - x_init_[l.Theta(k)];
+    const double dtheta = x[l.Theta(k + 1)] - x[l.Theta(k)];
     const double kappa = dist > 0.05 ? dtheta / dist : 0.0;
-    x_init_[l.A(k)] = Clamp(a, x_lo_[l.A(k)], x_hi_[l.A(k)]);
-    x_init_[l.Kappa(k)] = Clamp(kappa, x_lo_[l.Kappa(k)], x_hi_[l.Kappa(k)]);
+    x[l.A(k)] = Clamp(a, x_lo_[l.A(k)], x_hi_[l.A(k)]);
+    x[l.Kappa(k)] = Clamp(kappa, x_lo_[l.Kappa(k)], x_hi_[l.Kappa(k)]);
   }
+  return x;
+}
+
+void TrajectoryNlp::SetupInitialGuess() {
+  x_init_ = GuessFrom(scene_.reference, ref_speeds_);
+  if (scene_.previous.size() != scene_.reference.size()) return;
+  std::vector<double> speeds = scene_.previous.Speeds();
+  speeds[0] = scene_.speed;
+  std::vector<double> rollout = GuessFrom(scene_.previous, speeds);
+  RolloutStates(rollout.data());
+  if (!Evaluate(x_init_.data())) return;
+  const double sample_merit = WarmStartMerit();
+  if (Evaluate(rollout.data()) && WarmStartMerit() < sample_merit) {
+    x_init_ = std::move(rollout);
+    warm_start_ = "previous";
+  }
+}
+
+double TrajectoryNlp::WarmStartMerit() const {
+  double overlap = 0.0;
+  for (int r = 0; r < layout_.num_clearance; ++r) {
+    overlap = std::max(overlap, -g_[layout_.clearance_offset + r]);
+  }
+  return f_ + kClearancePenalty * overlap;
 }
 
 bool TrajectoryNlp::Evaluate(const double* x) {

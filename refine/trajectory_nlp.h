@@ -62,6 +62,10 @@ struct TrajectoryNlpOptions {
   int ego_discs = 3;
   // Feasibility tolerance for accepting an iterate (max violation of bounds and rows).
   double feasibility_tol = 1e-4;
+  // Also build a warm start from the previous step's result (RefineRequest::previous), shifted
+  // to the current time and rolled out from the current state, and start from whichever of the
+  // two has the lower objective (the MPC practice; the optimum is the same problem's).
+  bool warm_start_previous = true;
 
   template <typename V>
   void Visit(V& v) {
@@ -88,6 +92,8 @@ struct TrajectoryNlpOptions {
     v("clearance_range", clearance_range, "m: agents farther from the ego are ignored");
     v("ego_discs", ego_discs, "discs covering the ego box");
     v("feasibility_tol", feasibility_tol, "max violation of an accepted iterate");
+    v("warm_start_previous", warm_start_previous,
+      "also try the previous step's result (shifted, rolled out) as the warm start");
   }
   bool IsValid(std::string* error) const;
 };
@@ -101,10 +107,14 @@ struct NlpScene {
   VehicleParameters vehicle;
   std::vector<WeightedEnergy> energies;
   std::vector<PredictedObstacle> obstacles;  // ego frame, for clearance rows
+  // The previous step's result at the reference's pose times (ego frame; past its end it goes on
+  // at its last speed and heading); empty when there is none or it is not used.
+  Trajectory previous;
 };
 
 // Builds the scene of a request: sample in the ego frame (cut to max_poses, headings unwrapped),
-// the current speed / acceleration / curvature, constant-velocity obstacles.
+// the current speed / acceleration / curvature, constant-velocity obstacles, and the previous
+// result re-timed to the sample's poses (when warm_start_previous and the request has one).
 NlpScene MakeNlpScene(const RefineRequest& request, const TrajectoryNlpOptions& options);
 
 class TrajectoryNlp {
@@ -123,8 +133,15 @@ class TrajectoryNlp {
   const std::vector<double>& constraint_upper() const { return g_hi_; }
   const std::vector<int>& jacobian_rows() const { return jac_rows_; }
   const std::vector<int>& jacobian_cols() const { return jac_cols_; }
-  // Warm start: the reference poses, speeds from them, controls from their differences (clamped).
+  // Warm start: the reference poses, speeds from them, controls from their differences (clamped);
+  // or, when the scene has a previous result whose rollout (its controls from the current state)
+  // has the lower merit J + kClearancePenalty * (worst clearance-row overlap), that rollout. Only
+  // clearance counts against a start: the sample's dynamics residuals are an artefact of its
+  // parametrisation, but a sample through an obstacle is a worse start than a clear previous
+  // plan. warm_start() says which.
+  static constexpr double kClearancePenalty = 100.0;  // per m^2 of disc-pair overlap
   const std::vector<double>& initial_guess() const { return x_init_; }
+  const char* warm_start() const { return warm_start_; }
 
   // Evaluates everything at x unless x equals the cached point; false when non-finite.
   bool Evaluate(const double* x);
@@ -165,6 +182,10 @@ class TrajectoryNlp {
   void SetupBounds();
   void SetupJacobianStructure();
   void SetupInitialGuess();
+  // The guess from `poses` (states) and `speeds`, controls from their differences (clamped).
+  std::vector<double> GuessFrom(const Trajectory& poses, const std::vector<double>& speeds) const;
+  // J + kClearancePenalty * max(0, -clearance rows) at the cached point.
+  double WarmStartMerit() const;
   void AddObjectiveTerms(const double* x);
   bool AddEnergies(const double* x);
   void FillConstraints(const double* x);
@@ -182,6 +203,7 @@ class TrajectoryNlp {
   double dt_ = 0.1;
   std::vector<double> ref_speeds_;
   std::vector<double> x_lo_, x_hi_, g_lo_, g_hi_, x_init_;
+  const char* warm_start_ = "sample";
   std::vector<int> jac_rows_, jac_cols_;
   std::vector<int> hess_rows_, hess_cols_;
   std::vector<int> hess_slot_;  // per VisitHessian call in order: index into the values

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -109,6 +110,7 @@ class ScriptedRefiner : public Refiner {
   std::string_view name() const override { return "scripted"; }
   RefineResult Refine(const RefineRequest& request) override {
     energies = static_cast<int>(request.energies.size());
+    previous = request.previous ? std::optional<Trajectory>(*request.previous) : std::nullopt;
     candidates = request.candidates ? static_cast<int>(request.candidates->size()) : -1;
     if (!request.energies.empty()) {
       energy_ok = request.energies[0].term->Evaluate(*request.sample, &energy_value, nullptr);
@@ -131,6 +133,7 @@ class ScriptedRefiner : public Refiner {
     return result;
   }
   int energies = -2, candidates = -2;
+  std::optional<Trajectory> previous;  // the request's previous result, if any
   bool energy_ok = false;
   double energy_value = -1.0;
 
@@ -218,6 +221,22 @@ TEST(RefinedPlannerTest, PassesCandidatesAndConfiguredEnergies) {
   unrefined.Plan(f.input, nullptr);
   EXPECT_EQ(seen->candidates, -1);
   EXPECT_EQ(seen->energies, 0);
+}
+
+TEST(RefinedPlannerTest, HandsTheRefinerItsPreviousResultUntilReset) {
+  Fixture f;
+  auto refiner = std::make_unique<ScriptedRefiner>(ScriptedRefiner::Mode::kShift);
+  ScriptedRefiner* seen = refiner.get();
+  RefinedPlanner planner(std::make_unique<ConstantVelocityPlanner>(), std::move(refiner));
+  const Trajectory first = planner.Plan(f.input, nullptr);
+  EXPECT_FALSE(seen->previous.has_value());  // a scenario's first step has none
+  planner.Plan(f.input, nullptr);
+  ASSERT_TRUE(seen->previous.has_value());
+  ASSERT_EQ(seen->previous->size(), first.size());
+  EXPECT_DOUBLE_EQ(seen->previous->poses[5].y, first.poses[5].y);  // the refined one
+  planner.Reset(f.scenario);
+  planner.Plan(f.input, nullptr);
+  EXPECT_FALSE(seen->previous.has_value());
 }
 
 TEST(RefinedPlannerTest, GuidedPlannersHandTheirSamplesToTheRefiner) {

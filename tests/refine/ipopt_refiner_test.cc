@@ -62,6 +62,37 @@ TEST(IpoptRefinerTest, AvoidsAStaticObstacleOnThePath) {
   EXPECT_NEAR(result.trajectory.poses[0].y, scene->input.ego.pose.y, 1e-9);
 }
 
+TEST(IpoptRefinerTest, WarmStartFromThePreviousResultReachesTheSameSolutionFaster) {
+  auto scene = MakeStraightScene(8.0);
+  AddStaticObstacle(scene.get(), 15.0, 0.4);
+  IpoptRefinerOptions options;
+  options.max_time_ms = 20000.0;  // generous: CI machines may be loaded
+  IpoptRefiner refiner(options);
+  const RefineResult first = refiner.Refine(RequestOf(*scene));
+  ASSERT_TRUE(first.summary.ok()) << first.summary.BriefReport();
+  EXPECT_EQ(first.summary.warm_start, "sample");
+  // The same planning step again, with the first result as the previous one.
+  RefineRequest request = RequestOf(*scene);
+  request.previous = &first.trajectory;
+  const RefineResult second = refiner.Refine(request);
+  ASSERT_TRUE(second.summary.ok()) << second.summary.BriefReport();
+  EXPECT_EQ(second.summary.warm_start, "previous");
+  EXPECT_NE(second.summary.BriefReport().find("from previous"), std::string::npos);
+  // It starts next to the first solution (its controls recovered from poses, rolled out).
+  EXPECT_NEAR(second.summary.objective_before, first.summary.objective_after,
+              0.05 * first.summary.objective_after);
+  EXPECT_LE(2 * second.summary.iterations, first.summary.iterations)
+      << first.summary.BriefReport() << " / " << second.summary.BriefReport();
+  EXPECT_NEAR(second.summary.objective_after, first.summary.objective_after,
+              1e-3 * first.summary.objective_after);
+  EXPECT_LT(MaxPoseError(second.trajectory, first.trajectory), 0.05);
+  // Switched off, the previous result is ignored.
+  options.nlp.warm_start_previous = false;
+  const RefineResult cold = IpoptRefiner(options).Refine(request);
+  EXPECT_EQ(cold.summary.warm_start, "sample");
+  EXPECT_EQ(cold.summary.iterations, first.summary.iterations);
+}
+
 TEST(IpoptRefinerTest, EnergyTermAloneMovesThePathAway) {
   auto scene = MakeStraightScene(8.0);
   AddStaticObstacle(scene.get(), 15.0, 0.4);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "tests/refine/refine_test_util.h"
@@ -36,6 +37,95 @@ TEST(DiscCoverTest, DiscsContainTheBoxCorners) {
     EXPECT_LE(best, cover.radius + 1e-9);
   }
   EXPECT_EQ(CoverBox(0.7, 0.7, 3).offsets.size(), 1u);
+}
+
+TEST(ClearanceRowsTest, OnlyDiscPairsWithinTheActivationGapBecomeRows) {
+  // A car 8 m ahead (centre to ego rear axle 8 + 1.461 m, same heading): every pose's box is
+  // within 5 m, but only the pairs near the gap between the ego's front and the car's rear are.
+  auto scene = MakeStraightScene(0.0);
+  AddStaticObstacle(scene.get(), 8.0, 0.0);
+  const std::vector<PredictedObstacle> obstacles = testing::EgoFrameObstacles(*scene);
+  const Trajectory reference = scene->sample.InFrame(scene->input.ego.pose);
+  ClearanceOptions options;
+  const std::vector<ClearanceRow> rows =
+      BuildClearanceRows(reference, scene->vehicle, obstacles, options);
+  const int poses = reference.size() - 1;
+  ASSERT_GT(rows.size(), 0u);
+  EXPECT_LT(rows.size(), static_cast<size_t>(9 * poses));  // some pairs dropped ...
+  bool closest_pair = false;
+  double front_offset = -1e9;
+  for (const ClearanceRow& row : rows) front_offset = std::max(front_offset, row.ego_offset);
+  for (const ClearanceRow& row : rows) {
+    const Pose2& pose = reference.poses[row.pose];
+    const double gap =
+        std::sqrt(ClearanceValue(row, pose, nullptr) + row.min_distance * row.min_distance) -
+        row.min_distance;
+    EXPECT_LT(gap, options.activation);
+    // ... and the ego's front disc against the car's rear disc (the binding pair) is kept.
+    if (row.pose == 1 && row.ego_offset == front_offset && row.obstacle_center.x() < 8.0) {
+      closest_pair = true;
+    }
+  }
+  EXPECT_TRUE(closest_pair);
+  options.activation = 100.0;  // every pair of every pose
+  EXPECT_EQ(BuildClearanceRows(reference, scene->vehicle, obstacles, options).size(),
+            static_cast<size_t>(9 * poses));
+}
+
+TEST(TrajectoryNlpTest, PreviousResultIsRetimedToTheSamplesPoses) {
+  auto scene = MakeStraightScene(5.0);
+  RefineRequest request = RequestOf(*scene);
+  // The previous result started one step (0.1 s) earlier, 0.5 m behind, along the same line.
+  Trajectory previous = scene->sample;
+  previous.start_time = scene->sample.start_time - 0.1;
+  for (Pose2& p : previous.poses) p = AdvanceAlongHeading(p, -0.5);
+  request.previous = &previous;
+  TrajectoryNlpOptions options;
+  const NlpScene nlp_scene = MakeNlpScene(request, options);
+  ASSERT_EQ(nlp_scene.previous.size(), nlp_scene.reference.size());
+  // Pose k of the retimed result is its pose k + 1; past its end it goes on at 5 m/s.
+  for (int k = 0; k < nlp_scene.previous.size(); ++k) {
+    EXPECT_NEAR(nlp_scene.previous.poses[k].x, 0.5 * k, 1e-9) << k;
+    EXPECT_NEAR(nlp_scene.previous.poses[k].y, 0.0, 1e-9) << k;
+  }
+  options.warm_start_previous = false;
+  EXPECT_TRUE(MakeNlpScene(request, options).previous.empty());
+}
+
+TEST(TrajectoryNlpTest, WarmStartKeepsTheLowerObjectiveOfSampleAndPrevious) {
+  auto scene = MakeStraightScene(5.0);
+  RefineRequest request = RequestOf(*scene);
+  TrajectoryNlpOptions options;
+  {
+    TrajectoryNlp nlp(options, MakeNlpScene(request, options));
+    EXPECT_STREQ(nlp.warm_start(), "sample");  // no previous result
+  }
+  // A previous result that swerves 3 m to the left: worse than the (exact) sample.
+  Trajectory swerve = scene->sample;
+  for (int k = 0; k < swerve.size(); ++k) {
+    const Pose2 p = swerve.poses[k];
+    swerve.poses[k] = ToGlobal(scene->input.ego.pose,
+                               Pose2{ToLocal(scene->input.ego.pose, p).x, 3.0 * k / 30.0, 0.1});
+  }
+  request.previous = &swerve;
+  {
+    TrajectoryNlp nlp(options, MakeNlpScene(request, options));
+    EXPECT_STREQ(nlp.warm_start(), "sample");
+  }
+  // A jittery sample with the clean line as the previous result: the previous one wins, and its
+  // rollout satisfies the dynamics exactly.
+  Trajectory clean = scene->sample;
+  for (int k = 1; k < scene->sample.size(); ++k) {
+    scene->sample.poses[k].y += 0.05 * ((k % 2) ? 1.0 : -1.0);
+  }
+  request = RequestOf(*scene);
+  request.previous = &clean;
+  TrajectoryNlp nlp(options, MakeNlpScene(request, options));
+  EXPECT_STREQ(nlp.warm_start(), "previous");
+  ASSERT_TRUE(nlp.Evaluate(nlp.initial_guess().data()));
+  for (int r = 0; r < 4 * nlp.layout().intervals(); ++r) {
+    EXPECT_NEAR(nlp.constraints()[nlp.layout().dynamics_offset + r], 0.0, 1e-9);
+  }
 }
 
 TEST(TrajectoryNlpTest, GradientAndJacobianMatchFiniteDifferences) {
