@@ -9,6 +9,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -127,6 +128,15 @@ void BM_NloptSlsqpObstacle(benchmark::State& s) { RunRefiner(s, kNloptSlsqp, tru
 void BM_NloptPenaltyClean(benchmark::State& s) { RunRefiner(s, kNloptPenalty, false); }
 void BM_NloptPenaltyObstacle(benchmark::State& s) { RunRefiner(s, kNloptPenalty, true); }
 
+// Any refiner config, from the environment (for trying options without rebuilding):
+//   G2DP_REFINER='{type: ipopt, ipopt: {tol: 1e-3}}' refine_bench --benchmark_filter=Custom
+std::string CustomRefiner() {
+  const char* yaml = std::getenv("G2DP_REFINER");
+  return yaml ? yaml : kIpopt;
+}
+void BM_CustomClean(benchmark::State& s) { RunRefiner(s, CustomRefiner(), false); }
+void BM_CustomObstacle(benchmark::State& s) { RunRefiner(s, CustomRefiner(), true); }
+
 void BM_PdmClean(benchmark::State& s) { RunRefiner(s, kPdm, false); }
 void BM_PdmObstacle(benchmark::State& s) { RunRefiner(s, kPdm, true); }
 
@@ -140,6 +150,8 @@ BENCHMARK(BM_NloptSlsqpClean)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NloptSlsqpObstacle)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NloptPenaltyClean)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NloptPenaltyObstacle)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CustomClean)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CustomObstacle)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace g2dp
