@@ -36,6 +36,7 @@ class CondensedProblem {
       if (nlp->variable_upper()[i] < TrajectoryNlp::kInfinity) state_rows_.push_back({i, true});
       if (nlp->variable_lower()[i] > -TrajectoryNlp::kInfinity) state_rows_.push_back({i, false});
     }
+    scale_.assign(nu_, 1.0);
     entries_of_row_.resize(nlp->num_constraints());
     for (int e = 0; e < nlp->jacobian_nonzeros(); ++e) {
       entries_of_row_[nlp->jacobian_rows()[e]].push_back(e);
@@ -45,17 +46,32 @@ class CondensedProblem {
   int n() const { return nu_; }
   int num_ineq() const { return static_cast<int>(rows_.size() + state_rows_.size()); }
 
+  // NLopt's variables become z = u / d with d_j = 1 / sqrt(H_jj) (TrajectoryNlp::
+  // ControlCurvature at the warm start), so that the objective's curvature is ~1 along every
+  // variable: quasi-Newton methods start from the identity, and the controls' curvatures differ
+  // by four orders of magnitude (an early curvature moves every later pose, a late one almost
+  // nothing).
+  void ScaleByCurvature() {
+    std::vector<double> lo, hi, u0;
+    Bounds(&lo, &hi, &u0);
+    if (!Evaluate(u0.data())) return;
+    const std::vector<double> h = nlp_->ControlCurvature(sensitivity_);
+    for (int j = 0; j < nu_; ++j) scale_[j] = 1.0 / std::sqrt(std::max(h[j], 1e-6));
+  }
+
+  // Bounds and warm start of NLopt's variables z.
   void Bounds(std::vector<double>* lo, std::vector<double>* hi, std::vector<double>* x0) const {
     const int offset = nlp_->layout().control_offset;
     for (int j = 0; j < nu_; ++j) {
-      lo->push_back(nlp_->variable_lower()[offset + j]);
-      hi->push_back(nlp_->variable_upper()[offset + j]);
-      x0->push_back(nlp_->initial_guess()[offset + j]);
+      lo->push_back(nlp_->variable_lower()[offset + j] / scale_[j]);
+      hi->push_back(nlp_->variable_upper()[offset + j] / scale_[j]);
+      x0->push_back(nlp_->initial_guess()[offset + j] / scale_[j]);
     }
   }
-  // The full, rolled-out variable vector of controls u.
-  const std::vector<double>& Full(const double* u) {
-    std::copy(u, u + nu_, full_.begin() + nlp_->layout().control_offset);
+  // The full, rolled-out variable vector of NLopt's variables z (controls u = d z).
+  const std::vector<double>& Full(const double* z) {
+    double* u = &full_[nlp_->layout().control_offset];
+    for (int j = 0; j < nu_; ++j) u[j] = scale_[j] * z[j];
     nlp_->RolloutStates(full_.data());
     return full_;
   }
@@ -77,15 +93,54 @@ class CondensedProblem {
     return ok;
   }
 
-  double Objective(const double* u, double* grad) {
-    if (!Evaluate(u)) return HUGE_VAL;
-    if (grad) ReducedGradient(nlp_->gradient().data(), grad);
+  double Objective(const double* z, double* grad) {
+    if (!Evaluate(z)) return HUGE_VAL;
+    if (grad) {
+      ReducedGradient(nlp_->gradient().data(), grad);
+      ToScaled(grad);
+    }
     return nlp_->objective();
   }
 
-  // Inequalities c(u) <= 0, dense row-major Jacobian.
-  void Rows(double* result, const double* u, double* grad) {
-    const bool ok = Evaluate(u);
+  // Inequalities c(z) <= 0, dense row-major Jacobian (in z).
+  void Rows(double* result, const double* z, double* grad) {
+    const bool ok = Evaluate(z);
+    RowsInControls(ok, result, grad);
+    if (grad) {
+      for (int i = 0; i < num_ineq(); ++i) ToScaled(grad + static_cast<size_t>(i) * nu_);
+    }
+  }
+
+  // P(z) = J + rho/2 sum e^2 over the inequalities (e = max(0, c)).
+  double Penalty(const double* z, double* grad, double rho) {
+    if (!Evaluate(z)) return HUGE_VAL;
+    values_.resize(num_ineq());
+    jac_.resize(static_cast<size_t>(num_ineq()) * nu_);
+    RowsInControls(true, values_.data(), grad ? jac_.data() : nullptr);
+    double p = nlp_->objective();
+    if (grad) ReducedGradient(nlp_->gradient().data(), grad);
+    for (int i = 0; i < num_ineq(); ++i) {
+      const double e = std::max(0.0, values_[i]);
+      p += 0.5 * rho * e * e;
+      if (grad && e > 0.0) {
+        for (int j = 0; j < nu_; ++j) grad[j] += rho * e * jac_[static_cast<size_t>(i) * nu_ + j];
+      }
+    }
+    if (grad) ToScaled(grad);
+    return p;
+  }
+
+ private:
+  struct Row {
+    int index;
+    bool upper;
+  };
+  // A gradient in u to one in z: dF/dz_j = d_j dF/du_j.
+  void ToScaled(double* grad) const {
+    for (int j = 0; j < nu_; ++j) grad[j] *= scale_[j];
+  }
+  // The inequalities at the evaluated point and their gradients in u.
+  void RowsInControls(bool ok, double* result, double* grad) {
     if (grad) std::fill(grad, grad + static_cast<size_t>(num_ineq()) * nu_, 0.0);
     const auto& g = nlp_->constraints();
     int i = 0;
@@ -110,29 +165,6 @@ class CondensedProblem {
     }
   }
 
-  // P(u) = J + rho/2 sum e^2 over the inequalities (e = max(0, c)).
-  double Penalty(const double* u, double* grad, double rho) {
-    if (!Evaluate(u)) return HUGE_VAL;
-    values_.resize(num_ineq());
-    jac_.resize(static_cast<size_t>(num_ineq()) * nu_);
-    Rows(values_.data(), u, grad ? jac_.data() : nullptr);
-    double p = nlp_->objective();
-    if (grad) ReducedGradient(nlp_->gradient().data(), grad);
-    for (int i = 0; i < num_ineq(); ++i) {
-      const double e = std::max(0.0, values_[i]);
-      p += 0.5 * rho * e * e;
-      if (grad && e > 0.0) {
-        for (int j = 0; j < nu_; ++j) grad[j] += rho * e * jac_[static_cast<size_t>(i) * nu_ + j];
-      }
-    }
-    return p;
-  }
-
- private:
-  struct Row {
-    int index;
-    bool upper;
-  };
   // out += value * d(variable col)/du.
   void AddColumn(int col, double value, double* out) const {
     const int j = full_to_free_[col];
@@ -160,6 +192,7 @@ class CondensedProblem {
   std::vector<Row> rows_, state_rows_;
   std::vector<std::vector<int>> entries_of_row_;
   std::vector<double> sensitivity_, values_, jac_;
+  std::vector<double> scale_;  // d: u = d z
 };
 
 struct PenaltyData {
@@ -263,6 +296,7 @@ NloptRefiner::NloptRefiner(const NloptRefinerOptions& options) : options_(option
 
 NlpSolveOutcome NloptRefiner::Solve(TrajectoryNlp* nlp, const RefineBudget& budget) const {
   CondensedProblem problem(nlp, &budget);
+  if (options_.scale_controls) problem.ScaleByCurvature();
   std::vector<double> lo, hi, x;
   problem.Bounds(&lo, &hi, &x);
   nlopt_result code = NLOPT_FAILURE;

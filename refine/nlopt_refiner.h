@@ -27,11 +27,16 @@ struct NloptRefinerOptions {
   int max_eval = 300;                 // objective evaluations (all rounds together)
   double max_time_ms = 50.0;          // time budget per call on budget_clock
   std::string budget_clock = "wall";  // wall | thread_cpu (nlp_refine.h BudgetClock)
-  double ftol_rel = 1e-7;
-  double xtol_rel = 1e-7;
+  // 1e-4 (was 1e-7): around refine_bench's obstacle SLSQP stops after 19 evaluations instead of
+  // 34 at an objective 0.03% above the optimum (79.611 against 79.586).
+  double ftol_rel = 1e-4;
+  double xtol_rel = 1e-4;
   // Absolute objective tolerance: a sample with nothing to fix starts at J ~ 0, where a relative
   // tolerance never triggers (SLSQP spent its whole 300-evaluation budget there, 30 ms).
   double ftol_abs = 1e-9;
+  // NLopt's variables are the controls scaled to unit objective curvature (nlopt_refiner.cc
+  // CondensedProblem::ScaleByCurvature); false: the controls themselves.
+  bool scale_controls = true;
   double penalty_initial = 100.0;
   double penalty_growth = 10.0;
   int penalty_rounds = 4;
@@ -46,6 +51,7 @@ struct NloptRefinerOptions {
     v("ftol_rel", ftol_rel, "relative objective tolerance");
     v("xtol_rel", xtol_rel, "relative step tolerance");
     v("ftol_abs", ftol_abs, "absolute objective tolerance");
+    v("scale_controls", scale_controls, "scale the controls to unit objective curvature");
     v("penalty_initial", penalty_initial, "rho_0 of lbfgs_penalty");
     v("penalty_growth", penalty_growth, "rho factor per round");
     v("penalty_rounds", penalty_rounds, "rounds of lbfgs_penalty");

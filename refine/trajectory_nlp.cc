@@ -427,6 +427,29 @@ void TrajectoryNlp::StateSensitivity(std::vector<double>* sensitivity) const {
   }
 }
 
+std::vector<double> TrajectoryNlp::ControlCurvature(const std::vector<double>& sensitivity) const {
+  const NlpLayout& l = layout_;
+  const TrajectoryNlpOptions& o = options_;
+  const int nu = 2 * l.intervals();
+  std::vector<double> h(nu, 0.0);
+  const double w_state[4] = {o.position_weight, o.position_weight, o.heading_weight,
+                             o.speed_weight};
+  for (int k = 1; k < l.num_poses; ++k) {
+    for (int d = 0; d < 4; ++d) {
+      const double* row = &sensitivity[static_cast<size_t>(4 * k + d) * nu];
+      for (int j = 0; j < nu; ++j) h[j] += 2.0 * w_state[d] * row[j] * row[j];
+    }
+  }
+  const double inv_dt2 = 1.0 / (dt_ * dt_);
+  for (int k = 0; k < l.intervals(); ++k) {
+    const double uses = k + 1 < l.intervals() ? 2.0 : 1.0;  // rate rows k and k + 1
+    const double v = x_cached_.empty() ? scene_.speed : x_cached_[l.V(k)];
+    h[2 * k] += 2.0 * (o.accel_weight + uses * o.jerk_weight * inv_dt2);
+    h[2 * k + 1] += 2.0 * uses * (o.curvature_rate_weight + o.yaw_accel_weight * v * v) * inv_dt2;
+  }
+  return h;
+}
+
 Trajectory TrajectoryNlp::ToTrajectory(const double* x) const {
   Trajectory out;
   out.dt = scene_.reference.dt;

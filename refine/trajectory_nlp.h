@@ -174,6 +174,13 @@ class TrajectoryNlp {
   // forward recursion S_{k+1} = A_k S_k + B_k E_k with A_k = df/ds_k, B_k = df/du_k, S_0 = 0.
   void StateSensitivity(std::vector<double>* sensitivity) const;
 
+  // Diagonal of the Gauss-Newton Hessian of the objective's quadratic terms in the controls at the
+  // cached (rolled-out) point, for scaling the condensed problem:
+  //   H_jj = 2 sum_k [w_p (S_xk,j^2 + S_yk,j^2) + w_h S_thk,j^2 + w_v S_vk,j^2] + the control
+  //   terms' own diagonal (w_a, w_j / dt^2 for both jerks a_j enters, w_kr / dt^2 likewise,
+  //   w_ya v_j^2 / dt^2), with `sensitivity` = StateSensitivity(). Energy terms are left out.
+  std::vector<double> ControlCurvature(const std::vector<double>& sensitivity) const;
+
   // Ego-frame poses of x (N poses, dt of the reference).
   Trajectory ToTrajectory(const double* x) const;
   const NlpScene& scene() const { return scene_; }

@@ -48,6 +48,31 @@ TEST(NloptRefinerTest, SlsqpAvoidsAStaticObstacleOnThePath) {
   EXPECT_LT(testing::MaxAbsAccel(result.trajectory), 5.5);
 }
 
+TEST(NloptRefinerTest, CurvatureScalingReachesTheSameOptimumInFewerEvaluations) {
+  auto scene = MakeStraightScene(8.0);
+  AddStaticObstacle(scene.get(), 15.0, 0.4);
+  NloptRefinerOptions options;
+  options.max_time_ms = 20000.0;  // generous: CI machines may be loaded
+  options.max_eval = 2000;
+  const RefineResult defaults = NloptRefiner(options).Refine(RequestOf(*scene));
+  options.ftol_rel = options.xtol_rel = 1e-7;  // both to the optimum
+  const RefineResult scaled = NloptRefiner(options).Refine(RequestOf(*scene));
+  options.scale_controls = false;
+  const RefineResult plain = NloptRefiner(options).Refine(RequestOf(*scene));
+  ASSERT_TRUE(scaled.summary.ok()) << scaled.summary.BriefReport();
+  ASSERT_TRUE(plain.summary.ok()) << plain.summary.BriefReport();
+  // refine_bench: 34 evaluations against 120, both at J = 79.59.
+  EXPECT_LE(2 * scaled.summary.iterations, plain.summary.iterations)
+      << scaled.summary.BriefReport() << " / " << plain.summary.BriefReport();
+  EXPECT_NEAR(scaled.summary.objective_after, plain.summary.objective_after,
+              1e-3 * plain.summary.objective_after);
+  // The default tolerances (1e-4) stop earlier, within 0.1% of that optimum.
+  ASSERT_TRUE(defaults.summary.ok()) << defaults.summary.BriefReport();
+  EXPECT_LT(defaults.summary.iterations, scaled.summary.iterations);
+  EXPECT_NEAR(defaults.summary.objective_after, plain.summary.objective_after,
+              1e-3 * plain.summary.objective_after);
+}
+
 TEST(NloptRefinerTest, PenaltyFormEitherSatisfiesTheRowsOrSaysSo) {
   auto scene = MakeStraightScene(8.0);
   AddStaticObstacle(scene.get(), 15.0, 0.4);

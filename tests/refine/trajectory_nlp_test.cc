@@ -128,6 +128,37 @@ TEST(TrajectoryNlpTest, WarmStartKeepsTheLowerObjectiveOfSampleAndPrevious) {
   }
 }
 
+TEST(TrajectoryNlpTest, ControlCurvatureIsTheHessianDiagonalAtAZeroResidualSample) {
+  // At an exactly feasible sample every residual of J is zero, so the Gauss-Newton diagonal is
+  // the Hessian's: compare with second differences of J along each control, states rolled out.
+  auto scene = MakeStraightScene(6.0);
+  RefineRequest request = RequestOf(*scene);
+  TrajectoryNlpOptions options;
+  options.speed_weight = 0.3;
+  TrajectoryNlp nlp(options, MakeNlpScene(request, options));
+  std::vector<double> x = nlp.initial_guess();
+  nlp.RolloutStates(x.data());
+  ASSERT_TRUE(nlp.Evaluate(x.data()));
+  ASSERT_LT(nlp.objective(), 1e-12);
+  std::vector<double> sensitivity;
+  nlp.StateSensitivity(&sensitivity);
+  const std::vector<double> h = nlp.ControlCurvature(sensitivity);
+  const int offset = nlp.layout().control_offset;
+  auto objective_at = [&](int j, double step) {
+    std::vector<double> y = x;
+    y[offset + j] += step;
+    nlp.RolloutStates(y.data());
+    EXPECT_TRUE(nlp.Evaluate(y.data()));
+    return nlp.objective();
+  };
+  for (int j : {0, 1, 10, 31, 57, 58, 59}) {
+    const double step = 1e-4;
+    const double second =
+        (objective_at(j, step) - 2.0 * 0.0 + objective_at(j, -step)) / (step * step);  // J(u0) = 0
+    EXPECT_NEAR(h[j], second, 1e-3 * second) << "control " << j;
+  }
+}
+
 TEST(TrajectoryNlpTest, GradientAndJacobianMatchFiniteDifferences) {
   auto scene = MakeStraightScene(6.0);
   AddStaticObstacle(scene.get(), 12.0, 0.8);
