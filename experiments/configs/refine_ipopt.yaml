@@ -18,7 +18,7 @@ refiner:
     nlp:
       max_poses: 31
       position_weight: 1.0
-      heading_weight: 1.0
+      heading_weight: 30.0    # the LQR steers by the headings: see trajectory_nlp.h
       jerk_weight: 0.01
       yaw_accel_weight: 0.1
       energy_scale: 1.0

@@ -161,6 +161,10 @@ TEST(IpoptRefinerTest, DerivativeCheckerPassesOnTheNlp) {
   request.energies.push_back({&energy, 1.0});
   IpoptRefinerOptions options;
   options.derivative_test = "first-order";
+  // Forward differences err by ~w_h h on the heading entries (curvature 2 w_h = 60 with the
+  // default w_h = 30), a few 1e-4 relative on the small ones; a wrong derivative is off by far
+  // more (the test below: 50 %).
+  options.derivative_test_tol = 1e-3;
   options.max_iter = 0;
   IpoptRefiner refiner(options);
   const RefineResult result = refiner.Refine(request);
