@@ -206,9 +206,7 @@ std::vector<double> TrajectoryNlp::GuessFrom(const Trajectory& poses,
 void TrajectoryNlp::SetupInitialGuess() {
   x_init_ = GuessFrom(scene_.reference, ref_speeds_);
   if (scene_.previous.size() != scene_.reference.size()) return;
-  std::vector<double> speeds = scene_.previous.Speeds();
-  speeds[0] = scene_.speed;
-  std::vector<double> rollout = GuessFrom(scene_.previous, speeds);
+  std::vector<double> rollout = GuessFrom(scene_.previous, scene_.previous.Speeds());
   RolloutStates(rollout.data());
   if (!Evaluate(x_init_.data())) return;
   const double sample_merit = WarmStartMerit();

@@ -192,7 +192,8 @@ class TrajectoryNlp {
   void SetupBounds();
   void SetupJacobianStructure();
   void SetupInitialGuess();
-  // The guess from `poses` (states) and `speeds`, controls from their differences (clamped).
+  // The guess from `poses` (states) and `speeds` (speeds[0] unused: v_0 is the current speed),
+  // controls from their differences (clamped).
   std::vector<double> GuessFrom(const Trajectory& poses, const std::vector<double>& speeds) const;
   // J + kClearancePenalty * max(0, -clearance rows) at the cached point.
   double WarmStartMerit() const;
