@@ -1,6 +1,7 @@
 #include "tests/experiments/guided_test_util.h"
 
 #include <torch/torch.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -15,7 +16,9 @@
 namespace g2dp::guided_testing {
 
 std::string TempDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / name;
+  // ctest runs each test in its own process, several at once: the pid keeps them apart.
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / (name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
@@ -52,6 +55,8 @@ const Checkpoints& SharedCheckpoints() {
   static const Checkpoints* checkpoints = [] {
     const std::string root = TempDir("g2dp_guided");
     auto* c = new Checkpoints{root + "/denoiser", root + "/dagger", root + "/unet"};
+    static const std::string removed_at_exit = root;
+    std::atexit([] { std::filesystem::remove_all(removed_at_exit); });
     WriteRandomDenoiser(c->denoiser, true, 1);
     WriteRandomDenoiser(c->dagger, false, 2);
     WriteRandomUNet(c->unet, 3);

@@ -11,7 +11,8 @@
 
 namespace g2dp::guided_testing {
 
-// A fresh folder under the system temp dir (removed and recreated).
+// A fresh folder <temp>/<name>_<pid> (removed and recreated): ctest runs tests as parallel
+// processes, so a folder without the pid would be rewritten under another test's feet.
 std::string TempDir(const std::string& name);
 
 // A small randomly initialised DenoiserNet (hidden 32, 1 decoder layer) saved with
@@ -22,7 +23,8 @@ void WriteRandomDenoiser(const std::string& dir, bool history, int seed);
 // around the ego, written as `g2dp train occupancy` would (config.yaml + model.pt).
 void WriteRandomUNet(const std::string& dir, int seed);
 
-// Checkpoints shared by the tests of one process: <temp>/g2dp_guided/{denoiser, dagger, unet}.
+// Checkpoints shared by the tests of one process: <temp>/g2dp_guided_<pid>/{denoiser, dagger,
+// unet}, removed when the process exits.
 struct Checkpoints {
   std::string denoiser, dagger, unet;
 };
