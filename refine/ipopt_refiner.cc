@@ -288,7 +288,8 @@ class IpoptRefiner::Impl {
     options->SetStringValue("derivative_test", o.derivative_test);
     options->SetNumericValue("derivative_test_tol", o.derivative_test_tol);
     options->SetNumericValue("derivative_test_perturbation", o.derivative_test_perturbation);
-    if (app_->Initialize() != Ipopt::Solve_Succeeded) {
+    // An empty file name: Ipopt would otherwise read ./ipopt.opt wherever the simulation runs.
+    if (app_->Initialize(std::string()) != Ipopt::Solve_Succeeded) {
       throw std::invalid_argument("ipopt refiner: Ipopt failed to initialise (check options)");
     }
     if (o.derivative_test != "none") {

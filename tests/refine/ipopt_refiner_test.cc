@@ -4,8 +4,11 @@
 #include "refine/ipopt_refiner.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "tests/refine/refine_test_util.h"
 
@@ -141,6 +144,24 @@ TEST(IpoptRefinerTest, IterationBudgetIsRespected) {
               result.summary.status == RefineStatus::kFailed)
       << result.summary.BriefReport();
   EXPECT_EQ(result.summary.solver_status, "Maximum_Iterations_Exceeded");
+}
+
+TEST(IpoptRefinerTest, AnIpoptOptFileInTheWorkingDirectoryIsIgnored) {
+  namespace fs = std::filesystem;
+  const fs::path previous = fs::current_path();
+  const fs::path dir = fs::temp_directory_path() / ("g2dp_ipopt_opt_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "ipopt.opt") << "max_iter 1\n";
+  fs::current_path(dir);
+  auto scene = MakeStraightScene(8.0);
+  AddStaticObstacle(scene.get(), 15.0, 0.4);
+  IpoptRefinerOptions options;
+  options.max_time_ms = 20000.0;
+  const RefineResult result = IpoptRefiner(options).Refine(RequestOf(*scene));
+  fs::current_path(previous);
+  fs::remove_all(dir);
+  EXPECT_GT(result.summary.iterations, 1) << result.summary.BriefReport();
+  EXPECT_EQ(result.summary.status, RefineStatus::kSuccess) << result.summary.BriefReport();
 }
 
 TEST(IpoptRefinerTest, InvalidRequestIsReportedNotThrown) {
