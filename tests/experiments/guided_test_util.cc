@@ -53,10 +53,9 @@ void WriteRandomUNet(const std::string& dir, int seed) {
 
 const Checkpoints& SharedCheckpoints() {
   static const Checkpoints* checkpoints = [] {
-    const std::string root = TempDir("g2dp_guided");
+    static const std::string root = TempDir("g2dp_guided");
+    std::atexit([] { std::filesystem::remove_all(root); });
     auto* c = new Checkpoints{root + "/denoiser", root + "/dagger", root + "/unet"};
-    static const std::string removed_at_exit = root;
-    std::atexit([] { std::filesystem::remove_all(removed_at_exit); });
     WriteRandomDenoiser(c->denoiser, true, 1);
     WriteRandomDenoiser(c->dagger, false, 2);
     WriteRandomUNet(c->unet, 3);

@@ -1,6 +1,7 @@
 // The ipopt refiner: the sample comes back when nothing needs fixing, a static obstacle on the
 // path is avoided with a feasible trajectory, infeasible bounds return the input with kFailed,
-// the budget is respected, and Ipopt's derivative checker passes (and catches a wrong gradient).
+// the budget is respected, an ipopt.opt in the working directory is ignored, and Ipopt's
+// derivative checker passes (and catches a wrong gradient).
 #include "refine/ipopt_refiner.h"
 
 #include <gtest/gtest.h>
