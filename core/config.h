@@ -35,6 +35,10 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// base <- overlay: maps merged key by key (recursively), anything else replaced by the overlay;
+// a null overlay keeps base. Returns a deep copy; neither input is modified.
+YAML::Node MergeYaml(const YAML::Node& base, const YAML::Node& overlay);
+
 // A YAML subtree with the dotted path that leads to it and the source it came from.
 class ConfigNode {
  public:

@@ -1,4 +1,4 @@
-// Energy composition, the quadratic tracking term and the gradient checker (see energy.h).
+// Energy composition and the gradient checker (see energy.h).
 #include "core/energy.h"
 
 #include <algorithm>
@@ -20,17 +20,6 @@ bool AllFinite(const Trajectory& x) {
 double& Component(Pose2& pose, int c) { return c == 0 ? pose.x : (c == 1 ? pose.y : pose.heading); }
 
 }  // namespace
-
-bool WaypointEnergy::Evaluate(const Trajectory& x, double* value, TrajectoryGradient* grad) const {
-  if (!AllFinite(x)) return false;
-  if (grad) grad->resize(x.size(), 3);
-  double sum = 0.0;
-  for (int k = 0; k < x.size(); ++k) {
-    sum += ValueAtWaypoint(k, x.poses[k], grad ? grad->row(k).data() : nullptr);
-  }
-  *value = sum;
-  return std::isfinite(sum) && (!grad || grad->allFinite());
-}
 
 void WeightedSum::Add(std::unique_ptr<EnergyTerm> term, double weight) {
   terms_.push_back(Entry{std::move(term), weight});
@@ -64,34 +53,6 @@ std::string WeightedSum::Breakdown() const {
     out << (i < last_values_.size() ? last_values_[i] : 0.0) << '*' << terms_[i].weight;
   }
   return out.str();
-}
-
-QuadraticEnergy::QuadraticEnergy(Trajectory reference, std::vector<double> weights)
-    : reference_(std::move(reference)), weights_(std::move(weights)) {
-  if (weights_.empty()) weights_.assign(reference_.poses.size(), 1.0);
-  if (weights_.size() != reference_.poses.size()) {
-    throw std::invalid_argument("QuadraticEnergy: " + std::to_string(weights_.size()) +
-                                " weights for " + std::to_string(reference_.poses.size()) +
-                                " reference poses");
-  }
-}
-
-bool QuadraticEnergy::Evaluate(const Trajectory& x, double* value, TrajectoryGradient* grad) const {
-  if (x.size() != reference_.size() || !AllFinite(x)) return false;
-  if (grad) grad->resize(x.size(), 3);
-  double sum = 0.0;
-  for (int k = 0; k < x.size(); ++k) {
-    const Pose2& p = x.poses[k];
-    const Pose2& r = reference_.poses[k];
-    const double dx = p.x - r.x;
-    const double dy = p.y - r.y;
-    const double dh = WrapAngle(p.heading - r.heading);
-    const double w = weights_[k];
-    sum += w * (dx * dx + dy * dy + dh * dh);
-    if (grad) grad->row(k) << 2.0 * w * dx, 2.0 * w * dy, 2.0 * w * dh;
-  }
-  *value = sum;
-  return std::isfinite(sum);
 }
 
 GradientCheckResult CheckEnergyGradient(const EnergyTerm& term, const Trajectory& x, double h,

@@ -1,5 +1,5 @@
 // The one energy interface shared by guidance (inside the denoising loop) and refinement (inside
-// the optimiser's objective), its weighted composition, and a simple quadratic term.
+// the optimiser's objective), its weighted composition, and the finite-difference checker.
 //
 // Frames: an energy is evaluated on a trajectory in the ego frame of the planning call (the frame
 // of the cost volume); gradients are in metres and radians with respect to each pose's
@@ -30,16 +30,6 @@ class EnergyTerm {
   virtual bool Evaluate(const Trajectory& x, double* value, TrajectoryGradient* grad) const = 0;
 };
 
-// Per-pose energy template: E(x) = sum_k e_k(x_k), so a term only writes its per-waypoint maths.
-class WaypointEnergy : public EnergyTerm {
- public:
-  bool Evaluate(const Trajectory& x, double* value, TrajectoryGradient* grad) const final;
-
- protected:
-  // e_k at pose k and, when grad != nullptr, d e_k / d(x, y, heading) into grad[0..2].
-  virtual double ValueAtWaypoint(int k, const Pose2& pose, double* grad) const = 0;
-};
-
 // E(x) = sum_i w_i E_i(x). Evaluate() also records each term's last value for reporting, so one
 // WeightedSum must not be evaluated from several threads at once (give each worker its own).
 class WeightedSum : public EnergyTerm {
@@ -64,21 +54,6 @@ class WeightedSum : public EnergyTerm {
   std::vector<Entry> terms_;
   mutable std::vector<double> last_values_;
   mutable TrajectoryGradient scratch_;  // one term's gradient, reused across calls
-};
-
-// E(x) = sum_k w_k (|p_k - r_k|^2 + wrap(theta_k - theta_ref_k)^2), a reference-tracking term used
-// to test the energy layer and available as `tracking` to refiners. Empty `weights` means all 1;
-// otherwise one weight per reference pose (std::invalid_argument if not). Evaluate returns false
-// when x and the reference differ in size.
-class QuadraticEnergy : public EnergyTerm {
- public:
-  QuadraticEnergy(Trajectory reference, std::vector<double> weights);
-  std::string_view name() const override { return "quadratic"; }
-  bool Evaluate(const Trajectory& x, double* value, TrajectoryGradient* grad) const override;
-
- private:
-  Trajectory reference_;
-  std::vector<double> weights_;
 };
 
 // Result of comparing an energy's analytic gradient with central finite differences.

@@ -56,4 +56,13 @@ class Planner {
   virtual Trajectory Plan(const PlannerInput& input, PlannerReport* report = nullptr) = 0;
 };
 
+// Implemented by planners that sample several trajectories (the diffusion planner's S samples), so
+// that a refiner can score them all.
+class CandidateSource {
+ public:
+  virtual ~CandidateSource() = default;
+  // The candidates of the last Plan(input) call, global frame; empty when there are none.
+  virtual std::vector<Trajectory> LastCandidates(const PlannerInput& input) const = 0;
+};
+
 }  // namespace g2dp

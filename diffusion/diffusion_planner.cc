@@ -148,6 +148,15 @@ Trajectory DiffusionPlanner::Candidate(int s, const PlannerInput& input) const {
   return Trajectory::FromEgoCentric(states, input.ego.pose, 0.1, input.time);
 }
 
+std::vector<Trajectory> DiffusionPlanner::LastCandidates(const PlannerInput& input) const {
+  std::vector<Trajectory> candidates;
+  const size_t per_sample = static_cast<size_t>(features_.options().num_poses()) * 4;
+  if (!result_.finite || per_sample == 0) return candidates;
+  const size_t count = result_.x0.size() / per_sample;
+  for (size_t s = 0; s < count; ++s) candidates.push_back(Candidate(static_cast<int>(s), input));
+  return candidates;
+}
+
 int DiffusionPlanner::Select() const {
   const int count = options_.num_samples;
   if (count == 1 || options_.select == "first") return 0;

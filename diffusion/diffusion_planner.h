@@ -90,7 +90,7 @@ void HoldInsteadOfReversing(EgoCentricStates* states);
 // Returns the hook for one planning call (owned by the caller; nullptr = unguided).
 using HookProvider = std::function<SamplerHook*(const PlannerInput& input)>;
 
-class DiffusionPlanner : public Planner {
+class DiffusionPlanner : public Planner, public CandidateSource {
  public:
   DiffusionPlanner(const DiffusionPlannerOptions& options, std::unique_ptr<SceneDenoiser> denoiser);
   // Loads the checkpoint or TorchScript model the options name (std::runtime_error if neither).
@@ -110,6 +110,8 @@ class DiffusionPlanner : public Planner {
   int last_selected() const { return selected_; }
   // Sample s of the last call as a trajectory in the global frame.
   Trajectory Candidate(int s, const PlannerInput& input) const;
+  // All S samples of the last call (global frame); empty when they were not finite.
+  std::vector<Trajectory> LastCandidates(const PlannerInput& input) const override;
 
  private:
   int Select() const;
@@ -128,7 +130,8 @@ class DiffusionPlanner : public Planner {
 
 // Builds a DiffusionPlanner from its config subtree (DiffusionPlannerOptions).
 std::unique_ptr<Planner> MakeDiffusionPlanner(const ConfigNode& config);
-// Registers planner "diffusion" (the type is experiments/planner_registry.h's PlannerRegistry).
+// Registers planner "diffusion" (the type is experiments/assembly/planner_registry.h's
+// PlannerRegistry).
 void RegisterDiffusionPlanners(Registry<Planner, const ConfigNode&>& registry);
 
 }  // namespace g2dp

@@ -1,16 +1,18 @@
-# The composition root: command-line subcommands, planner assembly from config, rendering, tables.
-g2dp_library(experiments DEPS g2dp_diffusion g2dp_refine g2dp_scenarios g2dp_evaluation
-             g2dp_occupancy opencv_core opencv_imgproc opencv_imgcodecs CLI11::CLI11)
-add_executable(g2dp main.cc)
-target_link_libraries(g2dp PRIVATE g2dp_experiments)
-set_target_properties(g2dp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# The composition root, one library per job; dependencies point down this list (a library links
+# only those above it):
+#   report    result rows, tables, comparisons            (g2dp_experiments_report)
+#   assembly  planners and their planning context from config (g2dp_experiments_assembly)
+#   sweep     experiment files, shards, the resumable runner (g2dp_experiments_sweep)
+#   viz       bird's-eye renders, OpenCV                  (g2dp_experiments_viz)
+#   cli       the `g2dp` command line, CLI11              (g2dp_experiments_cli, executable g2dp)
+#   bench     Google Benchmark programs
+# configs/ holds the shipped planner, refiner and training files; ablations/ the experiment files.
+add_subdirectory(report)
+add_subdirectory(assembly)
+add_subdirectory(sweep)
+add_subdirectory(viz)
+add_subdirectory(cli)
 
 if(G2DP_BUILD_BENCH)
-  file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/*_bench.cc)
-  foreach(src ${bench_sources})
-    get_filename_component(bench_name ${src} NAME_WE)
-    add_executable(${bench_name} ${src})
-    target_link_libraries(${bench_name} PRIVATE g2dp_experiments benchmark::benchmark)
-    set_target_properties(${bench_name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
-  endforeach()
+  add_subdirectory(bench)
 endif()

@@ -64,6 +64,33 @@ Polyline RouteCenterline(const Map& map, const Route& route, const Pose2& ego_po
 
 }  // namespace
 
+ContextNeeds& ContextNeeds::operator|=(const ContextNeeds& other) {
+  cost_volume = cost_volume || other.cost_volume;
+  oracle_futures = oracle_futures || other.oracle_futures;
+  predicted_futures = predicted_futures || other.predicted_futures;
+  map = map || other.map;
+  return *this;
+}
+
+bool ContextNeeds::operator==(const ContextNeeds& other) const {
+  return cost_volume == other.cost_volume && oracle_futures == other.oracle_futures &&
+         predicted_futures == other.predicted_futures && map == other.map;
+}
+
+std::string ContextNeeds::ToString() const {
+  std::string out;
+  const auto add = [&out](bool need, const char* name) {
+    if (!need) return;
+    if (!out.empty()) out += ", ";
+    out += name;
+  };
+  add(cost_volume, "cost_volume");
+  add(oracle_futures, "oracle_futures");
+  add(predicted_futures, "predicted_futures");
+  add(map, "map");
+  return out.empty() ? "nothing" : out;
+}
+
 bool EnergyContextOptions::IsValid(std::string* error) const {
   if (max_neighbours < 0) {
     *error = "max_neighbours must be >= 0, got " + std::to_string(max_neighbours);
@@ -92,9 +119,9 @@ std::vector<NeighbourFuture> ConstantVelocityFutures(const std::vector<ObservedA
     future.type = agent.type;
     future.boxes.reserve(horizon + 1);
     for (int tau = 0; tau <= horizon; ++tau) {
-      const double t = tau * dt;
-      future.boxes.push_back(BoxInFrame(ego_pose, now.x + now.vx * t, now.y + now.vy * t,
-                                        now.heading, agent.length, agent.width));
+      future.boxes.push_back(BoxInFrame(ego_pose, now.x + now.vx * tau * dt,
+                                        now.y + now.vy * tau * dt, now.heading, agent.length,
+                                        agent.width));
     }
     future.valid.assign(horizon + 1, true);
     futures.push_back(std::move(future));
@@ -140,31 +167,44 @@ EgoFrameMap MakeEgoFrameMap(const Map& map, const Route* route, const Pose2& ego
   return out;
 }
 
-EnergyContext MakeEnergyContext(const PlannerInput& input,
-                                std::shared_ptr<const CostVolume> cost_volume, int horizon,
-                                double dt, const EnergyContextOptions& options) {
-  EnergyContext ctx;
-  ctx.ego_pose = input.ego.pose;
-  if (input.vehicle != nullptr) ctx.vehicle = *input.vehicle;
-  ctx.dt = dt;
-  ctx.horizon = horizon;
-  ctx.cost_volume = std::move(cost_volume);
+namespace {
 
-  const std::vector<int> kept = NearestAgents(input.agents, ctx.ego_pose, options);
+// The requested neighbour futures of the nearest agents into `ctx`.
+void AddFutures(const PlannerInput& input, const EnergyContextOptions& options,
+                const ContextNeeds& needs, EnergyContext* ctx) {
+  const std::vector<int> kept = NearestAgents(input.agents, ctx->ego_pose, options);
   std::vector<ObservedAgent> selected;
   std::vector<int> ids;
   for (int i : kept) {
     selected.push_back(input.agents[i]);
     ids.push_back(input.agents[i].id);
   }
-  ctx.predicted_futures = std::make_shared<const std::vector<NeighbourFuture>>(
-      ConstantVelocityFutures(selected, ctx.ego_pose, horizon, dt));
-  ctx.oracle_futures = std::make_shared<const std::vector<NeighbourFuture>>(
-      input.scenario != nullptr
-          ? OracleFutures(*input.scenario, ids, input.frame, ctx.ego_pose, horizon, dt)
-          : std::vector<NeighbourFuture>{});
+  if (needs.predicted_futures) {
+    ctx->predicted_futures = std::make_shared<const std::vector<NeighbourFuture>>(
+        ConstantVelocityFutures(selected, ctx->ego_pose, ctx->horizon, ctx->dt));
+  }
+  if (needs.oracle_futures) {
+    ctx->oracle_futures = std::make_shared<const std::vector<NeighbourFuture>>(
+        input.scenario != nullptr
+            ? OracleFutures(*input.scenario, ids, input.frame, ctx->ego_pose, ctx->horizon, ctx->dt)
+            : std::vector<NeighbourFuture>{});
+  }
+}
 
-  if (input.map != nullptr) {
+}  // namespace
+
+EnergyContext MakeEnergyContext(const PlannerInput& input,
+                                std::shared_ptr<const CostVolume> cost_volume, int horizon,
+                                double dt, const EnergyContextOptions& options,
+                                const ContextNeeds& needs) {
+  EnergyContext ctx;
+  ctx.ego_pose = input.ego.pose;
+  if (input.vehicle != nullptr) ctx.vehicle = *input.vehicle;
+  ctx.dt = dt;
+  ctx.horizon = horizon;
+  ctx.cost_volume = std::move(cost_volume);
+  if (needs.predicted_futures || needs.oracle_futures) AddFutures(input, options, needs, &ctx);
+  if (needs.map && input.map != nullptr) {
     ctx.map = std::make_shared<const EgoFrameMap>(
         MakeEgoFrameMap(*input.map, input.route, ctx.ego_pose, options));
     const int lane = input.map->NearestLane(ctx.ego_pose.position(), ctx.ego_pose.heading);

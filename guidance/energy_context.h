@@ -5,8 +5,14 @@
 // rear axle, x forward, y left), the frame of the cost volume and of the trajectories that energy
 // terms evaluate. Terms copy the shared pointers they need, so a term outlives the context.
 //
-//   EnergyContext ctx = MakeEnergyContext(input, cost_volume, EnergyContextOptions{});
-//   auto term = energies.Create("grid", ctx, config);
+// Each term declares what it reads (ContextNeeds); a context holds only what was asked for, so a
+// call whose terms read no futures builds none. One context is built per planning call and
+// handed to the guidance strategy and to the refiner alike
+// (experiments/assembly/planning_context.h).
+//
+//   ContextNeeds needs = NeedsOf(specs);  // guidance/energy_registry.h
+//   EnergyContext ctx = MakeEnergyContext(input, cost_volume, 30, 0.1, EnergyContextOptions{},
+//   needs); std::unique_ptr<WeightedSum> energy = BuildWeightedSum(ctx, specs);
 #pragma once
 
 #include <memory>
@@ -36,14 +42,29 @@ struct EgoFrameMap {
   Polyline route_centerline;           // route lanes' centrelines joined, cropped around the ego
 };
 
+// What a consumer of the context (an energy term, a guidance strategy, a refiner's terms) reads.
+struct ContextNeeds {
+  bool cost_volume = false;        // psi (needs an occupancy predictor)
+  bool oracle_futures = false;     // logged neighbour futures (privileged: reads the scenario)
+  bool predicted_futures = false;  // constant-velocity neighbour futures
+  bool map = false;                // ego-frame drivable area, route centreline, speed limit
+
+  static ContextNeeds All() { return {true, true, true, true}; }
+  ContextNeeds& operator|=(const ContextNeeds& other);
+  bool operator==(const ContextNeeds& other) const;
+  // "cost_volume, map" or "nothing".
+  std::string ToString() const;
+};
+
 struct EnergyContext {
   Pose2 ego_pose;  // global pose of the ego frame's origin (current rear axle)
   VehicleParameters vehicle;
-  double dt = 0.1;                                // s between trajectory poses
-  int horizon = 30;                               // future poses per trajectory (pose count - 1)
-  double speed_limit = 0.0;                       // m/s at the ego's lane; 0 means unknown
-  std::shared_ptr<const CostVolume> cost_volume;  // may be null for terms that do not need it
-  std::shared_ptr<const EgoFrameMap> map;         // may be null (no map-based terms)
+  double dt = 0.1;           // s between trajectory poses
+  int horizon = 30;          // future poses per trajectory (pose count - 1)
+  double speed_limit = 0.0;  // m/s at the ego's lane; 0 means unknown
+  // Each member below is null unless a consumer declared the need (ContextNeeds).
+  std::shared_ptr<const CostVolume> cost_volume;
+  std::shared_ptr<const EgoFrameMap> map;  // also null when the input has no map
   // Neighbour futures, both over the same agents (the nearest valid now): `oracle` from the
   // scenario log (privileged; empty when the input carries no scenario), `predicted` by constant
   // velocity from the current state.
@@ -71,15 +92,18 @@ struct EnergyContextOptions {
   bool IsValid(std::string* error) const;
 };
 
-// The context for one planning call. `horizon` and `dt` set the neighbour futures' length and
-// step. Oracle futures come from input.scenario (agent states at frames input.frame + tau);
-// predicted ones hold heading and propagate the current centre with the current velocity:
-//   c(tau) = c(0) + v * tau * dt.
+// The context for one planning call, holding what `needs` asks for (`cost_volume` is stored as
+// given). `horizon` and `dt` set the neighbour futures' length and step. Oracle futures come from
+// input.scenario (agent states at frames input.frame + tau); predicted ones hold heading and
+// propagate the current centre with the current velocity: c(tau) = c(0) + v * tau * dt.
 EnergyContext MakeEnergyContext(const PlannerInput& input,
                                 std::shared_ptr<const CostVolume> cost_volume, int horizon,
-                                double dt, const EnergyContextOptions& options = {});
+                                double dt, const EnergyContextOptions& options = {},
+                                const ContextNeeds& needs = ContextNeeds::All());
 
-// Constant-velocity futures of `agents` in the frame `ego_pose`, tau = 0..horizon.
+// Constant-velocity futures of `agents` in the frame `ego_pose`, tau = 0..horizon: the box centre
+// at (x + vx tau dt, y + vy tau dt), heading held. The one constant-velocity prediction of the
+// toolkit (the refiners' clearance rows use it too).
 std::vector<NeighbourFuture> ConstantVelocityFutures(const std::vector<ObservedAgent>& agents,
                                                      const Pose2& ego_pose, int horizon, double dt);
 // Logged futures of the scenario agents with the given ids: box tau is the logged state at frame

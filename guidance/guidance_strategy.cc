@@ -31,7 +31,7 @@ bool GuidanceOptions::IsValid(std::string* error) const {
     *error = "inner_steps must be >= 1";
     return false;
   }
-  return context.IsValid(error);
+  return true;
 }
 
 void NormalisedToTrajectory(const double* rows, int num_poses, double dt, Trajectory* out) {
@@ -117,41 +117,62 @@ bool EnergyGuidance::EnergyGradient(const SamplerStep& step, const double* x0_ha
   return ok;
 }
 
-void RegisterBuiltinStrategies(GuidanceRegistry& registry, const EnergyRegistry& energies) {
+namespace {
+
+class NullGuidanceBuilder : public GuidanceBuilder {
+ public:
+  ContextNeeds needs() const override { return {}; }
+  std::unique_ptr<SamplerHook> Build(const EnergyContext&) const override {
+    return std::make_unique<NullGuidance>();
+  }
+};
+
+class WeightedSumGuidanceBuilder : public GuidanceBuilder {
+ public:
+  WeightedSumGuidanceBuilder(GuidanceOptions options, std::vector<EnergyTermSpec> terms)
+      : options_(std::move(options)), terms_(std::move(terms)) {}
+  ContextNeeds needs() const override { return NeedsOf(terms_); }
+  std::unique_ptr<SamplerHook> Build(const EnergyContext& context) const override {
+    return std::make_unique<EnergyGuidance>(BuildWeightedSum(context, terms_), options_,
+                                            context.dt);
+  }
+
+ private:
+  GuidanceOptions options_;
+  std::vector<EnergyTermSpec> terms_;
+};
+
+}  // namespace
+
+void RegisterBuiltinStrategies(GuidanceRegistry& registry) {
   registry.Register("none", "unguided sampling (never active)",
-                    [](const EnergyContext&, const ConfigNode& node) {
+                    [](const ConfigNode& node, const EnergyRegistry&) {
                       ReadOptions<GuidanceOptions>(node);
-                      return std::unique_ptr<SamplerHook>(new NullGuidance());
+                      return std::unique_ptr<GuidanceBuilder>(new NullGuidanceBuilder());
                     });
   registry.Register("weighted_sum",
                     "lambda * grad of a weighted sum of energy terms inside a step window",
-                    [&energies](const EnergyContext& context, const ConfigNode& node) {
-                      const GuidanceOptions options = ReadOptions<GuidanceOptions>(node);
+                    [](const ConfigNode& node, const EnergyRegistry& energies) {
+                      GuidanceOptions options = ReadOptions<GuidanceOptions>(node);
                       const ConfigNode terms(options.terms, node.source(), node.PathOf("terms"));
-                      std::unique_ptr<WeightedSum> sum =
-                          BuildWeightedSum(energies, context, ReadEnergyTermSpecs(terms, energies));
-                      return std::unique_ptr<SamplerHook>(
-                          new EnergyGuidance(std::move(sum), options, context.dt));
+                      std::vector<EnergyTermSpec> specs = ReadEnergyTermSpecs(terms, energies);
+                      options.terms.reset();  // parsed; the builder keeps no YAML
+                      return std::unique_ptr<GuidanceBuilder>(
+                          new WeightedSumGuidanceBuilder(std::move(options), std::move(specs)));
                     });
 }
 
-GuidanceOptions ReadGuidanceOptions(const ConfigNode& node, const GuidanceRegistry& strategies,
-                                    const EnergyRegistry& energies) {
-  const GuidanceOptions options = ReadOptions<GuidanceOptions>(node);
-  if (!strategies.Contains(options.strategy)) {
-    throw ConfigError(node.Where("strategy") + " names an unknown guidance strategy '" +
-                      options.strategy + "'" + DidYouMean(options.strategy, strategies.Names()) +
-                      "; known: " + JoinNames(strategies.Names()));
-  }
-  ReadEnergyTermSpecs(ConfigNode(options.terms, node.source(), node.PathOf("terms")), energies);
-  return options;
-}
-
-std::unique_ptr<SamplerHook> MakeGuidance(const GuidanceRegistry& strategies,
-                                          const EnergyContext& context, const ConfigNode& node) {
+std::unique_ptr<GuidanceBuilder> ReadGuidance(const ConfigNode& node,
+                                              const GuidanceRegistry& strategies,
+                                              const EnergyRegistry& energies) {
   const std::string strategy =
       node.Has("strategy") ? config_internal::ReadScalar<std::string>(node, "strategy") : "none";
-  return strategies.Create(strategy, context, node);
+  if (!strategies.Contains(strategy)) {
+    throw ConfigError(node.Where("strategy") + " names an unknown guidance strategy '" + strategy +
+                      "'" + DidYouMean(strategy, strategies.Names()) +
+                      "; known: " + JoinNames(strategies.Names()));
+  }
+  return strategies.Create(strategy, node, energies);
 }
 
 }  // namespace g2dp

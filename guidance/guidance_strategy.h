@@ -1,4 +1,6 @@
-// Guidance strategies: SamplerHook implementations built from config, registered by name.
+// Guidance strategies: SamplerHook implementations built from config, registered by name. A
+// strategy's options are parsed once, when a planner is built, into a GuidanceBuilder; per
+// planning call the builder makes the call's hook from the call's EnergyContext (no YAML read).
 //
 //   none          never active (unguided sampling; "unguided is a strategy, not a missing one")
 //   weighted_sum  E = sum_i w_i E_i over a term list, lambda = `scale` inside `window`
@@ -40,7 +42,6 @@ struct GuidanceOptions {
   std::string injection = "x0_straight_through";
   int inner_steps = 1;
   YAML::Node terms;  // list of {name, weight, options} (energy_registry.h)
-  EnergyContextOptions context;
 
   template <typename V>
   void Visit(V& v) {
@@ -52,7 +53,6 @@ struct GuidanceOptions {
     v("injection", injection, "x0_straight_through | backprop");
     v("inner_steps", inner_steps, "gradient corrections per guided step");
     v("terms", terms, "energy terms: list of {name, weight, options}");
-    v("context", context, "what the energy context holds (neighbours, map crop)");
   }
   bool IsValid(std::string* error) const;
 };
@@ -104,19 +104,26 @@ class EnergyGuidance : public SamplerHook {
   TrajectoryGradient gradient_;  // scratch
 };
 
-using GuidanceRegistry = Registry<SamplerHook, const EnergyContext&, const ConfigNode&>;
+// One configured strategy: options parsed and validated once; builds the hook of one call.
+class GuidanceBuilder {
+ public:
+  virtual ~GuidanceBuilder() = default;
+  // What the strategy's terms read from the context.
+  virtual ContextNeeds needs() const = 0;
+  // The hook for one planning call (trajectory dt = context.dt).
+  virtual std::unique_ptr<SamplerHook> Build(const EnergyContext& context) const = 0;
+};
 
-// `none` and `weighted_sum`; factories take the guidance config node (GuidanceOptions) and keep a
-// reference to `energies`, which must outlive `registry`.
-void RegisterBuiltinStrategies(GuidanceRegistry& registry, const EnergyRegistry& energies);
+// name -> GuidanceBuilder from the guidance node (GuidanceOptions) and the term registry.
+using GuidanceRegistry = Registry<GuidanceBuilder, const ConfigNode&, const EnergyRegistry&>;
 
-// Reads and validates the guidance node (options, strategy name, term names) without building
-// anything; throws ConfigError naming the field.
-GuidanceOptions ReadGuidanceOptions(const ConfigNode& node, const GuidanceRegistry& strategies,
-                                    const EnergyRegistry& energies);
+// `none` and `weighted_sum`.
+void RegisterBuiltinStrategies(GuidanceRegistry& registry);
 
-// The hook for one planning call: node's `strategy` picks the registry entry.
-std::unique_ptr<SamplerHook> MakeGuidance(const GuidanceRegistry& strategies,
-                                          const EnergyContext& context, const ConfigNode& node);
+// The builder the node's `strategy` (default none) names, its options and terms parsed; throws
+// ConfigError naming the field (unknown strategy, unknown term, bad options).
+std::unique_ptr<GuidanceBuilder> ReadGuidance(const ConfigNode& node,
+                                              const GuidanceRegistry& strategies,
+                                              const EnergyRegistry& energies);
 
 }  // namespace g2dp

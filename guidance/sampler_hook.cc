@@ -7,16 +7,6 @@
 
 namespace g2dp {
 
-const char* InjectionFormToString(InjectionForm form) {
-  switch (form) {
-    case InjectionForm::kX0StraightThrough:
-      return "x0_straight_through";
-    case InjectionForm::kBackprop:
-      return "backprop";
-  }
-  return "unknown";
-}
-
 InjectionForm StringToInjectionForm(const std::string& name) {
   if (name == "x0_straight_through") return InjectionForm::kX0StraightThrough;
   if (name == "backprop") return InjectionForm::kBackprop;

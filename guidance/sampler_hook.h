@@ -23,7 +23,6 @@
 namespace g2dp {
 
 enum class InjectionForm { kX0StraightThrough, kBackprop };
-const char* InjectionFormToString(InjectionForm form);
 InjectionForm StringToInjectionForm(const std::string& name);  // throws naming the value
 
 // Diffusion Planner's state normalisation of (x, y, cos, sin).

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "guidance/energy_context.h"
+
 namespace g2dp {
 
 DiscCover CoverBox(double length, double width, int max_discs) {
@@ -20,24 +22,20 @@ DiscCover CoverBox(double length, double width, int max_discs) {
 std::vector<PredictedObstacle> PredictConstantVelocity(const PlannerInput& input,
                                                        const Pose2& frame, int num_poses, double dt,
                                                        double max_range) {
-  std::vector<PredictedObstacle> out;
+  std::vector<ObservedAgent> near;
   const Vec2 ego = input.ego.pose.position();
   for (const ObservedAgent& agent : input.agents) {
     if (agent.history.empty() || !agent.current().valid) continue;
-    const AgentState& s = agent.current();
-    if ((s.position() - ego).norm() > max_range) continue;
+    if ((agent.current().position() - ego).norm() <= max_range) near.push_back(agent);
+  }
+  std::vector<PredictedObstacle> out;
+  if (num_poses < 1) return out;
+  for (NeighbourFuture& future : ConstantVelocityFutures(near, frame, num_poses - 1, dt)) {
     PredictedObstacle obstacle;
-    obstacle.agent_id = agent.id;
-    obstacle.length = agent.length;
-    obstacle.width = agent.width;
-    obstacle.boxes.reserve(num_poses);
-    const Vec2 velocity(s.vx, s.vy);
-    for (int k = 0; k < num_poses; ++k) {
-      const Pose2 global{s.x + velocity.x() * k * dt, s.y + velocity.y() * k * dt, s.heading};
-      const Pose2 local = ToLocal(frame, global);
-      obstacle.boxes.push_back(
-          OrientedBox{local.position(), local.heading, agent.length, agent.width});
-    }
+    obstacle.agent_id = future.id;
+    obstacle.length = future.boxes.front().length;
+    obstacle.width = future.boxes.front().width;
+    obstacle.boxes = std::move(future.boxes);
     out.push_back(std::move(obstacle));
   }
   return out;

@@ -33,8 +33,9 @@ struct PredictedObstacle {
   std::vector<OrientedBox> boxes;  // one per pose
 };
 
-// Constant-velocity predictions (position + v t, heading fixed) of the input's agents whose
-// current centre lies within `max_range` of the ego, expressed in `frame`.
+// Constant-velocity predictions (guidance/energy_context.h ConstantVelocityFutures: position
+// + v t, heading fixed) of the input's agents whose current centre lies within `max_range` of the
+// ego, expressed in `frame`, `num_poses` boxes each.
 std::vector<PredictedObstacle> PredictConstantVelocity(const PlannerInput& input,
                                                        const Pose2& frame, int num_poses, double dt,
                                                        double max_range);

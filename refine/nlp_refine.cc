@@ -25,14 +25,12 @@ RefineStatus StatusOfEnd(NlpSolveOutcome::End end) {
   return RefineStatus::kApproximate;
 }
 
-std::string EnergyBreakdown(const std::vector<WeightedEnergy>& energies, const Trajectory& ego) {
-  std::ostringstream out;
-  for (const WeightedEnergy& e : energies) {
-    double value = 0.0;
-    if (!e.term->Evaluate(ego, &value, nullptr)) value = NAN;
-    out << (out.tellp() > 0 ? " " : "") << e.term->name() << '=' << value << '*' << e.weight;
-  }
-  return out.str();
+// "name=value*weight ..." of each term at `ego`; empty without terms.
+std::string EnergyBreakdown(const WeightedSum* energy, const Trajectory& ego) {
+  if (energy == nullptr || energy->empty()) return "";
+  double total = 0.0;
+  if (!energy->Evaluate(ego, &total, nullptr)) return "non-finite";
+  return energy->Breakdown();
 }
 
 }  // namespace
@@ -105,6 +103,8 @@ RefineResult FinishNlpRefine(const RefineRequest& request, std::string_view refi
     result = ReturnInput(request, refiner, RefineStatus::kFailed, reason);
     result.summary.objective_after = objective_before;
     result.summary.constraint_violation = violation;
+    result.summary.energy_breakdown =
+        EnergyBreakdown(request.energy, request.sample->InFrame(request.input->ego.pose));
   } else {
     const std::vector<double> x = *chosen;  // a copy: Evaluate may replace best_feasible()
     nlp.Evaluate(x.data());
@@ -114,7 +114,7 @@ RefineResult FinishNlpRefine(const RefineRequest& request, std::string_view refi
     result.summary.status = status;
     result.summary.objective_after = nlp.objective();
     result.summary.constraint_violation = nlp.Violation();
-    result.summary.energy_breakdown = EnergyBreakdown(request.energies, ego);
+    result.summary.energy_breakdown = EnergyBreakdown(request.energy, ego);
   }
   result.summary.solver_status = outcome.solver_status;
   result.summary.warm_start = nlp.warm_start();

@@ -63,6 +63,7 @@ std::string RefineSummary::BriefReport() const {
   if (!winner_name.empty()) {
     report += " winner " + winner_name + " of " + std::to_string(num_candidates);
   }
+  if (!energy_breakdown.empty()) report += " energy " + energy_breakdown;
   if (returned_input) report += " [input returned: " + fallback_reason + "]";
   return report;
 }
@@ -89,8 +90,8 @@ bool ValidateRequest(const RefineRequest& request, std::string_view refiner, Ref
              std::to_string(request.sample->dt) + " (need >= 2 poses and dt > 0)";
   } else if (!FinitePoses(*request.sample)) {
     reason = "sample has non-finite poses";
-  } else {
-    for (const WeightedEnergy& e : request.energies) {
+  } else if (request.energy != nullptr) {
+    for (const WeightedSum::Entry& e : request.energy->terms()) {
       if (!e.term || !std::isfinite(e.weight)) {
         reason = "null energy term or non-finite weight";
         break;

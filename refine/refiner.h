@@ -6,14 +6,14 @@
 //   RefinerRegistry registry = MakeRefinerRegistry();      // RegisterBuiltinRefiners inside
 //   std::unique_ptr<Refiner> refiner = CreateRefiner(registry, config.Child("refiner"));
 //   RefineRequest request{&sample, &input};
-//   request.energies.push_back({&grid_energy, 1.0});
+//   request.energy = &weighted_sum;  // core/energy.h WeightedSum: the shared terms, weighted
 //   RefineResult result = refiner->Refine(request);
 //   if (!result.summary.ok()) log(result.summary.BriefReport());
 //
 // Config: `refiner.type = none | ipopt | nlopt | pdm`; each refiner's options live under its own
 // name, e.g. `refiner.ipopt.max_iter = 50`, `refiner.ipopt.nlp.clearance = false`. The node may
 // also hold `energy` (the objective's energy terms and their cost volume), which CreateRefiner
-// ignores: the composition root builds those (experiments/energy_context_factory.h).
+// ignores: the composition root builds those (experiments/assembly/refined_planner.h).
 #pragma once
 
 #include <memory>
@@ -63,7 +63,8 @@ struct RefineSummary {
 
   // kSuccess, kApproximate, kBudgetExceeded (a refined trajectory came back) or kSkipped.
   bool ok() const;
-  // One line: "ipopt: success (Solve_Succeeded) 12 it 3.1 ms obj 4.2->1.3 viol 1e-9".
+  // One line: "ipopt: success (Solve_Succeeded) 12 it 3.1 ms obj 4.2->1.3 viol 1e-9 energy
+  // drivable_area=0.02*10" (the energy part when the objective has terms).
   std::string BriefReport() const;
 };
 
@@ -72,19 +73,15 @@ struct RefineResult {
   RefineSummary summary;
 };
 
-// One term of the objective: weight * term(x), x in the ego frame of the planning call (the frame
-// of core/energy.h: origin at PlannerInput::ego.pose). A WeightedSum is one entry with weight 1.
-struct WeightedEnergy {
-  const EnergyTerm* term = nullptr;
-  double weight = 1.0;
-};
-
 struct RefineRequest {
   const Trajectory* sample = nullptr;  // the planner's chosen trajectory, global frame
   const PlannerInput* input = nullptr;
   // All S sampled candidates (global frame), optional; pdm scores them as extra proposals.
   const std::vector<Trajectory>* candidates = nullptr;
-  std::vector<WeightedEnergy> energies;  // shared energy terms, evaluated in the ego frame
+  // The shared energy terms sum_i w_i E_i(x), x in the ego frame of the planning call (the frame
+  // of core/energy.h: origin at PlannerInput::ego.pose); null for none. The NLP refiners add it
+  // to their objective and report each term's value at the result.
+  const WeightedSum* energy = nullptr;
   // What this refiner returned on the previous planning step of the same scenario (global frame,
   // its own start_time), for warm starts; null at a scenario's first step.
   const Trajectory* previous = nullptr;

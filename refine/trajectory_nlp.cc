@@ -71,7 +71,7 @@ NlpScene MakeNlpScene(const RefineRequest& request, const TrajectoryNlpOptions& 
   scene.speed = input.ego.vx;
   scene.accel = input.ego.ax;
   scene.curvature = std::tan(input.ego.steering_angle) / scene.vehicle.wheel_base;
-  scene.energies = request.energies;
+  scene.energy = request.energy;
   if (options.clearance) {
     scene.obstacles = PredictConstantVelocity(input, origin, scene.reference.size(),
                                               scene.reference.dt, options.clearance_range);
@@ -293,21 +293,21 @@ void TrajectoryNlp::AddObjectiveTerms(const double* x) {
 }
 
 bool TrajectoryNlp::AddEnergies(const double* x) {
-  if (scene_.energies.empty() || options_.energy_scale == 0.0) return true;
+  if (scene_.energy == nullptr || scene_.energy->empty() || options_.energy_scale == 0.0) {
+    return true;
+  }
   const NlpLayout& l = layout_;
   for (int k = 0; k < l.num_poses; ++k) {
     poses_.poses[k] = Pose2{x[l.X(k)], x[l.Y(k)], x[l.Theta(k)]};
   }
-  for (const WeightedEnergy& e : scene_.energies) {
-    double value = 0.0;
-    if (!e.term->Evaluate(poses_, &value, &energy_grad_)) return false;
-    const double w = options_.energy_scale * e.weight;
-    f_ += w * value;
-    for (int k = 1; k < l.num_poses; ++k) {
-      grad_[l.X(k)] += w * energy_grad_(k, 0);
-      grad_[l.Y(k)] += w * energy_grad_(k, 1);
-      grad_[l.Theta(k)] += w * energy_grad_(k, 2);
-    }
+  double value = 0.0;
+  if (!scene_.energy->Evaluate(poses_, &value, &energy_grad_)) return false;
+  const double w = options_.energy_scale;
+  f_ += w * value;
+  for (int k = 1; k < l.num_poses; ++k) {
+    grad_[l.X(k)] += w * energy_grad_(k, 0);
+    grad_[l.Y(k)] += w * energy_grad_(k, 1);
+    grad_[l.Theta(k)] += w * energy_grad_(k, 2);
   }
   return true;
 }

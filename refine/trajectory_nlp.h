@@ -108,7 +108,7 @@ struct NlpScene {
   double accel = 0.0;
   double curvature = 0.0;
   VehicleParameters vehicle;
-  std::vector<WeightedEnergy> energies;
+  const WeightedSum* energy = nullptr;       // the shared terms; null for none
   std::vector<PredictedObstacle> obstacles;  // ego frame, for clearance rows
   // The previous step's result at the reference's pose times (ego frame; past its end it goes on
   // at its last speed and heading); empty when there is none or it is not used.

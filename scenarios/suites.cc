@@ -16,7 +16,7 @@
 namespace g2dp {
 
 const std::vector<std::string>& BuiltinSuiteNames() {
-  static const std::vector<std::string> names = {"train", "val", "hard", "interplan"};
+  static const std::vector<std::string> names = {"train", "val", "hard", "interplan", "tune"};
   return names;
 }
 
@@ -34,6 +34,15 @@ SuiteSpec BuiltinSuite(const std::string& name) {
     spec.generator.imperfect_expert_share = 0.03;
   } else if (name == "hard") {
     spec.seed = 20260003;
+    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 12});
+    spec.generator.difficulty = 1.0;
+    spec.generator.imperfect_expert_share = 0.03;
+    spec.generator.imperfect_agent_share = 0.2;
+    spec.pool_factor = 3;
+  } else if (name == "tune") {
+    // The hard suite's recipe with its own seed: hyperparameters are chosen here, never on the
+    // reporting suites (hard, interplan, val, the recorded ones).
+    spec.seed = 20260005;
     for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 12});
     spec.generator.difficulty = 1.0;
     spec.generator.imperfect_expert_share = 0.03;

@@ -6,6 +6,8 @@
 //              candidates per type, the lowest-scoring under a ScenarioScorer (the command line
 //              plugs in the IDM planner's closed-loop nuPlan score), seed 20260003
 //   interplan  30 per interPlan type (90), seed 20260004
+//   tune       the hard recipe (168) with seed 20260005: the only suite hyperparameters are
+//              chosen on; the others report
 //
 // Scenario i of type T is named "<suite>_<T>_<i:04d>" and generated from
 // DeriveSeed(suite seed, name, attempt), so the suite is bit-identical for any thread count.

@@ -1,4 +1,5 @@
-# One test executable per folder: tests/<folder>/*_test.cc -> g2dp_<folder>_tests.
+# One test executable per folder: tests/<folder>/*.cc (tests and their helpers) -> g2dp_<folder>_tests.
+# tests/testing/ holds header-only helpers any of them may include.
 include(GoogleTest)
 set(G2DP_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Recorded driving data (read in place, never copied)")
@@ -13,8 +14,7 @@ if(G2DP_SANITIZE)
 endif()
 
 function(g2dp_tests folder)
-  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cc
-       ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_util.cc)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cc)
   if(NOT test_sources)
     return()
   endif()
@@ -35,4 +35,30 @@ g2dp_tests(occupancy g2dp_occupancy g2dp_scenarios)
 g2dp_tests(guidance g2dp_guidance g2dp_scenarios)
 g2dp_tests(diffusion g2dp_diffusion g2dp_scenarios)
 g2dp_tests(refine g2dp_refine g2dp_scenarios)
-g2dp_tests(experiments g2dp_experiments)
+g2dp_tests(experiments g2dp_experiments_cli g2dp_experiments_assembly g2dp_experiments_sweep
+           g2dp_experiments_viz g2dp_experiments_report)
+add_dependencies(g2dp_experiments_tests g2dp)  # the kill-and-resume test runs the binary
+
+# A one-node Slurm cluster on localhost runs a 2-shard experiment (tests/slurm). Skipped (77) when
+# not root.
+add_test(NAME SlurmClusterTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_cluster_test.sh $<TARGET_FILE:g2dp>)
+set_tests_properties(SlurmClusterTest PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77)
+
+# notebooks_export/ executed and exported on small synthetic rows (tests/notebooks).
+add_test(NAME NotebooksExportTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/notebooks_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(NotebooksExportTest PROPERTIES TIMEOUT 600)
+
+# `g2dp reproduce --quick`: every experiment of experiments/ablations on one scenario, two variants
+# (runs in the source tree, whose configs and checkpoints the experiments name; writes runs/quick).
+add_test(NAME ReproduceQuickTest
+         COMMAND bash -c "rm -rf runs/quick && \"$1\" reproduce --quick --threads 2" _
+                 $<TARGET_FILE:g2dp>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(ReproduceQuickTest PROPERTIES TIMEOUT 900 ENVIRONMENT "OPENBLAS_NUM_THREADS=1")
+
+# Every experiment table in README.md and docs/ equals its committed rows' report (tests/docs).
+add_test(NAME DocTablesTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_tables_test.sh $<TARGET_FILE:g2dp>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

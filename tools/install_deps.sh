@@ -9,6 +9,8 @@ packages=(
   libtorch-dev libopenblas0-pthread
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libpugixml-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  slurm-wlm munge
+  python3-nbconvert python3-matplotlib python3-pandas python3-ipykernel
 )
 
 missing=()

@@ -1,22 +1,19 @@
 #!/usr/bin/env bash
 # The main job on a fresh Debian 12 machine: install what is missing, build, generate the
-# built-in `val` benchmark suite, render it, and run the closed-loop comparison (non-reactive and
-# reactive) of the baselines and the shipped diffusion planner (checkpoints/denoiser_g2dp), then
-# the comparison table. Results land in runs/main/<planner>/ (CSV rows + provenance JSON).
-# PLANNERS="..." picks other planners (e.g. grid, sparse_oracle; see experiments/configs/guidance).
+# built-in `val` benchmark, and answer the toolkit's own question on it - does guidance replace
+# post-hoc refinement? - through the experiment experiments/ablations/main_job.yaml: None / Sparse /
+# Grid, each without and with the pdm refiner, on a stratified fifth of val (NR), printed as a
+# table with 95 % intervals and paired deltas to None, and drawn as a figure
+# (runs/experiments/main_job/main_job.png). Rerunning resumes; EXPERIMENT=<file> runs another one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tools/install_deps.sh
 tools/build.sh
 bin=${BUILD_DIR:-build}/g2dp
-suite=${SUITE:-val}
-out=${OUT_DIR:-runs/main}
-mkdir -p "$out"
-[ -f "data/suites/$suite/index.json" ] || "$bin" scenarios generate --suite "$suite"
-"$bin" scenarios render "data/suites/$suite" --out "$out/render"
-planners=${PLANNERS:-log_replay idm constant_velocity unguided}
-for p in $planners; do
-  "$bin" simulate --suite "data/suites/$suite" --planner "$p" --mode nr,r --out "$out/$p"
-done
-dirs=(); for p in $planners; do dirs+=("$out/$p"); done
-for mode in nr r; do "$bin" eval compare "${dirs[@]}" --mode "$mode"; done
+experiment=${EXPERIMENT:-experiments/ablations/main_job.yaml}
+[ -f data/suites/val/index.json ] || "$bin" scenarios generate --suite val
+"$bin" experiment run "$experiment" --threads "${JOBS:-$(nproc)}"
+name=$(basename "$experiment" .yaml)
+"$bin" experiment merge "runs/experiments/$name" --out "runs/experiments/$name/$name.csv.gz"
+"$bin" experiment report "$experiment" --rows "runs/experiments/$name/$name.csv.gz"
+tools/plot_deltas.py "runs/experiments/$name/$name.csv.gz" "runs/experiments/$name/$name.png"

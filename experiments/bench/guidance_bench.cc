@@ -10,11 +10,11 @@
 #include <random>
 
 #include "guidance/energy_registry.h"
-#include "guidance/grid_energy.h"
-#include "guidance/grid_energy_reference.h"
 #include "guidance/guidance_strategy.h"
-#include "guidance/sparse_energy.h"
+#include "guidance/terms/grid_energy.h"
+#include "guidance/terms/sparse_energy.h"
 #include "occupancy/cost_volume.h"
+#include "tests/guidance/grid_energy_reference.h"
 
 namespace g2dp {
 namespace {
@@ -161,10 +161,10 @@ void BM_GridHookEnergyGradient(benchmark::State& state) {
   EnergyRegistry energies("energy term");
   RegisterBuiltinEnergies(energies);
   GuidanceRegistry strategies("guidance strategy");
-  RegisterBuiltinStrategies(strategies, energies);
+  RegisterBuiltinStrategies(strategies);
   const ConfigNode node =
       ConfigNode::FromString("strategy: weighted_sum\nterms:\n  - {name: grid, weight: 1.0}\n");
-  auto hook = MakeGuidance(strategies, ctx, node);
+  auto hook = ReadGuidance(node, strategies, energies)->Build(ctx);
   const Trajectory x = Path();
   std::vector<double> rows;
   for (const Pose2& p : x.poses) {

@@ -1,12 +1,13 @@
-// The guidance cost of one planning call (issue 7 goal: grid-guided <= 1.10x unguided): the
+// The guidance cost of one planning call (goal: grid-guided <= 1.10x unguided): the
 // diffusion planner with a randomly initialised denoiser of the shipped size
 // (experiments/configs/denoiser.yaml's model section, one LibTorch thread) on a val scenario,
 // unguided vs grid vs sparse guided as configured in experiments/configs/guidance, the cost volume
 // given (oracle occupancy on the default 200 x 200 x 30 grid at 0.5 m, built once) and the energy
-// context and hook built per call as the guided planner builds them. BM_GuidanceCostRatio runs
-// all modes interleaved per iteration and reports median thread-CPU times and their ratios. Run
-// from the repository root (configs and data/suites/val are read relative to it;
-// G2DP_BENCH_SCENARIO names another scenario file).
+// context (what the strategy's terms need) and hook built per call as the guided planner builds
+// them: the guidance file parsed once into a GuidanceBuilder, no YAML on the planning path.
+// BM_GuidanceCostRatio runs all modes interleaved per iteration and reports median thread-CPU times
+// and their ratios. Run from the repository root (configs and data/suites/val are read relative to
+// it; G2DP_BENCH_SCENARIO names another scenario file).
 #include <benchmark/benchmark.h>
 #include <time.h>
 #include <torch/torch.h>
@@ -36,9 +37,8 @@ struct PlanFixture {
   PlannerInput input;
   DenoiserNet net{nullptr};
   std::shared_ptr<const CostVolume> volume;
-  EnergyRegistry energies{"energy term"};
-  GuidanceRegistry strategies{"guidance strategy"};
-  std::vector<ConfigNode> guidance;  // per kModes entry, the file's guidance section
+  // Per kModes entry, the file's guidance section parsed once (as a guided planner does).
+  std::vector<std::unique_ptr<GuidanceBuilder>> guidance;
 
   PlanFixture() {
     torch::set_num_threads(1);
@@ -54,12 +54,15 @@ struct PlanFixture {
     OraclePredictor oracle{OraclePredictorOptions{}};
     CostVolumeBuilder builder(&oracle, CostVolumeOptions{});
     volume = builder.Build(input);
+    EnergyRegistry energies{"energy term"};
     RegisterBuiltinEnergies(energies);
-    RegisterBuiltinStrategies(strategies, energies);
+    GuidanceRegistry strategies{"guidance strategy"};
+    RegisterBuiltinStrategies(strategies);
     for (const char* mode : kModes) {
-      guidance.push_back(
+      guidance.push_back(ReadGuidance(
           ConfigNode::FromFile(std::string("experiments/configs/guidance/") + mode + ".yaml")
-              .Child("guidance"));
+              .Child("guidance"),
+          strategies, energies));
     }
   }
 };
@@ -79,13 +82,14 @@ struct ModePlanner {
     planner = std::make_unique<DiffusionPlanner>(DiffusionPlannerOptions{},
                                                  std::make_unique<NetworkDenoiser>(f.net));
     planner->Reset(f.scenario);
-    const bool oracle = std::string(kModes[mode]) == "sparse_oracle";
-    planner->SetHookProvider([this, &f, mode, oracle](const PlannerInput& in) {
+    planner->SetHookProvider([this, &f, mode](const PlannerInput& in) {
       hook.reset();
+      const GuidanceBuilder& builder = *f.guidance[mode];
       PlannerInput honest = in;
-      if (!oracle) honest.scenario = nullptr;
-      const EnergyContext ctx = MakeEnergyContext(honest, f.volume, 30, 0.1);
-      hook = MakeGuidance(f.strategies, ctx, f.guidance[mode]);
+      if (!builder.needs().oracle_futures) honest.scenario = nullptr;
+      const EnergyContext ctx =
+          MakeEnergyContext(honest, f.volume, 30, 0.1, EnergyContextOptions{}, builder.needs());
+      hook = builder.Build(ctx);
       return hook.get();
     });
   }
@@ -101,11 +105,13 @@ struct ModePlanner {
 void BM_GuidanceSetUp(benchmark::State& state) {
   PlanFixture& f = SharedPlan();
   const int mode = static_cast<int>(state.range(0));
+  const GuidanceBuilder& builder = *f.guidance[mode];
   PlannerInput honest = f.input;
-  if (std::string(kModes[mode]) != "sparse_oracle") honest.scenario = nullptr;
+  if (!builder.needs().oracle_futures) honest.scenario = nullptr;
   for (auto _ : state) {
-    const EnergyContext ctx = MakeEnergyContext(honest, f.volume, 30, 0.1);
-    benchmark::DoNotOptimize(MakeGuidance(f.strategies, ctx, f.guidance[mode]));
+    const EnergyContext ctx =
+        MakeEnergyContext(honest, f.volume, 30, 0.1, EnergyContextOptions{}, builder.needs());
+    benchmark::DoNotOptimize(builder.Build(ctx));
   }
   state.SetLabel(kModes[mode]);
 }

@@ -29,11 +29,13 @@ refiner:
       max_lateral_accel: 4.89
       clearance: true
       clearance_margin: 0.2
-  # The objective's shared energy terms (experiments/energy_context_factory.h), built for every
-  # planning call by `g2dp simulate`; a grid term needs a cost volume, e.g.
-  #   refiner.energy.occupancy=constant_velocity 'refiner.energy.terms=[{name: grid}]'
+  # The objective's shared energy terms (guidance/energy_registry.h), built for every planning
+  # call from the planner's planning context (experiments/assembly/planning_context.h). A grid
+  # term reads the cost volume of the planner's occupancy predictor, e.g.
+  #   --planner grid 'refiner.energy.terms=[{name: grid}, {name: drivable_area, weight: 10}]'
+  #   --planner unguided planner.occupancy=constant_velocity 'refiner.energy.terms=[{name: grid}]'
+  # (around a planner without a context, e.g. idm, refiner.energy.occupancy sets its own).
   energy:
-    occupancy: none
     terms:
       # 10, not 1: the clearance rows are hard and this term soft, and at weight 1 the solution
       # cleared predicted agents by leaving the road (hard NR, unguided + ipopt: 11 scenarios

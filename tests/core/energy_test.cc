@@ -7,8 +7,13 @@
 #include <limits>
 #include <stdexcept>
 
+#include "tests/testing/test_energies.h"
+
 namespace g2dp {
 namespace {
+
+using testing::QuadraticEnergy;
+using testing::WaypointEnergy;
 
 Trajectory Wavy(int n) {
   Trajectory t;

@@ -1,5 +1,5 @@
 // `g2dp scenarios show / validate / render`: the library functions and the CLI wiring.
-#include "experiments/cmd_scenarios.h"
+#include "experiments/cli/cmd_scenarios.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -9,7 +9,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "experiments/commands.h"
+#include "experiments/cli/commands.h"
 #include "scenarios/scenario_io.h"
 
 namespace g2dp {

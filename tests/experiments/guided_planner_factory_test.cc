@@ -3,10 +3,11 @@
 // denoiser configs write, a missing checkpoint names its path and command, dotted overrides reach
 // GuidanceOptions (and the plan: scale 0 or a window outside the solver steps equals unguided bit
 // for bit), and unknown keys / terms are errors naming the near miss.
-#include "experiments/guided_planner_factory.h"
+#include "experiments/assembly/guided_planner_factory.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -48,10 +49,23 @@ bool SamePoses(const Trajectory& a, const Trajectory& b) {
   return true;
 }
 
+// Every file of experiments/configs/guidance (the named planners), including any added later.
+std::vector<std::string> NamedConfigs() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(GuidanceConfigDir())) {
+    if (entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  }
+  return names;
+}
+
 TEST_F(GuidedPlannerFactoryTest, EveryNamedConfigBuildsAPlannerThatPlans) {
   const PlannerRegistry registry = BuiltinPlannerRegistry();
   const PlannerInput input = SharedInput();
+  const std::vector<std::string> names = NamedConfigs();
   for (const char* name : kNames) {
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+  }
+  for (const std::string& name : names) {
     ASSERT_TRUE(registry.Contains(name)) << name;
     std::unique_ptr<Planner> planner = registry.Create(name, CheckpointOverrides(name));
     EXPECT_EQ(planner->name(), name);
@@ -126,12 +140,8 @@ TEST_F(GuidedPlannerFactoryTest, DottedOverridesReachGuidanceOptions) {
   overrides.ApplyOverrides({"guidance.scale=0.8", "guidance.window=[6,9]"});
   const ConfigNode merged = GuidedPlannerConfig("grid", overrides);
   const auto options = ReadOptions<GuidedPlannerOptions>(merged);
-  EnergyRegistry energies("energy term");
-  RegisterBuiltinEnergies(energies);
-  GuidanceRegistry strategies("guidance strategy");
-  RegisterBuiltinStrategies(strategies, energies);
-  const GuidanceOptions guidance = ReadGuidanceOptions(
-      ConfigNode(options.guidance, merged.source(), "guidance"), strategies, energies);
+  const GuidanceOptions guidance =
+      ReadOptions<GuidanceOptions>(ConfigNode(options.guidance, merged.source(), "guidance"));
   EXPECT_DOUBLE_EQ(guidance.scale, 0.8);
   EXPECT_EQ(guidance.window, (std::vector<int>{6, 9}));
   EXPECT_EQ(guidance.strategy, "weighted_sum");  // the file's other keys survive the merge
@@ -139,7 +149,7 @@ TEST_F(GuidedPlannerFactoryTest, DottedOverridesReachGuidanceOptions) {
   ASSERT_TRUE(guidance.terms.IsSequence());
   EXPECT_EQ(guidance.terms[0]["name"].as<std::string>(), "grid");
   EXPECT_EQ(guidance.terms[0]["options"]["k"].as<int>(), 15);
-  EXPECT_EQ(options.occupancy_options["unet"]["checkpoint"].as<std::string>(),
+  EXPECT_EQ(options.context.occupancy_options["unet"]["checkpoint"].as<std::string>(),
             guided_testing::SharedCheckpoints().unet);
 }
 

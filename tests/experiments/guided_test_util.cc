@@ -66,11 +66,18 @@ const Checkpoints& SharedCheckpoints() {
 
 ConfigNode CheckpointOverrides(const std::string& planner) {
   const Checkpoints& c = SharedCheckpoints();
+  const std::string file =
+      std::string(G2DP_SOURCE_DIR) + "/experiments/configs/guidance/" + planner + ".yaml";
+  const ConfigNode config =
+      std::filesystem::exists(file) ? ConfigNode::FromFile(file) : ConfigNode();
+  const auto value = [&config](const char* key) {
+    return config.Has(key) ? config.yaml()[key].as<std::string>() : std::string();
+  };
   ConfigNode node;
-  node.ApplyOverride("diffusion.checkpoint=" + (planner == "grid_dagger" ? c.dagger : c.denoiser));
-  if (planner == "grid" || planner == "grid_dagger") {
+  node.ApplyOverride("diffusion.checkpoint=" +
+                     (value("model") == "dagger" ? c.dagger : c.denoiser));
+  if (value("occupancy") == "unet")
     node.ApplyOverride("occupancy_options.unet.checkpoint=" + c.unet);
-  }
   return node;
 }
 
@@ -87,6 +94,46 @@ PlannerInput SharedInput() {
 
 void UseSourceGuidanceConfigs() {
   setenv("G2DP_GUIDANCE_CONFIG_DIR", G2DP_SOURCE_DIR "/experiments/configs/guidance", 1);
+}
+
+// A 2-lane straight road along +x, the ego on lane 1 at 8 m/s, a parked car ahead on its lane.
+Scenario StraightRoadScenario(const std::string& id) {
+  Scenario s;
+  s.id = id;
+  s.type = "following_lane_with_lead";
+  s.history_frames = 5;
+  s.num_frames = 36;
+  for (int i = 0; i < 2; ++i) {
+    Lane lane;
+    lane.id = i + 1;
+    const double y = -1.75 - 3.5 * i;
+    lane.centerline = Polyline({{0, y}, {200, y}});
+    lane.left_boundary = {{0, y + 1.75}, {200, y + 1.75}};
+    lane.right_boundary = {{0, y - 1.75}, {200, y - 1.75}};
+    lane.speed_limit = 15.0;
+    s.map.lanes.push_back(lane);
+  }
+  s.map.lanes[0].right_neighbor = 2;
+  s.map.lanes[1].left_neighbor = 1;
+  s.map.drivable_area = {{{0, -7}, {200, -7}, {200, 0}, {0, 0}}};
+  s.map.BuildIndex();
+  Agent parked;
+  parked.id = 7;
+  parked.type = AgentType::kStaticObject;
+  for (int k = 0; k < s.num_frames; ++k) {
+    const double t = s.TimeOf(k);
+    parked.states.push_back({60, -1.75, 0, 0, 0, true});
+    EgoState e;
+    e.time = t;
+    e.pose = Pose2{10 + 8 * t, -1.75, 0};
+    e.vx = 8;
+    s.expert_log.push_back(e);
+  }
+  s.agents = {parked};
+  s.ego_initial = s.expert_log[s.start_frame()];
+  s.route.lane_ids = {1};
+  s.route.goal = Pose2{190, -1.75, 0};
+  return s;
 }
 
 }  // namespace g2dp::guided_testing

@@ -30,8 +30,9 @@ struct Checkpoints {
 };
 const Checkpoints& SharedCheckpoints();
 
-// Planner overrides for the named config: diffusion.checkpoint (the dagger one for
-// grid_dagger) and, for configs whose occupancy is unet, occupancy_options.checkpoint.
+// Planner overrides for the named config of the source tree: diffusion.checkpoint (the dagger
+// one for files whose model is dagger) and, for files whose occupancy is unet,
+// occupancy_options.unet.checkpoint.
 ConfigNode CheckpointOverrides(const std::string& planner);
 
 // A generated high-speed scenario (deterministic) and the input at its start frame + 10.
@@ -40,5 +41,9 @@ PlannerInput SharedInput();
 
 // Points $G2DP_GUIDANCE_CONFIG_DIR at the source tree's experiments/configs/guidance.
 void UseSourceGuidanceConfigs();
+
+// A 2-lane straight road along +x (36 frames), the ego on lane 1 at 8 m/s, a parked car ahead on
+// its lane: a cheap scenario for command and runner tests.
+Scenario StraightRoadScenario(const std::string& id);
 
 }  // namespace g2dp::guided_testing

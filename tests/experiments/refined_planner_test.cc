@@ -1,6 +1,6 @@
 // RefinedPlanner, the refiner config resolution, refine energies from config, and
 // `g2dp simulate --refiner`.
-#include "experiments/refined_planner.h"
+#include "experiments/assembly/refined_planner.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -16,10 +16,10 @@
 #include <stdexcept>
 
 #include "evaluation/baseline_planners.h"
-#include "experiments/commands.h"
-#include "experiments/energy_context_factory.h"
-#include "experiments/planner_registry.h"
-#include "experiments/result_table.h"
+#include "experiments/assembly/guided_planner_factory.h"
+#include "experiments/assembly/planner_registry.h"
+#include "experiments/cli/commands.h"
+#include "experiments/report/result_table.h"
 #include "scenarios/scenario_io.h"
 #include "tests/experiments/guided_test_util.h"
 
@@ -28,49 +28,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A 2-lane straight road along +x, the ego on lane 1 at 8 m/s, a parked car ahead on its lane.
-Scenario StraightScenario(const std::string& id) {
-  Scenario s;
-  s.id = id;
-  s.type = "following_lane_with_lead";
-  s.history_frames = 5;
-  s.num_frames = 36;
-  for (int i = 0; i < 2; ++i) {
-    Lane lane;
-    lane.id = i + 1;
-    const double y = -1.75 - 3.5 * i;
-    lane.centerline = Polyline({{0, y}, {200, y}});
-    lane.left_boundary = {{0, y + 1.75}, {200, y + 1.75}};
-    lane.right_boundary = {{0, y - 1.75}, {200, y - 1.75}};
-    lane.speed_limit = 15.0;
-    s.map.lanes.push_back(lane);
-  }
-  s.map.lanes[0].right_neighbor = 2;
-  s.map.lanes[1].left_neighbor = 1;
-  s.map.drivable_area = {{{0, -7}, {200, -7}, {200, 0}, {0, 0}}};
-  s.map.BuildIndex();
-  Agent parked;
-  parked.id = 7;
-  parked.type = AgentType::kStaticObject;
-  for (int k = 0; k < s.num_frames; ++k) {
-    const double t = s.TimeOf(k);
-    parked.states.push_back({60, -1.75, 0, 0, 0, true});
-    EgoState e;
-    e.time = t;
-    e.pose = Pose2{10 + 8 * t, -1.75, 0};
-    e.vx = 8;
-    s.expert_log.push_back(e);
-  }
-  s.agents = {parked};
-  s.ego_initial = s.expert_log[s.start_frame()];
-  s.route.lane_ids = {1};
-  s.route.goal = Pose2{190, -1.75, 0};
-  return s;
-}
-
 // The planner input at the scenario's start frame (current states only).
 struct Fixture {
-  Scenario scenario = StraightScenario("refine_fixture");
+  Scenario scenario = guided_testing::StraightRoadScenario("refine_fixture");
   VehicleParameters vehicle;
   PlannerInput input;
 
@@ -109,11 +69,12 @@ class ScriptedRefiner : public Refiner {
   explicit ScriptedRefiner(Mode mode) : mode_(mode) {}
   std::string_view name() const override { return "scripted"; }
   RefineResult Refine(const RefineRequest& request) override {
-    energies = static_cast<int>(request.energies.size());
+    energies = request.energy ? static_cast<int>(request.energy->terms().size()) : 0;
     previous = request.previous ? std::optional<Trajectory>(*request.previous) : std::nullopt;
     candidates = request.candidates ? static_cast<int>(request.candidates->size()) : -1;
-    if (!request.energies.empty()) {
-      energy_ok = request.energies[0].term->Evaluate(*request.sample, &energy_value, nullptr);
+    if (request.energy) {
+      energy_ok = request.energy->Evaluate(request.sample->InFrame(request.input->ego.pose),
+                                           &energy_value, nullptr);
     }
     switch (mode_) {
       case Mode::kFail:
@@ -151,7 +112,7 @@ class ThreeCandidatePlanner : public Planner, public CandidateSource {
     candidates_.assign(3, plan);
     return plan;
   }
-  const std::vector<Trajectory>& LastCandidates() const override { return candidates_; }
+  std::vector<Trajectory> LastCandidates(const PlannerInput&) const override { return candidates_; }
 
  private:
   std::vector<Trajectory> candidates_;
@@ -204,10 +165,10 @@ TEST(RefinedPlannerTest, PassesCandidatesAndConfiguredEnergies) {
   auto refiner = std::make_unique<ScriptedRefiner>(ScriptedRefiner::Mode::kShift);
   ScriptedRefiner* seen = refiner.get();
   RefinedPlanner planner(std::make_unique<ThreeCandidatePlanner>(), std::move(refiner),
-                         MakeRefineEnergies(energy));
+                         ReadRefineEnergies(energy, nullptr));
   const Trajectory plan = planner.Plan(f.input, nullptr);
   EXPECT_EQ(seen->candidates, 3);
-  EXPECT_EQ(seen->energies, 1);  // one weighted sum
+  EXPECT_EQ(seen->energies, 2);  // one weighted sum of the two terms
   EXPECT_TRUE(seen->energy_ok);
   EXPECT_GE(seen->energy_value, 0.0);
   ASSERT_GE(plan.size(), 2);
@@ -217,7 +178,7 @@ TEST(RefinedPlannerTest, PassesCandidatesAndConfiguredEnergies) {
   auto plain = std::make_unique<ScriptedRefiner>(ScriptedRefiner::Mode::kShift);
   seen = plain.get();
   RefinedPlanner unrefined(std::make_unique<ConstantVelocityPlanner>(), std::move(plain),
-                           MakeRefineEnergies(ConfigNode()));
+                           ReadRefineEnergies(ConfigNode(), nullptr));
   unrefined.Plan(f.input, nullptr);
   EXPECT_EQ(seen->candidates, -1);
   EXPECT_EQ(seen->energies, 0);
@@ -255,14 +216,15 @@ TEST(RefinedPlannerTest, GuidedPlannersHandTheirSamplesToTheRefiner) {
 }
 
 TEST(RefineEnergiesTest, BadTermsAndMissingCostVolumeAreConfigErrors) {
-  EXPECT_THROW(MakeRefineEnergies(ConfigNode::FromString("terms: [{name: gird}]")), ConfigError);
+  EXPECT_THROW(ReadRefineEnergies(ConfigNode::FromString("terms: [{name: gird}]"), nullptr),
+               ConfigError);
   try {
-    MakeRefineEnergies(ConfigNode::FromString("terms: [{name: grid}]"));
+    ReadRefineEnergies(ConfigNode::FromString("terms: [{name: grid}]"), nullptr);
     FAIL() << "grid without occupancy accepted";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("occupancy"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(MakeRefineEnergies(ConfigNode::FromString("termz: []")), ConfigError);
+  EXPECT_THROW(ReadRefineEnergies(ConfigNode::FromString("termz: []"), nullptr), ConfigError);
 }
 
 TEST(RefineEnergiesTest, GridTermBuildsItsCostVolumeWithThePredictor) {
@@ -272,10 +234,11 @@ TEST(RefineEnergiesTest, GridTermBuildsItsCostVolumeWithThePredictor) {
       "occupancy_options: {grid: {grid: {size_x: 140, size_y: 40, origin_x: -10, origin_y: -10}}}\n"
       "cost_volume: {gamma: 1.0}\n"
       "terms: [{name: grid, weight: 1.0}]");
-  EnergyContextFactory factory(ReadOptions<EnergySetupOptions>(node), node);
-  const EnergyContext context = factory.MakeContext(f.input);
+  const RefineEnergies energies = ReadRefineEnergies(node, nullptr);
+  ASSERT_NE(energies.context, nullptr);
+  const EnergyContext& context = energies.context->For(f.input);
   ASSERT_NE(context.cost_volume, nullptr);
-  std::unique_ptr<WeightedSum> energy = factory.MakeEnergy(f.input);
+  std::unique_ptr<WeightedSum> energy = BuildWeightedSum(context, energies.terms);
   ASSERT_NE(energy, nullptr);
   // Driving into the parked car (46 m ahead of the ego) and staying there costs more than standing
   // still on free road (psi = O here: gamma 1).
@@ -321,8 +284,10 @@ class SimulateRefinerTest : public ::testing::Test {
     dir_ = fs::temp_directory_path() / ("g2dp_refined_sim_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "suite");
-    WriteScenario(StraightScenario("straight_a"), (dir_ / "suite/a.json").string());
-    WriteScenario(StraightScenario("straight_b"), (dir_ / "suite/b.json").string());
+    WriteScenario(guided_testing::StraightRoadScenario("straight_a"),
+                  (dir_ / "suite/a.json").string());
+    WriteScenario(guided_testing::StraightRoadScenario("straight_b"),
+                  (dir_ / "suite/b.json").string());
   }
   void TearDown() override { fs::remove_all(dir_); }
   void Simulate(std::vector<std::string> args) {

@@ -1,6 +1,6 @@
 // `g2dp render guidance` with randomly initialised checkpoints: the figure is a non-empty PNG that
 // shows both samples and the cost heatmap; the max-over-tau reduction is exact.
-#include "experiments/render_guidance.h"
+#include "experiments/viz/render_guidance.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
-#include "experiments/commands.h"
+#include "experiments/cli/commands.h"
 #include "occupancy/cost_volume.h"
 #include "scenarios/scenario_io.h"
 #include "tests/experiments/guided_test_util.h"

@@ -1,5 +1,5 @@
 // Ablation tables: paired deltas over the shared scenarios, and bad input.
-#include "experiments/result_compare.h"
+#include "experiments/report/result_compare.h"
 
 #include <gtest/gtest.h>
 

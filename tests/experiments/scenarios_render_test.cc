@@ -3,8 +3,8 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "experiments/bev_canvas.h"
-#include "experiments/render_scenario.h"
+#include "experiments/viz/bev_canvas.h"
+#include "experiments/viz/render_scenario.h"
 
 namespace g2dp {
 namespace {

@@ -1,6 +1,6 @@
-// Every registered energy term, built with its default options from a synthetic context, passes
-// the finite-difference gradient checker at random trajectories. A new term registered in
-// RegisterBuiltinEnergies is checked here without a new test.
+// Every registered energy term (every file of guidance/terms/), built with its default options from
+// a synthetic context holding only what the term declares it needs, passes the finite-difference
+// gradient checker at random trajectories. A new term is checked here without a new test.
 //
 // Terms whose gradient is a designed surrogate (SurrogateGradientTerm, e.g. `sparse`) are checked
 // through Linearised(x): the energy with the surrogate frozen at x, whose value and gradient at x
@@ -15,13 +15,18 @@
 namespace g2dp {
 namespace {
 
-const EnergyRegistry& Energies() {
-  static const EnergyRegistry* registry = [] {
-    auto* r = new EnergyRegistry("energy term");
-    RegisterBuiltinEnergies(*r);
-    return r;
-  }();
-  return *registry;
+using testing::Energies;
+
+// `full` with every member a consumer did not declare removed, as PlanningContext builds it.
+EnergyContext OnlyWhatIsNeeded(EnergyContext full, const ContextNeeds& needs) {
+  if (!needs.cost_volume) full.cost_volume.reset();
+  if (!needs.oracle_futures) full.oracle_futures.reset();
+  if (!needs.predicted_futures) full.predicted_futures.reset();
+  if (!needs.map) {
+    full.map.reset();
+    full.speed_limit = 0.0;
+  }
+  return full;
 }
 
 class EnergyGradientTest : public ::testing::TestWithParam<std::string> {};
@@ -29,8 +34,9 @@ class EnergyGradientTest : public ::testing::TestWithParam<std::string> {};
 TEST_P(EnergyGradientTest, AnalyticGradientMatchesFiniteDifferences) {
   int nonzero = 0;
   for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-    const EnergyContext ctx = testing::MakeCheckContext(seed);
-    std::unique_ptr<EnergyTerm> term = Energies().Create(GetParam(), ctx, ConfigNode());
+    const auto builder = Energies().Create(GetParam(), ConfigNode());
+    const EnergyContext ctx = OnlyWhatIsNeeded(testing::MakeCheckContext(seed), builder->needs());
+    std::unique_ptr<EnergyTerm> term = builder->Build(ctx);
     const Trajectory x = testing::RandomTrajectory(100 + seed);
     double value = 0.0;
     TrajectoryGradient grad;
@@ -66,7 +72,8 @@ INSTANTIATE_TEST_SUITE_P(AllRegisteredTerms, EnergyGradientTest,
                          });
 
 TEST(EnergyRegistryTest, HasTheBuiltinTerms) {
-  for (const char* name : {"grid", "sparse", "drivable_area", "route", "speed_limit", "comfort"}) {
+  for (const char* name : {"grid", "sparse", "drivable_area", "route", "speed_limit", "comfort",
+                           "pedestrian_clearance"}) {
     EXPECT_TRUE(Energies().Contains(name)) << name;
   }
 }
@@ -82,19 +89,43 @@ TEST(EnergyRegistryTest, TermListErrorsNameTheEntry) {
   }
   const ConfigNode bad_key = ConfigNode::FromString("terms:\n  - {name: grid, wieght: 2}\n");
   EXPECT_THROW(ReadEnergyTermSpecs(bad_key.Child("terms"), Energies()), ConfigError);
+  // Options are parsed when the list is read (once per planner), not per call.
   const ConfigNode bad_option =
       ConfigNode::FromString("terms:\n  - {name: grid, options: {aggregation: median}}\n");
-  const auto specs = ReadEnergyTermSpecs(bad_option.Child("terms"), Energies());
-  ASSERT_EQ(specs.size(), 1u);
-  EXPECT_THROW(BuildWeightedSum(Energies(), testing::MakeCheckContext(1), specs), ConfigError);
+  EXPECT_THROW(ReadEnergyTermSpecs(bad_option.Child("terms"), Energies()), ConfigError);
+  const ConfigNode bad_value =
+      ConfigNode::FromString("terms:\n  - {name: grid, options: {k: 0}}\n");
+  EXPECT_THROW(ReadEnergyTermSpecs(bad_value.Child("terms"), Energies()), ConfigError);
+}
+
+TEST(EnergyRegistryTest, TermsDeclareWhatTheyRead) {
+  const auto needs = [](const std::string& yaml) {
+    return NeedsOf(ReadEnergyTermSpecs(ConfigNode::FromString(yaml).Child("terms"), Energies()));
+  };
+  EXPECT_EQ(needs("terms: [{name: grid}]").ToString(), "cost_volume");
+  EXPECT_EQ(needs("terms: [{name: comfort}]").ToString(), "nothing");
+  EXPECT_EQ(needs("terms: [{name: sparse}]").ToString(), "predicted_futures");
+  EXPECT_EQ(needs("terms: [{name: sparse, options: {neighbours: oracle}}]").ToString(),
+            "oracle_futures");
+  EXPECT_EQ(needs("terms: [{name: drivable_area}, {name: route}]").ToString(), "map");
+  EXPECT_EQ(needs("terms: [{name: speed_limit}]").ToString(), "map");
+  EXPECT_EQ(needs("terms: [{name: speed_limit, options: {limit: 10}}]").ToString(), "nothing");
+  EXPECT_EQ(needs("terms: [{name: grid}, {name: pedestrian_clearance}]").ToString(),
+            "cost_volume, predicted_futures");
+}
+
+TEST(EnergyRegistryTest, ATermMissingWhatItNeedsIsAClearError) {
+  const auto grid = Energies().Create("grid", ConfigNode());
+  EXPECT_THROW(grid->Build(EnergyContext{}), std::invalid_argument);
+  const auto sparse = Energies().Create("sparse", ConfigNode());
+  EXPECT_THROW(sparse->Build(EnergyContext{}), std::invalid_argument);
 }
 
 TEST(EnergyRegistryTest, WeightedSumFromConfigReportsEachTerm) {
   const ConfigNode node = ConfigNode::FromString(
       "terms:\n  - {name: comfort, weight: 2.0}\n  - {name: speed_limit, weight: 0.5}\n");
   const EnergyContext ctx = testing::MakeCheckContext(3);
-  auto sum =
-      BuildWeightedSum(Energies(), ctx, ReadEnergyTermSpecs(node.Child("terms"), Energies()));
+  auto sum = BuildWeightedSum(ctx, ReadEnergyTermSpecs(node.Child("terms"), Energies()));
   const Trajectory x = testing::RandomTrajectory(7);
   double total = 0.0;
   ASSERT_TRUE(sum->Evaluate(x, &total, nullptr));

@@ -1,14 +1,14 @@
 // Grid energy: lattice size, known values for topk / mean / max on a cost volume with one hot
 // square, the outside-the-grid convention, the top-K gradient on a known slope, and the fast
 // path against the plain point-by-point evaluation (grid_energy_reference.h).
-#include "guidance/grid_energy.h"
+#include "guidance/terms/grid_energy.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "guidance/grid_energy_reference.h"
+#include "tests/guidance/grid_energy_reference.h"
 #include "tests/guidance/guidance_test_util.h"
 
 namespace g2dp {

@@ -10,22 +10,17 @@
 
 #include "core/energy.h"
 #include "tests/guidance/guidance_test_util.h"
+#include "tests/testing/test_energies.h"
 
 namespace g2dp {
 namespace {
 
-struct Registries {
-  EnergyRegistry energies{"energy term"};
-  GuidanceRegistry strategies{"guidance strategy"};
-  Registries() {
-    RegisterBuiltinEnergies(energies);
-    RegisterBuiltinStrategies(strategies, energies);
-  }
-};
+using testing::Builtins;
 
-const Registries& Builtins() {
-  static const Registries* registries = new Registries();
-  return *registries;
+// The hook of one call: the node parsed once (ReadGuidance), then built for `ctx`.
+std::unique_ptr<SamplerHook> MakeGuidance(const GuidanceRegistry& strategies,
+                                          const EnergyContext& ctx, const ConfigNode& node) {
+  return ReadGuidance(node, strategies, Builtins().energies)->Build(ctx);
 }
 
 ConfigNode GuidanceFile(const std::string& name) {
@@ -77,8 +72,8 @@ TEST(GuidanceStrategyTest, GradientChainRuleThroughNormalisationAndAtan2) {
   const Trajectory reference = testing::RandomTrajectory(5);
   GuidanceOptions options;
   options.strategy = "weighted_sum";
-  EnergyGuidance hook(std::make_unique<QuadraticEnergy>(reference, std::vector<double>{}), options,
-                      0.1);
+  EnergyGuidance hook(std::make_unique<testing::QuadraticEnergy>(reference, std::vector<double>{}),
+                      options, 0.1);
   const int samples = 2, poses = 31;
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> jitter(-0.05, 0.05), scale(0.8, 1.2);
@@ -161,13 +156,12 @@ TEST(GuidanceStrategyTest, DottedOverridesSwitchScaleWindowAndInjection) {
 
   ConfigNode bad = GuidanceFile("grid");
   bad.ApplyOverride("guidance.window=[9,6]");
-  EXPECT_THROW(
-      ReadGuidanceOptions(bad.Child("guidance"), Builtins().strategies, Builtins().energies),
-      ConfigError);
+  EXPECT_THROW(ReadGuidance(bad.Child("guidance"), Builtins().strategies, Builtins().energies),
+               ConfigError);
   ConfigNode typo = GuidanceFile("grid");
   typo.ApplyOverride("guidance.scael=0.8");
   try {
-    ReadGuidanceOptions(typo.Child("guidance"), Builtins().strategies, Builtins().energies);
+    ReadGuidance(typo.Child("guidance"), Builtins().strategies, Builtins().energies);
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'scale'"), std::string::npos) << e.what();
@@ -184,9 +178,7 @@ TEST(GuidanceStrategyTest, NamedConfigFilesParse) {
   const EnergyContext ctx = testing::MakeCheckContext(2);
   for (const auto& [file, strategy] : files) {
     const ConfigNode node = GuidanceFile(file).Child("guidance");
-    const GuidanceOptions options =
-        ReadGuidanceOptions(node, Builtins().strategies, Builtins().energies);
-    EXPECT_EQ(options.strategy, strategy) << file;
+    EXPECT_EQ(ReadOptions<GuidanceOptions>(node).strategy, strategy) << file;
     auto hook = MakeGuidance(Builtins().strategies, ctx, node);
     EXPECT_EQ(hook->name(), strategy) << file;
     EXPECT_EQ(hook->ActiveAt(StepAt(7, 0.05)), strategy != "none") << file;

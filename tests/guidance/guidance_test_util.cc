@@ -28,15 +28,18 @@ std::shared_ptr<CostVolume> MakeVolume(int slices,
 
 namespace {
 
-NeighbourFuture MovingBox(int id, Vec2 start, Vec2 velocity, double heading, int horizon) {
+NeighbourFuture MovingBox(int id, Vec2 start, Vec2 velocity, double heading, int horizon,
+                          AgentType type = AgentType::kVehicle, double length = 4.5,
+                          double width = 1.9) {
   NeighbourFuture future;
   future.id = id;
+  future.type = type;
   for (int tau = 0; tau <= horizon; ++tau) {
     OrientedBox box;
     box.center = start + velocity * (0.1 * tau);
     box.heading = heading;
-    box.length = 4.5;
-    box.width = 1.9;
+    box.length = length;
+    box.width = width;
     future.boxes.push_back(box);
     future.valid.push_back(true);
   }
@@ -76,6 +79,13 @@ EnergyContext MakeCheckContext(std::uint64_t seed) {
   predicted.push_back(MovingBox(1, Vec2(12, 2.6), Vec2(1.0, 0.0), 0.0, 30));
   predicted.push_back(MovingBox(2, Vec2(25, -2.4), Vec2(-3.0, 0.0), kPi, 30));
   predicted.push_back(MovingBox(3, Vec2(6, -3.0), Vec2(6.0, 0.0), 0.1, 30));
+  // Vulnerable road users near the path: a pedestrian crossing ahead, a cyclist in the lane.
+  for (auto* futures : {&oracle, &predicted}) {
+    futures->push_back(MovingBox(4, Vec2(16, -3.5), Vec2(0.0, 1.3), kPi / 2, 30,
+                                 AgentType::kPedestrian, 0.6, 0.6));
+    futures->push_back(
+        MovingBox(5, Vec2(7, 1.2), Vec2(3.5, 0.0), 0.0, 30, AgentType::kBicycle, 1.8, 0.7));
+  }
   ctx.oracle_futures = std::make_shared<const std::vector<NeighbourFuture>>(oracle);
   ctx.predicted_futures = std::make_shared<const std::vector<NeighbourFuture>>(predicted);
   return ctx;
@@ -110,6 +120,16 @@ Trajectory StraightTrajectory(double speed, int poses, double y) {
     traj.poses[k].y = k == 0 ? 0.0 : y;
   }
   return traj;
+}
+
+Registries::Registries() {
+  RegisterBuiltinEnergies(energies);
+  RegisterBuiltinStrategies(strategies);
+}
+
+const Registries& Builtins() {
+  static const Registries* registries = new Registries();
+  return *registries;
 }
 
 }  // namespace g2dp::testing

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 
-#include "guidance/kinematic_energies.h"
-#include "guidance/map_energies.h"
+#include "guidance/terms/kinematic_energies.h"
+#include "guidance/terms/map_energies.h"
 #include "tests/guidance/guidance_test_util.h"
 
 namespace g2dp {

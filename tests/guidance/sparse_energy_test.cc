@@ -1,7 +1,7 @@
 // Diffusion Planner's collision energy: the SAT distance conventions, a known value and surrogate
 // gradient beside one neighbour, oracle vs predicted futures, and a finite-difference check of the
 // raw collision cost inside the surrogate.
-#include "guidance/sparse_energy.h"
+#include "guidance/terms/sparse_energy.h"
 
 #include <gtest/gtest.h>
 

@@ -101,10 +101,13 @@ TEST(IpoptRefinerTest, EnergyTermAloneMovesThePathAway) {
   auto scene = MakeStraightScene(8.0);
   AddStaticObstacle(scene.get(), 15.0, 0.4);
   const auto obstacles = testing::EgoFrameObstacles(*scene);
-  testing::TestClearanceEnergy energy({obstacles[0].boxes[0].center}, 4.0,
-                                      scene->vehicle.rear_axle_to_center());
+  WeightedSum energy;
+  energy.Add(std::make_unique<testing::TestClearanceEnergy>(
+                 std::vector<Vec2>{obstacles[0].boxes[0].center}, 4.0,
+                 scene->vehicle.rear_axle_to_center()),
+             50.0);
   RefineRequest request = RequestOf(*scene);
-  request.energies.push_back({&energy, 50.0});
+  request.energy = &energy;
   IpoptRefinerOptions options;
   options.nlp.clearance = false;
   options.max_time_ms = 20000.0;  // generous: CI machines may be loaded
@@ -178,9 +181,12 @@ TEST(IpoptRefinerTest, DerivativeCheckerPassesOnTheNlp) {
   auto scene = MakeStraightScene(6.0);
   AddStaticObstacle(scene.get(), 12.0, 0.8);
   scene->input.ego.ax = 0.3;
-  testing::TestClearanceEnergy energy({Vec2(12.0, 0.8)}, 4.0, 1.461);
+  WeightedSum energy;
+  energy.Add(std::make_unique<testing::TestClearanceEnergy>(std::vector<Vec2>{Vec2(12.0, 0.8)}, 4.0,
+                                                            1.461),
+             1.0);
   RefineRequest request = RequestOf(*scene);
-  request.energies.push_back({&energy, 1.0});
+  request.energy = &energy;
   IpoptRefinerOptions options;
   options.derivative_test = "first-order";
   // Forward differences err by ~w_h h on the heading entries (curvature 2 w_h = 60 with the
@@ -195,9 +201,10 @@ TEST(IpoptRefinerTest, DerivativeCheckerPassesOnTheNlp) {
 
 TEST(IpoptRefinerTest, DerivativeCheckerCatchesAWrongGradient) {
   auto scene = MakeStraightScene(6.0);
-  testing::WrongGradientEnergy energy;
+  WeightedSum energy;
+  energy.Add(std::make_unique<testing::WrongGradientEnergy>(), 1.0);
   RefineRequest request = RequestOf(*scene);
-  request.energies.push_back({&energy, 1.0});
+  request.energy = &energy;
   IpoptRefinerOptions options;
   options.derivative_test = "first-order";
   options.max_iter = 0;

@@ -10,6 +10,7 @@
 #include "core/trajectory.h"
 #include "refine/clearance.h"
 #include "refine/refiner.h"
+#include "tests/testing/test_energies.h"
 
 namespace g2dp::testing {
 

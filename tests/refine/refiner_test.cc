@@ -97,7 +97,9 @@ TEST(ValidateRequestTest, MissingPiecesAreInvalidInput) {
   request.sample = &scene->sample;
   request.input = &scene->input;
   EXPECT_TRUE(ValidateRequest(request, "x", &result));
-  request.energies.push_back({nullptr, 1.0});
+  WeightedSum energy;
+  energy.Add(nullptr, 1.0);
+  request.energy = &energy;
   EXPECT_FALSE(ValidateRequest(request, "x", &result));
   EXPECT_NE(result.summary.fallback_reason.find("null energy"), std::string::npos);
 }

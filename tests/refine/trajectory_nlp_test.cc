@@ -164,9 +164,12 @@ TEST(TrajectoryNlpTest, GradientAndJacobianMatchFiniteDifferences) {
   AddStaticObstacle(scene.get(), 12.0, 0.8);
   scene->input.ego.ax = 0.3;
   scene->input.ego.steering_angle = 0.02;
-  testing::TestClearanceEnergy energy({Vec2(12.0, 0.8)}, 4.0, 1.461);
+  WeightedSum energy;
+  energy.Add(std::make_unique<testing::TestClearanceEnergy>(std::vector<Vec2>{Vec2(12.0, 0.8)}, 4.0,
+                                                            1.461),
+             0.7);
   RefineRequest request = RequestOf(*scene);
-  request.energies.push_back({&energy, 0.7});
+  request.energy = &energy;
   TrajectoryNlpOptions options;
   options.speed_weight = 0.3;
   TrajectoryNlp nlp(options, MakeNlpScene(request, options));
@@ -290,9 +293,12 @@ TEST(TrajectoryNlpTest, EvaluationIsCachedPerIterate) {
 
 TEST(TrajectoryNlpTest, NonFiniteEnergyFailsTheEvaluation) {
   auto scene = MakeStraightScene(5.0);
-  testing::TestClearanceEnergy energy({Vec2(5.0, 0.0)}, 3.0, 1.461);
+  WeightedSum energy;
+  energy.Add(
+      std::make_unique<testing::TestClearanceEnergy>(std::vector<Vec2>{Vec2(5.0, 0.0)}, 3.0, 1.461),
+      1.0);
   RefineRequest request = RequestOf(*scene);
-  request.energies.push_back({&energy, 1.0});
+  request.energy = &energy;
   TrajectoryNlpOptions options;
   TrajectoryNlp nlp(options, MakeNlpScene(request, options));
   std::vector<double> x = nlp.initial_guess();

@@ -52,6 +52,13 @@ TEST(GeneratorSuites, NamesCountsAndErrors) {
   EXPECT_EQ(SuiteEntries(BuiltinSuite("val")).size(), 280u);
   EXPECT_GE(SuiteEntries(BuiltinSuite("hard")).size(), 140u);
   EXPECT_EQ(SuiteEntries(BuiltinSuite("interplan")).size(), 90u);
+  // tune: hard's recipe, its own seed (so its scenarios are others than hard's).
+  const SuiteSpec tune = BuiltinSuite("tune"), hard = BuiltinSuite("hard");
+  EXPECT_GE(SuiteEntries(tune).size(), 140u);
+  EXPECT_NE(tune.seed, hard.seed);
+  EXPECT_EQ(tune.pool_factor, hard.pool_factor);
+  EXPECT_EQ(tune.generator.difficulty, hard.generator.difficulty);
+  EXPECT_EQ(SuiteEntries(tune).front().id, "tune_starting_left_turn_0000");
   EXPECT_EQ(SuiteEntries(BuiltinSuite("val"), 2).size(), 28u);
   EXPECT_EQ(SuiteEntries(BuiltinSuite("val")).front().id, "val_starting_left_turn_0000");
   try {

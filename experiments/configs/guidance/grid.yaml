@@ -1,6 +1,6 @@
 # grid: G2DP, dense cost-volume guidance (paper section III.C): top-K (K = 15) footprint cost per
 # step on psi_tau, summed over tau, lambda = 5 (see below) in steps 8-9 of 10.
-# Keys (GuidedPlannerOptions, experiments/guided_planner_factory.h): `model` names the denoiser
+# Keys (GuidedPlannerOptions, experiments/assembly/guided_planner_factory.h): `model` names the denoiser
 # checkpoint checkpoints/denoiser_<model> (g2dp: 2 s neighbour histories, trained by
 # experiments/configs/denoiser.yaml; dagger: current states only, the paper's G2DP-dagger, by
 # denoiser_dagger.yaml), `occupancy` the predictor of the cost volume (none when no term needs one),

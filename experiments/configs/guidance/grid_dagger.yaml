@@ -1,6 +1,6 @@
 # grid_dagger: G2DP-dagger, the denoiser without any histories (current states only), with the
 # same dense cost-volume guidance as grid.
-# Keys (GuidedPlannerOptions, experiments/guided_planner_factory.h): `model` names the denoiser
+# Keys (GuidedPlannerOptions, experiments/assembly/guided_planner_factory.h): `model` names the denoiser
 # checkpoint checkpoints/denoiser_<model> (g2dp: 2 s neighbour histories, trained by
 # experiments/configs/denoiser.yaml; dagger: current states only, the paper's G2DP-dagger, by
 # denoiser_dagger.yaml), `occupancy` the predictor of the cost volume (none when no term needs one),

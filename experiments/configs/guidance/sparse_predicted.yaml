@@ -1,6 +1,6 @@
 # sparse_predicted: Diffusion Planner's instance-level collision guidance against constant-velocity
 # neighbour predictions, reference_planners.md 2.6.
-# Keys (GuidedPlannerOptions, experiments/guided_planner_factory.h): `model` names the denoiser
+# Keys (GuidedPlannerOptions, experiments/assembly/guided_planner_factory.h): `model` names the denoiser
 # checkpoint checkpoints/denoiser_<model> (g2dp: 2 s neighbour histories, trained by
 # experiments/configs/denoiser.yaml; dagger: current states only, the paper's G2DP-dagger, by
 # denoiser_dagger.yaml), `occupancy` the predictor of the cost volume (none when no term needs one),

@@ -1,0 +1,218 @@
+// `g2dp experiment run | merge | report | slurm`: experiments as config (experiments/sweep), their
+// rows, and tables with confidence intervals (experiments/report).
+//
+//   g2dp experiment run experiments/ablations/guidance_modality.yaml [--threads 2] [--shard 1/4]
+//   g2dp experiment merge runs/experiments/guidance_modality            # shards -> one file
+//   g2dp experiment report experiments/ablations/guidance_modality.yaml [--failed exclude]
+//   g2dp experiment report FILE.yaml --update README.md   # rewrite the table block in a doc
+//   g2dp experiment report FILE.yaml --check README.md    # exit 1 when the block differs
+//   g2dp experiment slurm FILE.yaml --shards 8            # sbatch array + dependent merge job
+//
+// Rows of a run land in runs/experiments/<name>/ (rows.csv or rows.shard-K-of-N.csv); the
+// committed rows of an experiment are experiments/results/<name>.csv.gz (merge --out), which
+// `report` reads by default when present. A doc embeds a report between the lines
+// `<!-- experiment: <name> -->` and `<!-- /experiment: <name> -->`.
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "experiments/cli/commands.h"
+#include "experiments/report/experiment_report.h"
+#include "experiments/sweep/experiment_runner.h"
+#include "experiments/sweep/progress.h"
+
+namespace g2dp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string DefaultRunDir(const Experiment& e) { return "runs/experiments/" + e.name; }
+std::string CommittedRows(const Experiment& e) {
+  return "experiments/results/" + e.name + ".csv.gz";
+}
+
+struct RunArgs {
+  std::string file, out, shard = "1/1";
+  int threads = 0;
+};
+
+void Run(const RunArgs& args) {
+  const Experiment e = ReadExperiment(args.file);
+  RunOptions options;
+  options.out_dir = args.out.empty() ? DefaultRunDir(e) : args.out;
+  options.threads = args.threads;
+  options.shard = Shard::Parse(args.shard);
+  const RunSummary s = RunExperiment(e, options);
+  std::cout << "experiment " << e.name << " shard " << options.shard.ToString() << ": " << s.jobs
+            << " jobs, " << s.skipped << " already done, " << s.ran << " run (" << s.failed
+            << " failed) in " << Progress::Clock(s.wall_s)
+            << (s.repaired ? "; a torn last row was removed" : "") << "\nrows: " << s.rows_path
+            << "\n";
+}
+
+struct MergeArgs {
+  std::string dir, out;
+};
+
+void Merge(const MergeArgs& args) {
+  const std::vector<ExperimentRow> rows = MergeShardRows(args.dir);
+  const std::string out =
+      args.out.empty() ? (fs::path(args.dir) / "merged.csv.gz").string() : args.out;
+  WriteExperimentRows(out, rows);
+  std::cout << "merged " << rows.size() << " rows into " << out << "\n";
+}
+
+struct ReportArgs {
+  std::string file, rows, failed = "zero", update, check;
+};
+
+std::string Report(const ReportArgs& args, const Experiment& e) {
+  std::string rows_path = args.rows;
+  if (rows_path.empty()) {
+    rows_path = fs::exists(CommittedRows(e)) ? CommittedRows(e) : DefaultRunDir(e) + "/rows.csv";
+  }
+  if (!fs::exists(rows_path)) {
+    throw std::runtime_error("experiment " + e.name + ": no rows at " + rows_path +
+                             " (run `g2dp experiment run " + e.source + "` first)");
+  }
+  std::vector<std::string> order;
+  for (const ExperimentVariant& v : e.variants) order.push_back(v.label);
+  ReportOptions options;
+  options.failures = StringToFailurePolicy(args.failed);
+  return ExperimentReport(ReadExperimentRows(rows_path), order, e.baseline, options);
+}
+
+// `text` with the block of experiment `name` replaced by `report`; throws when there is none.
+std::string WithBlock(const std::string& text, const std::string& name, const std::string& report,
+                      const std::string& doc) {
+  const std::string open = "<!-- experiment: " + name + " -->\n";
+  const std::string close = "<!-- /experiment: " + name + " -->";
+  const size_t begin = text.find(open);
+  const size_t end = begin == std::string::npos ? begin : text.find(close, begin);
+  if (begin == std::string::npos || end == std::string::npos) {
+    throw std::runtime_error(doc + ": no block '" + open.substr(0, open.size() - 1) + "' ... '" +
+                             close + "'");
+  }
+  return text.substr(0, begin + open.size()) + report + text.substr(end);
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+int ReportCommand(const ReportArgs& args) {
+  const Experiment e = ReadExperiment(args.file);
+  const std::string report = Report(args, e);
+  if (!args.check.empty()) {
+    const std::string text = ReadText(args.check);
+    if (WithBlock(text, e.name, report, args.check) != text) {
+      std::cerr << args.check << ": the block of experiment " << e.name
+                << " differs from its committed rows; run `g2dp experiment report " << args.file
+                << " --update " << args.check << "`\n";
+      return 1;
+    }
+    std::cout << args.check << ": the " << e.name << " block matches its rows\n";
+    return 0;
+  }
+  if (!args.update.empty()) {
+    const std::string text = WithBlock(ReadText(args.update), e.name, report, args.update);
+    std::ofstream(args.update) << text;
+    std::cout << "updated the " << e.name << " block of " << args.update << "\n";
+    return 0;
+  }
+  std::cout << report;
+  return 0;
+}
+
+struct SlurmArgs {
+  std::string file, out, partition, time = "04:00:00", binary;
+  int shards = 4, cpus = 2;
+};
+
+void Slurm(const SlurmArgs& args) {
+  const Experiment e = ReadExperiment(args.file);
+  const std::string out = fs::absolute(args.out.empty() ? DefaultRunDir(e) : args.out).string();
+  const std::string binary =
+      fs::absolute(args.binary.empty() ? fs::read_symlink("/proc/self/exe") : fs::path(args.binary))
+          .string();
+  const std::string file = fs::absolute(args.file).string();
+  const std::string root = fs::current_path().string();
+  fs::create_directories(out);
+  const std::string partition =
+      args.partition.empty() ? "" : "#SBATCH --partition=" + args.partition + "\n";
+  std::ofstream(out + "/job.sbatch")
+      << "#!/bin/bash\n#SBATCH --job-name=g2dp-" << e.name << "\n#SBATCH --array=1-" << args.shards
+      << "\n#SBATCH --cpus-per-task=" << args.cpus << "\n#SBATCH --time=" << args.time << "\n"
+      << partition << "#SBATCH --output=" << out << "/slurm-%A_%a.log\n"
+      << "# One shard of experiment " << e.name << " per array task; rerunning a task resumes it.\n"
+      << "cd " << root << "\nexec " << binary << " experiment run " << file
+      << " --shard ${SLURM_ARRAY_TASK_ID}/" << args.shards << " --threads " << args.cpus
+      << " --out " << out << "\n";
+  std::ofstream(out + "/merge.sbatch")
+      << "#!/bin/bash\n#SBATCH --job-name=g2dp-" << e.name << "-merge\n#SBATCH --cpus-per-task=1\n"
+      << "#SBATCH --time=00:10:00\n"
+      << partition << "#SBATCH --output=" << out << "/slurm-merge-%j.log\ncd " << root << "\nexec "
+      << binary << " experiment merge " << out << "\n";
+  std::ofstream(out + "/submit.sh")
+      << "#!/bin/bash\n# Submits the shards as one array job, then the merge once all succeeded.\n"
+      << "set -euo pipefail\njob=$(sbatch --parsable " << out << "/job.sbatch)\n"
+      << "sbatch --parsable --dependency=afterok:${job%%;*} " << out << "/merge.sbatch\n";
+  fs::permissions(out + "/submit.sh", fs::perms::owner_all, fs::perm_options::add);
+  std::cout << "wrote " << out << "/job.sbatch (" << args.shards << " shards), merge.sbatch, "
+            << "submit.sh\nsubmit: bash " << out << "/submit.sh\n";
+}
+
+}  // namespace
+
+void AddExperimentCommands(CLI::App& app) {
+  CLI::App* group = GroupCommand(app, "experiment", "Experiments: run, merge, report, slurm");
+
+  auto run = std::make_shared<RunArgs>();
+  CLI::App* cmd = group->add_subcommand("run", "Run (or resume) an experiment's jobs");
+  cmd->add_option("file", run->file, "experiment file (experiments/ablations/*.yaml)")->required();
+  cmd->add_option("--out", run->out, "rows folder (default runs/experiments/<name>)");
+  cmd->add_option("--threads", run->threads, "parallel workers (0: all cores)");
+  cmd->add_option("--shard", run->shard, "run only shard K of N (K/N)");
+  cmd->callback([run] { Run(*run); });
+
+  auto merge = std::make_shared<MergeArgs>();
+  cmd = group->add_subcommand("merge", "Join the shards' rows files of a run folder");
+  cmd->add_option("dir", merge->dir, "run folder")->required();
+  cmd->add_option("--out", merge->out, "merged rows (default <dir>/merged.csv.gz)");
+  cmd->callback([merge] { Merge(*merge); });
+
+  auto report = std::make_shared<ReportArgs>();
+  cmd = group->add_subcommand("report", "Tables with 95 % intervals and paired deltas");
+  cmd->add_option("file", report->file, "experiment file")->required();
+  cmd->add_option("--rows", report->rows,
+                  "rows file (default experiments/results/<name>.csv.gz, else the run folder's)");
+  cmd->add_option("--failed", report->failed, "failed runs: zero (count as 0) | exclude")
+      ->check(CLI::IsMember({"zero", "exclude"}));
+  cmd->add_option("--update", report->update, "rewrite the experiment's block in this doc");
+  cmd->add_option("--check", report->check, "exit 1 when the doc's block differs");
+  cmd->callback([report] {
+    const int code = ReportCommand(*report);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+
+  auto slurm = std::make_shared<SlurmArgs>();
+  cmd =
+      group->add_subcommand("slurm", "Write an sbatch array job (one shard per task) and a merge");
+  cmd->add_option("file", slurm->file, "experiment file")->required();
+  cmd->add_option("--shards", slurm->shards, "array tasks")->check(CLI::PositiveNumber);
+  cmd->add_option("--out", slurm->out, "run folder (default runs/experiments/<name>)");
+  cmd->add_option("--cpus", slurm->cpus, "cpus (workers) per task");
+  cmd->add_option("--time", slurm->time, "time limit per task");
+  cmd->add_option("--partition", slurm->partition, "Slurm partition");
+  cmd->add_option("--binary", slurm->binary, "g2dp binary the jobs run (default this one)");
+  cmd->callback([slurm] { Slurm(*slurm); });
+}
+
+}  // namespace g2dp

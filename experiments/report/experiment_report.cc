@@ -1,0 +1,180 @@
+// Experiment tables with bootstrap intervals (see experiment_report.h).
+#include "experiments/report/experiment_report.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "evaluation/metrics.h"
+
+namespace g2dp {
+namespace {
+
+double ColumnOf(const MetricScores& scores, const std::string& column) {
+  if (column == "score") return scores.score;
+  for (const MetricField& m : kMetricFields) {
+    if (column == m.name) return scores.*m.value;
+  }
+  throw std::invalid_argument("report: unknown column '" + column + "'");
+}
+
+std::string Unit(const ExperimentRow& r) {
+  return r.row.scenario_id + "|" + std::to_string(r.seed);
+}
+
+// The values of `b` on the units it shares with `a`, and a's on the same units.
+void Shared(const UnitValues& a, const UnitValues& b, std::vector<double>* va,
+            std::vector<double>* vb) {
+  std::map<std::string, double> in_b;
+  for (size_t i = 0; i < b.units.size(); ++i) in_b[b.units[i]] = b.values[i];
+  for (size_t i = 0; i < a.units.size(); ++i) {
+    const auto it = in_b.find(a.units[i]);
+    if (it == in_b.end()) continue;
+    va->push_back(a.values[i]);
+    vb->push_back(it->second);
+  }
+}
+
+Interval Scaled(Interval i, double scale) {
+  i.estimate *= scale;
+  i.low *= scale;
+  i.high *= scale;
+  return i;
+}
+
+std::string Cell(const Interval& i, bool delta) { return FormatInterval(i, 1.0, delta); }
+
+// The suites and modes of the rows, in first-seen order.
+std::vector<std::pair<std::string, std::string>> SuiteModes(
+    const std::vector<ExperimentRow>& rows) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const ExperimentRow& r : rows) {
+    const std::pair<std::string, std::string> key{r.suite, r.row.mode};
+    if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
+  }
+  return out;
+}
+
+void ScoreTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
+                const std::vector<std::string>& order, const std::string& baseline,
+                const std::string& suite, const std::string& mode, const ReportOptions& options) {
+  const UnitValues base = ValuesOf(rows, baseline, suite, mode, "score", options.failures);
+  out << "| Variant | N | failed | score [95 % CI] | vs " << baseline << " [paired 95 % CI] |\n"
+      << "|---|---:|---:|---:|---:|\n";
+  std::vector<double> half_widths;
+  for (const std::string& variant : order) {
+    const UnitValues v = ValuesOf(rows, variant, suite, mode, "score", options.failures);
+    if (v.values.empty()) {
+      out << "| " << variant << " | 0 | - | missing | - |\n";
+      continue;
+    }
+    const Interval absolute = Scaled(BootstrapMean(v.values, options.bootstrap), 100.0);
+    out << "| " << variant << " | " << v.values.size() << " | " << v.failed << " | "
+        << Cell(absolute, false) << " | ";
+    if (variant == baseline || base.values.empty()) {
+      out << "- |\n";
+      continue;
+    }
+    const Interval delta = PairedDelta(base, v, options.bootstrap);
+    half_widths.push_back(delta.half_width());
+    out << Cell(delta, true) << " |\n";
+  }
+  if (!half_widths.empty()) {
+    double mean = 0.0;
+    for (double h : half_widths) mean += h;
+    mean /= static_cast<double>(half_widths.size());
+    char buffer[64];
+    std::snprintf(buffer, sizeof(buffer), "%.2f", mean);
+    out << "\nPaired 95 % interval half-width of a score delta: +-" << buffer
+        << " points (mean over the variants).\n";
+  }
+}
+
+void MetricTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
+                 const std::vector<std::string>& order, const std::string& baseline,
+                 const std::string& suite, const std::string& mode, const ReportOptions& options) {
+  out << "| Variant |";
+  for (const std::string& m : options.metrics) out << " " << m << " |";
+  out << "\n|---|";
+  for (size_t k = 0; k < options.metrics.size(); ++k) out << "---:|";
+  out << "\n";
+  for (const std::string& variant : order) {
+    out << "| " << variant << " |";
+    for (const std::string& metric : options.metrics) {
+      const UnitValues v = ValuesOf(rows, variant, suite, mode, metric, options.failures);
+      if (v.values.empty()) {
+        out << " missing |";
+        continue;
+      }
+      out << " " << Cell(Scaled(BootstrapMean(v.values, options.bootstrap), 100.0), false);
+      if (variant != baseline) {
+        const UnitValues base = ValuesOf(rows, baseline, suite, mode, metric, options.failures);
+        if (!base.values.empty())
+          out << ", " << Cell(PairedDelta(base, v, options.bootstrap), true);
+      }
+      out << " |";
+    }
+    out << "\n";
+  }
+}
+
+}  // namespace
+
+const char* FailurePolicyToString(FailurePolicy policy) {
+  return policy == FailurePolicy::kExclude ? "exclude" : "zero";
+}
+
+FailurePolicy StringToFailurePolicy(const std::string& name) {
+  if (name == "zero") return FailurePolicy::kCountAsZero;
+  if (name == "exclude") return FailurePolicy::kExclude;
+  throw std::invalid_argument("failure policy '" + name + "' is not zero or exclude");
+}
+
+UnitValues ValuesOf(const std::vector<ExperimentRow>& rows, const std::string& variant,
+                    const std::string& suite, const std::string& mode, const std::string& column,
+                    FailurePolicy failures) {
+  std::map<std::string, double> by_unit;
+  UnitValues out;
+  for (const ExperimentRow& r : rows) {
+    if (r.variant != variant || r.suite != suite || r.row.mode != mode) continue;
+    const bool ok = r.row.status == "ok";
+    if (!ok) ++out.failed;
+    if (!ok && failures == FailurePolicy::kExclude) continue;
+    by_unit[Unit(r)] = ok ? ColumnOf(r.row.scores, column) : 0.0;
+  }
+  for (const auto& [unit, value] : by_unit) {
+    out.units.push_back(unit);
+    out.values.push_back(value);
+  }
+  return out;
+}
+
+Interval PairedDelta(const UnitValues& baseline, const UnitValues& variant,
+                     const BootstrapOptions& options) {
+  std::vector<double> before, after;
+  Shared(baseline, variant, &before, &after);
+  if (before.empty()) throw std::invalid_argument("paired delta: the variants share no unit");
+  return Scaled(PairedBootstrapDelta(before, after, options), 100.0);
+}
+
+std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
+                             const std::vector<std::string>& order, const std::string& baseline,
+                             const ReportOptions& options) {
+  if (std::find(order.begin(), order.end(), baseline) == order.end()) {
+    throw std::invalid_argument("report: the baseline '" + baseline + "' is not a variant");
+  }
+  std::ostringstream out;
+  for (const auto& [suite, mode] : SuiteModes(rows)) {
+    out << "#### " << suite << " " << (mode == "nr" ? "NR" : "R")
+        << " (failed runs: " << FailurePolicyToString(options.failures) << ")\n\n";
+    ScoreTable(out, rows, order, baseline, suite, mode, options);
+    out << "\n";
+    MetricTable(out, rows, order, baseline, suite, mode, options);
+    out << "\n";
+  }
+  return out.str();
+}
+
+}  // namespace g2dp

@@ -1,0 +1,57 @@
+// Tables of an experiment's rows with confidence intervals (statistics.h): one pair of Markdown
+// tables per (suite, mode), variants in the experiment's order.
+//
+//   score table:  | Variant | N | failed | score [95 % CI] | delta to the baseline [paired 95 % CI]
+//   | metric table: | Variant | <metric> ... |  cells "value [CI]", and for the other variants also
+//                 "delta [paired CI]"; " *" marks a delta whose interval excludes 0.
+//
+// Units: a (scenario, seed) pair. Every statistic is x 100 (the nuPlan score convention). A
+// variant is compared with the baseline on the units both have, so a delta is a paired difference
+// of means. Failed runs (status failed) score 0 under the default policy, as the suite score does
+// (nuplan_metrics.md section 3), and their count is shown; FailurePolicy::kExclude drops them
+// (from both sides of a pair), as nuPlan's aggregator, which never sees a failed simulation.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/report/experiment_rows.h"
+#include "experiments/report/statistics.h"
+
+namespace g2dp {
+
+enum class FailurePolicy { kCountAsZero, kExclude };
+const char* FailurePolicyToString(FailurePolicy policy);
+FailurePolicy StringToFailurePolicy(const std::string& name);  // zero | exclude; throws otherwise
+
+struct ReportOptions {
+  FailurePolicy failures = FailurePolicy::kCountAsZero;
+  BootstrapOptions bootstrap;
+  // Columns of the metric table (names of MetricScores fields, ResultRow columns).
+  std::vector<std::string> metrics = {"no_at_fault_collisions", "drivable_area_compliance",
+                                      "ttc_within_bound",       "progress_along_route",
+                                      "making_progress",        "comfort"};
+};
+
+// One variant's value of `column` (score or a metric) on each unit, and the units' keys.
+struct UnitValues {
+  std::vector<std::string> units;  // "scenario|seed", sorted
+  std::vector<double> values;      // x 1 (not x 100)
+  int failed = 0;
+};
+UnitValues ValuesOf(const std::vector<ExperimentRow>& rows, const std::string& variant,
+                    const std::string& suite, const std::string& mode, const std::string& column,
+                    FailurePolicy failures);
+
+// The paired delta of `variant` against `baseline` on their shared units (x 100).
+Interval PairedDelta(const UnitValues& baseline, const UnitValues& variant,
+                     const BootstrapOptions& options);
+
+// The Markdown report of `rows` for the variants in `order` (a variant without rows is listed as
+// missing, never dropped), deltas against `baseline`. Throws std::invalid_argument when the
+// baseline is not in `order`.
+std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
+                             const std::vector<std::string>& order, const std::string& baseline,
+                             const ReportOptions& options = {});
+
+}  // namespace g2dp

@@ -1,0 +1,44 @@
+// The result rows of an experiment: one per (variant, suite, mode, seed, scenario), the
+// ResultRow columns after three of their own (variant, suite, seed). Appended line by line as
+// runs finish; committed as a sorted, gzip-compressed CSV (results/<experiment>.csv.gz) beside a
+// provenance file.
+//
+// Crash safety: a line is written with its newline in one write and flushed, so a writer killed
+// mid-run leaves at most one torn line at the end (no newline). ReadExperimentRows drops that
+// line and says so; RepairExperimentRows truncates it from the file, so the next append starts on
+// a fresh line. No finished row is lost.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "experiments/report/result_table.h"
+
+namespace g2dp {
+
+struct ExperimentRow {
+  std::string variant;
+  std::string suite;
+  int seed = 0;
+  ResultRow row;  // row.mode and row.scenario_id complete the key
+
+  // "variant|suite|mode|seed|scenario", unique per experiment.
+  std::string Key() const;
+};
+
+std::string ExperimentCsvHeader();
+std::string ExperimentCsvRow(const ExperimentRow& row);
+
+// Reads a rows file (plain or .gz). A missing file gives no rows. A last line without a newline
+// is dropped (*torn = true when given); any other malformed line throws std::runtime_error naming
+// the file and line.
+std::vector<ExperimentRow> ReadExperimentRows(const std::string& path, bool* torn = nullptr);
+// Truncates a torn last line from a plain rows file; returns true when it did.
+bool RepairExperimentRows(const std::string& path);
+// Writes `rows` sorted by Key() (duplicates: the last one wins) to `path` (.gz: compressed),
+// through a temporary file renamed over it, so a reader never sees half a file.
+void WriteExperimentRows(const std::string& path, std::vector<ExperimentRow> rows);
+// Rows sorted by key with later duplicates replacing earlier ones.
+std::vector<ExperimentRow> Deduplicated(std::vector<ExperimentRow> rows);
+
+}  // namespace g2dp

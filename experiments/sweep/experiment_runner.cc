@@ -1,0 +1,232 @@
+// Running an experiment's jobs (see experiment_runner.h).
+#include "experiments/sweep/experiment_runner.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <thread>
+
+#include "core/provenance.h"
+#include "evaluation/simulator.h"
+#include "experiments/assembly/planner_registry.h"
+#include "experiments/assembly/refined_planner.h"
+#include "experiments/sweep/progress.h"
+#include "scenarios/scenario_io.h"
+
+namespace g2dp {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Appends whole lines with one write(2) each, so a kill leaves at most one torn line.
+class LineAppender {
+ public:
+  explicit LineAppender(const std::string& path)
+      : fd_(::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644)) {
+    if (fd_ < 0) throw std::runtime_error("cannot write " + path);
+  }
+  ~LineAppender() { ::close(fd_); }
+  void Append(const std::string& line) {
+    const std::string text = line + "\n";
+    std::lock_guard<std::mutex> lock(mutex_);
+    size_t written = 0;
+    while (written < text.size()) {
+      const ssize_t n = ::write(fd_, text.data() + written, text.size() - written);
+      if (n < 0) throw std::runtime_error("write failed");
+      written += static_cast<size_t>(n);
+    }
+  }
+
+ private:
+  int fd_;
+  std::mutex mutex_;
+};
+
+ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const std::string& type,
+                        const std::string& error) {
+  ExperimentRow row{job.variant, job.suite, job.seed, {}};
+  row.row.scenario_id = id;
+  row.row.scenario_type = type;
+  row.row.mode = job.mode;
+  row.row.planner = job.variant;
+  row.row.status = "failed";
+  row.row.error = error;
+  row.row.scores.score = 0.0;
+  return row;
+}
+
+std::unique_ptr<Planner> MakeJobPlanner(const Experiment& experiment, const ExperimentJob& job,
+                                        const PlannerRegistry& registry) {
+  const ExperimentVariant& variant = experiment.Variant(job.variant);
+  ConfigNode planner = ConfigNode::FromString(
+      "{}", experiment.source + ": variant '" + variant.label + "' overrides");
+  planner.ApplyOverrides(JobPlannerOverrides(variant, job.seed));
+  ConfigNode refiner_overrides;
+  refiner_overrides.ApplyOverrides(variant.refiner_overrides);
+  return WrapWithRefiner(registry.Create(variant.planner, planner),
+                         RefinerConfig(variant.refiner, refiner_overrides));
+}
+
+// The row of one job; never throws (a failure becomes a failed row).
+ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
+                     const PlannerRegistry& registry, const Simulator& simulator,
+                     std::mutex* create_mutex) {
+  const std::string stem = fs::path(job.scenario).filename().string();
+  Scenario scenario;
+  try {
+    scenario = ReadScenario(job.scenario);
+  } catch (const std::exception& e) {
+    return FailedRow(job, stem, "", e.what());
+  }
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    std::unique_ptr<Planner> planner;
+    {  // yaml-cpp nodes are not safe to read from several threads at once
+      std::lock_guard<std::mutex> lock(*create_mutex);
+      planner = MakeJobPlanner(experiment, job, registry);
+    }
+    const SimulationResult result =
+        simulator.RunAndEvaluate(scenario, *planner, StringToSimulationMode(job.mode));
+    ExperimentRow row{job.variant, job.suite, job.seed, {}};
+    row.row.scenario_id = scenario.id;
+    row.row.scenario_type = scenario.type;
+    row.row.mode = job.mode;
+    row.row.planner = job.variant;
+    row.row.scores = result.scores;
+    row.row.planner_ms = 1e3 * result.log.MeanPlannerSeconds();
+    row.row.wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return row;
+  } catch (const std::exception& e) {
+    return FailedRow(job, scenario.id, scenario.type, e.what());
+  }
+}
+
+// The key of the row a job will produce, before it runs: the scenario id is taken to be the file
+// name up to its first dot (true of every suite g2dp writes); a file whose id differs is rerun on
+// resume, and its row is not appended twice.
+std::string JobKey(const ExperimentJob& job, const std::string& scenario_id) {
+  return job.variant + "|" + job.suite + "|" + job.mode + "|" + std::to_string(job.seed) + "|" +
+         scenario_id;
+}
+
+void WriteProvenance(const Experiment& experiment, const RunOptions& options,
+                     const std::string& path) {
+  YAML::Node resolved = YAML::LoadFile(experiment.source);
+  resolved["shard"] = options.shard.ToString();
+  std::ofstream out(path);
+  out << ProvenanceJson(CurrentProvenance("g2dp experiment run " + experiment.source),
+                        YAML::Dump(resolved))
+             .dump(2)
+      << "\n";
+}
+
+}  // namespace
+
+std::string RowsPath(const std::string& out_dir, const Shard& shard) {
+  const std::string name = shard.count == 1 ? "rows.csv"
+                                            : "rows.shard-" + std::to_string(shard.index) + "-of-" +
+                                                  std::to_string(shard.count) + ".csv";
+  return (fs::path(out_dir) / name).string();
+}
+
+RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options) {
+  RunSummary summary;
+  fs::create_directories(options.out_dir);
+  summary.rows_path = RowsPath(options.out_dir, options.shard);
+  summary.repaired = RepairExperimentRows(summary.rows_path);
+  std::set<std::string> done;
+  for (const ExperimentRow& row : ReadExperimentRows(summary.rows_path)) done.insert(row.Key());
+  if (!fs::exists(summary.rows_path) || fs::file_size(summary.rows_path) == 0) {
+    std::ofstream(summary.rows_path) << ExperimentCsvHeader() << "\n";
+  }
+  WriteProvenance(experiment, options,
+                  (fs::path(options.out_dir) /
+                   ("provenance" +
+                    (options.shard.count == 1 ? std::string()
+                                              : ".shard-" + std::to_string(options.shard.index)) +
+                    ".json"))
+                      .string());
+
+  const std::vector<ExperimentJob> all = ExperimentJobs(
+      experiment, [](const std::string& suite) { return ListSuiteFiles(ResolveSuitePath(suite)); });
+  std::vector<ExperimentJob> jobs;
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (!options.shard.Holds(i)) continue;
+    ++summary.jobs;
+    const std::string stem = fs::path(all[i].scenario).filename().string();
+    const std::string id = stem.substr(0, stem.find('.'));
+    if (done.count(JobKey(all[i], id))) {
+      ++summary.skipped;
+      continue;
+    }
+    jobs.push_back(all[i]);
+  }
+
+  ConfigNode simulator_node;
+  simulator_node.ApplyOverrides(experiment.simulator_overrides);
+  const Simulator simulator(ReadOptions<SimulatorOptions>(simulator_node));
+  const PlannerRegistry registry = BuiltinPlannerRegistry();
+  for (const ExperimentVariant& v : experiment.variants) {
+    if (!registry.Contains(v.planner)) {
+      throw ConfigError(experiment.source + ": variant '" + v.label +
+                        "' names an unknown planner '" + v.planner + "'" +
+                        DidYouMean(v.planner, registry.Names()));
+    }
+  }
+  LineAppender rows(summary.rows_path);
+  Progress progress("experiment " + experiment.name, jobs.size(), options.interactive);
+  std::mutex create_mutex;
+  std::atomic<size_t> next{0}, failed{0};
+  const auto start = std::chrono::steady_clock::now();
+  auto worker = [&]() {
+    for (size_t i = next++; i < jobs.size(); i = next++) {
+      const ExperimentRow row = RunJob(experiment, jobs[i], registry, simulator, &create_mutex);
+      if (row.row.status != "ok") ++failed;
+      if (!done.count(row.Key())) rows.Append(ExperimentCsvRow(row));
+      progress.Done();
+    }
+  };
+  const int threads = options.threads > 0
+                          ? options.threads
+                          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::min<int>(threads, std::max<size_t>(1, jobs.size())); ++t) {
+    pool.emplace_back(worker);
+  }
+  for (std::thread& t : pool) t.join();
+  progress.Finish();
+  summary.ran = jobs.size();
+  summary.failed = failed;
+  summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return summary;
+}
+
+std::vector<ExperimentRow> MergeShardRows(const std::string& out_dir) {
+  std::vector<ExperimentRow> all;
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(out_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "rows.csv" ||
+        (name.rfind("rows.shard-", 0) == 0 && entry.path().extension() == ".csv")) {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw std::runtime_error(out_dir + ": no rows.csv or rows.shard-*.csv");
+  for (const fs::path& file : files) {
+    std::vector<ExperimentRow> rows = ReadExperimentRows(file.string());
+    all.insert(all.end(), rows.begin(), rows.end());
+  }
+  return Deduplicated(std::move(all));
+}
+
+}  // namespace g2dp

@@ -1,0 +1,229 @@
+// Experiments: the file format and its errors, job lists and shards, rows files (round trip, gzip,
+// a torn last line), and the runner: the same rows for 1 and 2 workers and for 2 shards merged, a
+// resume that skips finished rows, a failing scenario that becomes a failed row, and a run killed
+// with SIGKILL mid-way and restarted that loses no finished row and writes no torn row.
+#include "experiments/sweep/experiment.h"
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "experiments/report/experiment_report.h"
+#include "experiments/sweep/experiment_runner.h"
+#include "scenarios/scenario_io.h"
+#include "tests/experiments/guided_test_util.h"
+
+namespace g2dp {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* const kExperiment = R"(name: tiny
+suites: [SUITE]
+modes: [nr, r]
+baseline: IDM
+variants:
+  - {label: IDM, planner: idm}
+  - {label: CV, planner: constant_velocity}
+  - {label: IDM gentle, planner: idm, overrides: {idm.accel_max: 0.3}}
+)";
+
+class ExperimentTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("g2dp_experiment_" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_ / "suite");
+    for (const char* id : {"road_a", "road_b", "road_c"}) {
+      WriteScenario(guided_testing::StraightRoadScenario(id),
+                    (dir_ / "suite" / (std::string(id) + ".json")).string());
+    }
+    std::string text = kExperiment;
+    text.replace(text.find("SUITE"), 5, (dir_ / "suite").string());
+    std::ofstream(dir_ / "tiny.yaml") << text;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  Experiment Tiny() const { return ReadExperiment((dir_ / "tiny.yaml").string()); }
+  RunSummary Run(const std::string& out, int threads, Shard shard = {}) const {
+    RunOptions options;
+    options.out_dir = (dir_ / out).string();
+    options.threads = threads;
+    options.shard = shard;
+    options.interactive = 0;
+    return RunExperiment(Tiny(), options);
+  }
+  // The rows without their timing columns, sorted: what must not depend on workers or shards.
+  static std::vector<std::string> Comparable(std::vector<ExperimentRow> rows) {
+    std::vector<std::string> out;
+    for (ExperimentRow& r : Deduplicated(std::move(rows))) {
+      r.row.planner_ms = r.row.wall_s = 0.0;
+      out.push_back(ExperimentCsvRow(r));
+    }
+    return out;
+  }
+  fs::path dir_;
+};
+
+TEST_F(ExperimentTest, FileErrorsNameTheField) {
+  const auto error = [](const std::string& yaml) {
+    try {
+      ParseExperiment(ConfigNode::FromString(yaml, "e.yaml"));
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string base = "name: x\nsuites: [val]\nvariants: [{label: A, planner: idm}]\n";
+  EXPECT_NE(error(base + "modez: [nr]\n").find("did you mean 'modes'"), std::string::npos);
+  EXPECT_NE(error(base + "modes: [nr, reactive]\n").find("reactive"), std::string::npos);
+  EXPECT_NE(error(base + "baseline: B\n").find("'B'"), std::string::npos);
+  EXPECT_NE(error("name: x\nsuites: [val]\nvariants: [{label: A, planner: idm}, {label: A, "
+                  "planner: idm}]\n")
+                .find("used twice"),
+            std::string::npos);
+  EXPECT_NE(error("name: x\nsuites: []\nvariants: [{planner: idm}]\n").find("suites"),
+            std::string::npos);
+  EXPECT_NE(error("name: x\nsuites: [val]\nvariants: [{planer: idm}]\n").find("planer"),
+            std::string::npos);
+  EXPECT_EQ(error(base), "");
+  const Experiment e = ParseExperiment(ConfigNode::FromString(
+      "name: x\nsuites: [val]\nvariants: [{planner: grid, refiner: pdm, overrides: "
+      "{guidance.scale: 2.0, guidance.window: [6, 9]}}]\n"));
+  EXPECT_EQ(e.variants[0].label, "grid + pdm");  // the default label
+  EXPECT_EQ(e.baseline, "grid + pdm");
+  ASSERT_EQ(e.variants[0].overrides.size(), 2u);
+  EXPECT_EQ(e.variants[0].overrides[0], "guidance.scale=2.0");
+  EXPECT_EQ(e.variants[0].overrides[1], "guidance.window=[6, 9]");
+}
+
+TEST_F(ExperimentTest, ShardsPartitionTheJobs) {
+  const Experiment e = Tiny();
+  const auto jobs = ExperimentJobs(e, [](const std::string& s) { return ListSuiteFiles(s); });
+  ASSERT_EQ(jobs.size(), 3u * 2u * 3u);  // variants x modes x scenarios
+  for (int n : {1, 2, 5}) {
+    std::vector<int> holders(jobs.size(), 0);
+    for (int k = 1; k <= n; ++k) {
+      const Shard shard = Shard::Parse(std::to_string(k) + "/" + std::to_string(n));
+      for (size_t i = 0; i < jobs.size(); ++i) holders[i] += shard.Holds(i);
+    }
+    for (int h : holders) EXPECT_EQ(h, 1) << n << " shards";
+  }
+  EXPECT_THROW(Shard::Parse("3/2"), std::invalid_argument);
+  EXPECT_THROW(Shard::Parse("1-2"), std::invalid_argument);
+  EXPECT_THROW(Shard::Parse("0/2"), std::invalid_argument);
+}
+
+TEST_F(ExperimentTest, RowsRoundTripPlainAndCompressedAndDropATornLine) {
+  const RunSummary s = Run("run", 1);
+  const auto rows = ReadExperimentRows(s.rows_path);
+  ASSERT_EQ(rows.size(), 18u);
+  const std::string gz = (dir_ / "rows.csv.gz").string();
+  WriteExperimentRows(gz, rows);
+  EXPECT_EQ(Comparable(ReadExperimentRows(gz)), Comparable(rows));
+  // A torn last line is dropped by the reader and truncated by the repair.
+  { std::ofstream(s.rows_path, std::ios::app) << "\"IDM\",\"x\",0,\"road_a\",\"following"; }
+  bool torn = false;
+  EXPECT_EQ(ReadExperimentRows(s.rows_path, &torn).size(), 18u);
+  EXPECT_TRUE(torn);
+  EXPECT_TRUE(RepairExperimentRows(s.rows_path));
+  EXPECT_EQ(ReadExperimentRows(s.rows_path, &torn).size(), 18u);
+  EXPECT_FALSE(torn);
+  // A malformed complete line is an error naming the file and line.
+  { std::ofstream(s.rows_path, std::ios::app) << "\"IDM\",\"x\",zero\n"; }
+  try {
+    ReadExperimentRows(s.rows_path);
+    FAIL() << "a malformed row was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(s.rows_path + ":20"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(ExperimentTest, SameRowsForAnyWorkerCountAndShardSplit) {
+  const auto one = Comparable(ReadExperimentRows(Run("one", 1).rows_path));
+  const auto two = Comparable(ReadExperimentRows(Run("two", 2).rows_path));
+  EXPECT_EQ(one, two);
+  Run("sharded", 1, Shard::Parse("1/2"));
+  Run("sharded", 2, Shard::Parse("2/2"));
+  EXPECT_EQ(Comparable(MergeShardRows((dir_ / "sharded").string())), one);
+  // The variants differ where they should: constant velocity hits the parked car, IDM stops.
+  const std::string report = ExperimentReport(ReadExperimentRows(Run("one", 1).rows_path),
+                                              {"IDM", "CV", "IDM gentle"}, "IDM");
+  EXPECT_NE(report.find("| CV | 3 | 0 |"), std::string::npos) << report;
+  EXPECT_NE(report.find("#### " + (dir_ / "suite").string() + " NR"), std::string::npos) << report;
+}
+
+TEST_F(ExperimentTest, ResumeSkipsFinishedRowsAndAFailingScenarioBecomesAFailedRow) {
+  const RunSummary first = Run("resume", 2);
+  EXPECT_EQ(first.ran, 18u);
+  const RunSummary again = Run("resume", 2);
+  EXPECT_EQ(again.skipped, 18u);
+  EXPECT_EQ(again.ran, 0u);
+  EXPECT_EQ(ReadExperimentRows(again.rows_path).size(), 18u);
+
+  { std::ofstream(dir_ / "suite" / "road_d.json") << "{ not json"; }
+  const RunSummary broken = Run("broken", 2);
+  EXPECT_EQ(broken.ran, 24u);
+  EXPECT_EQ(broken.failed, 6u);  // 3 variants x 2 modes on road_d
+  int failed = 0;
+  for (const ExperimentRow& r : ReadExperimentRows(broken.rows_path)) {
+    if (r.row.status == "failed") {
+      ++failed;
+      EXPECT_NE(r.row.error.find("road_d"), std::string::npos) << r.row.error;
+    }
+  }
+  EXPECT_EQ(failed, 6);
+}
+
+TEST_F(ExperimentTest, KilledRunResumesWithoutLosingOrTearingRows) {
+  const std::string binary = "./g2dp";  // the tests run in the build folder
+  ASSERT_TRUE(fs::exists(binary)) << fs::current_path();
+  // A diffusion planner (random weights) makes each job take a while, so the kill lands mid-run.
+  guided_testing::UseSourceGuidanceConfigs();
+  std::string text = kExperiment;
+  text.replace(text.find("SUITE"), 5, (dir_ / "suite").string());
+  text += "  - {label: Diffusion, planner: unguided, overrides: {diffusion.checkpoint: " +
+          guided_testing::SharedCheckpoints().denoiser + "}}\n";
+  std::ofstream(dir_ / "tiny.yaml") << text;
+  const size_t total = 4 * 2 * 3;
+  const std::string out = (dir_ / "killed").string();
+  const std::string rows = out + "/rows.csv";
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string file = (dir_ / "tiny.yaml").string();
+    execl(binary.c_str(), binary.c_str(), "experiment", "run", file.c_str(), "--threads", "1",
+          "--out", out.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  // Kill it once some but not all rows are written.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  size_t seen = 0;
+  while (std::chrono::steady_clock::now() < deadline) {
+    seen = fs::exists(rows) ? ReadExperimentRows(rows).size() : 0;
+    if (seen >= 3) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  kill(child, SIGKILL);
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_GE(seen, 3u) << "the run wrote too few rows before the deadline";
+  bool torn = false;
+  const size_t before_resume = ReadExperimentRows(rows, &torn).size();
+  ASSERT_LT(before_resume, total) << "the run finished before the kill; nothing was tested";
+  const RunSummary resumed = Run("killed", 2);
+  EXPECT_EQ(resumed.skipped, before_resume);
+  EXPECT_EQ(resumed.ran, total - before_resume);
+  EXPECT_EQ(resumed.repaired, torn);
+  EXPECT_EQ(Comparable(ReadExperimentRows(rows)),
+            Comparable(ReadExperimentRows(Run("clean", 1).rows_path)));
+}
+
+}  // namespace
+}  // namespace g2dp
