@@ -13,10 +13,8 @@
 // band of the lane's width around each centreline (0 off lanes).
 //
 // Default grid: 200 x 200 at 0.5 m (100 m x 100 m, ego in the centre), chosen for 2 CPU cores;
-// the paper's 400 x 400 at 0.25 m is the same area at twice the resolution. Measured with
-// experiments/bench/occupancy_bench.cc (crossing of two 4-lane roads, 30 agents; CPU time on a
-// 2-core machine shared with other builds, load ~16, so wall times were ~4x higher): P + M in
-// 1.0 ms at 200 x 200 and 2.2 ms at 400 x 400.
+// the paper's 400 x 400 at 0.25 m is the same area at twice the resolution. The cost of P + M at
+// both (occupancy_bench BM_RasterizeBev): docs/occupancy.md, "Costs".
 #pragma once
 
 #include <string>

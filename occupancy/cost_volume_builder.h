@@ -2,9 +2,7 @@
 // psi_tau = gamma O_tau + (1 - gamma) R (occupancy/cost_volume.h). The builder owns every buffer;
 // the volume it returns is reused on the next Build() when no one else still holds it
 // (use_count() == 1), so steady-state planning allocates nothing beyond the predictor's and the
-// volume's buffers. Measured (occupancy_bench, CPU time, loaded 2-core machine): Build() with the
-// constant-velocity predictor 5.0 ms at 200 x 200 x 30 (predictor 3.3, route map 0.65, fusion
-// 0.24) and 34 ms at 400 x 400 x 30; CostVolume::Query 78 ns.
+// volume's buffers. Its cost and its parts' (occupancy_bench): docs/occupancy.md, "Costs".
 #pragma once
 
 #include <memory>
