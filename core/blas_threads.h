@@ -2,10 +2,9 @@
 //
 // Debian's LibTorch runs its GEMMs on OpenBLAS (libopenblas0-pthread), whose own thread pool
 // defaults to one thread per core and busy-waits between calls. Inside a planner that already
-// runs one scenario per core this oversubscribes the machine: measured on 2 cores under load,
-// one diffusion planning call took 180-940 ms with the default pool and 25-34 ms with one
-// BLAS thread. g2dp therefore sets the pool explicitly: one thread in closed loop, the
-// configured thread count in training.
+// runs one scenario per core this oversubscribes the machine (the planning-call times with and
+// without it: docs/diffusion.md, "One BLAS thread per planner"). g2dp therefore sets the pool
+// explicitly: one thread in closed loop, the configured thread count in training.
 #pragma once
 
 namespace g2dp {
