@@ -32,18 +32,18 @@ struct IpoptRefinerOptions {
   double mu_init = 1e-2;  // small: the warm start is usually close to the solution
   // Ipopt's bound_push and bound_frac. 0.1 rather than "as close to the warm start as possible":
   // a sample through an obstacle starts infeasible in its clearance rows, and slacks started at
-  // the bounds made the first ~25 iterations crawl at step sizes 1e-8..1e-2 (refine_bench
-  // obstacle: 42 iterations at 1e-6, 14 at 0.1; the clean sample takes 3 either way).
+  // the bounds made the first iterations crawl at tiny step sizes (refine_bench's iteration
+  // counts: docs/refinement.md, "ipopt, 8263a57").
   double bound_push = 0.1;
   std::string linear_solver = "mumps";
   // MUMPS workspace over its estimate, in percent (Ipopt's default 1000). Small: our KKT systems
-  // are small and a 10x workspace is allocated and page-faulted on every factorization (~30% of
-  // an obstacle solve, refine_bench); Ipopt grows it by itself when MUMPS asks for more.
+  // are small and a 10x workspace is allocated and page-faulted on every factorization
+  // (docs/refinement.md, "MUMPS workspace"); Ipopt grows it by itself when MUMPS asks for more.
   int mumps_mem_percent = 5;
   // Per-factorization overhead dominates on these small KKT systems (~1000 rows, ~2000
   // non-zeros): no scaling (instead of MUMPS' automatic choice), AMD ordering, and no iterative
-  // refinement step unless the residual asks for one together cut an obstacle solve by ~1/3
-  // (refine_bench).
+  // refinement step unless the residual asks for one (what they save: docs/refinement.md,
+  // "ipopt, 8263a57").
   int mumps_scaling = 0;                 // Ipopt's mumps_scaling (77: MUMPS chooses)
   int mumps_pivot_order = 0;             // Ipopt's mumps_pivot_order (0: AMD, 7: MUMPS chooses)
   int min_refinement_steps = 0;          // Ipopt's min_refinement_steps (its default 1)

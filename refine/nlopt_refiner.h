@@ -27,12 +27,13 @@ struct NloptRefinerOptions {
   int max_eval = 300;                 // objective evaluations (all rounds together)
   double max_time_ms = 50.0;          // time budget per call on budget_clock
   std::string budget_clock = "wall";  // wall | thread_cpu (nlp_refine.h BudgetClock)
-  // 1e-4 (was 1e-7): around refine_bench's obstacle SLSQP stops after 19 evaluations instead of
-  // 34 at an objective 0.03% above the optimum (79.611 against 79.586).
+  // 1e-4 (was 1e-7): SLSQP stops after fewer evaluations at an objective close to the optimum
+  // (refine_bench's obstacle: docs/refinement.md, "nlopt, scaled controls").
   double ftol_rel = 1e-4;
   double xtol_rel = 1e-4;
   // Absolute objective tolerance: a sample with nothing to fix starts at J ~ 0, where a relative
-  // tolerance never triggers (SLSQP spent its whole 300-evaluation budget there, 30 ms).
+  // tolerance never triggers and SLSQP ran to its evaluation budget (docs/refinement.md, "nlopt,
+  // scaled controls").
   double ftol_abs = 1e-9;
   // NLopt's variables are the controls scaled to unit objective curvature (nlopt_refiner.cc
   // CondensedProblem::ScaleByCurvature); false: the controls themselves.

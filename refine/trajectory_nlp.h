@@ -39,8 +39,8 @@ struct TrajectoryNlpOptions {
   // Objective weights.
   double position_weight = 1.0;
   // 30, not 1: nuPlan's LQR steers by the plan's headings, and a plan that trades the sample's
-  // headings for smoothness left the road on the exit of right turns (hard, 2 right turns:
-  // 0.00 -> 89.50 NR; 11 mixed hard scenarios: 67.58 -> 74.94, unguided 70.35).
+  // headings for smoothness left the road on the exit of right turns (the closed-loop scores:
+  // docs/refinement.md, "Heading weight 30").
   double heading_weight = 30.0;
   double speed_weight = 0.0;
   double accel_weight = 0.01;

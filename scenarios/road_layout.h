@@ -85,9 +85,9 @@ struct IntersectionOptions {
   bool crosswalks = true;
   bool walkways = true;
   // Smallest centreline radius of a right turn (m); it sets the core's size. nuPlan's LQR tracker
-  // lags tighter turns: at the 5 to 10 m of a tight core, 14 of 20 val right-turn experts left the
-  // road once tracked in closed loop (1 of 20 at 15 m). With unequal lane counts in and out the
-  // turn comes out up to 12 % tighter.
+  // lags tighter turns, and at the 5 to 10 m of a tight core most val right-turn experts left the
+  // road once tracked in closed loop (docs/benchmark.md, "Intersections the tracker can drive").
+  // With unequal lane counts in and out the turn comes out up to 12 % tighter.
   double min_turn_radius = 15.0;
 
   template <typename V>
