@@ -36,6 +36,6 @@ refiner:
     occupancy: none
     terms:
       # 10, not 1: the clearance rows are hard and this term soft, and at weight 1 the solution
-      # cleared predicted agents by leaving the road (hard NR, unguided + ipopt: 11 scenarios
-      # 74.94 -> 83.69, 12 with drivable-area changes 16.64 -> 41.42; unguided alone 70.35 / 40.38).
+      # cleared predicted agents by leaving the road (the closed-loop scores of both weights:
+      # docs/refinement.md, "Drivable-area weight 10").
       - {name: drivable_area, weight: 10.0}

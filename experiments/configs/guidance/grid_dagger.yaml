@@ -18,11 +18,10 @@ guidance:
   strategy: weighted_sum
   # lambda: 5, not the paper's 0.5. In g2dp's normalised state space (positions / 20 m) with psi
   # in [0, 1], lambda sigma_t^2 / alpha_t grad E moves the sample by centimetres at 0.5. With the
-  # shipped denoiser (epoch 4) and U-Net cost volume on the full `hard` suite (NR), no lambda
-  # improved on unguided (72.35): 5 gave 71.69, 10 gave 71.35, 20 gave 65.56 (comfort -18.5,
-  # collisions -5.4, progress +5.4); 5 is the least harmful (docs/guidance.md). The session-2
-  # denoiser with oracle occupancy had gained +1.79 at 20. The dagger model's lambda is unmeasured;
-  # it follows grid.yaml.
+  # shipped denoiser (epoch 4) and U-Net cost volume on the full `hard` suite (NR) no lambda of
+  # 5, 10 and 20 improved on unguided, and 5 was the least harmful (the runs and their scores:
+  # docs/guidance.md, "Results and the choice of lambda").
+  # The dagger model's lambda is unmeasured; it follows grid.yaml.
   scale: 5.0
   window: [7, 8]
   injection: x0_straight_through
