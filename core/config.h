@@ -4,7 +4,7 @@
 //
 //   struct GuidanceOptions {
 //     double scale = 0.5;
-//     std::vector<int> window = {8, 9};
+//     std::vector<int> window = {7, 8};
 //     template <typename V> void Visit(V& v) {
 //       v("scale", scale, "guidance scale lambda");
 //       v("window", window, "solver steps (0-based) at which guidance is applied");
