@@ -1,6 +1,7 @@
 # g2dp train denoiser --config experiments/configs/denoiser.yaml [key=value ...]
-# The shipped G2DP denoiser (neighbour histories), sized for 2 CPU cores: ~0.6 M parameters,
-# one planning call (features + 11 NFE) well under 15 ms on one thread.
+# The shipped G2DP denoiser (neighbour histories), sized for 2 CPU cores: 1.27 M parameters
+# (checkpoints/denoiser_g2dp/README.md); one planning call is features + 11 network evaluations
+# on one thread (its cost: docs/guidance.md, "Costs").
 train_suite: data/suites/train
 val_suite: data/suites/val
 output_dir: checkpoints/denoiser_g2dp
