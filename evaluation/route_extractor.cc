@@ -12,20 +12,26 @@ bool HasId(const std::vector<int>& list, int value) {
   return std::find(list.begin(), list.end(), value) != list.end();
 }
 
-// Candidate logic shared by the centre and corner routes: objects of `previous` containing p,
-// else the outgoing edges of a single previous object, else the map search.
-void CandidateObjects(const MapIndex& map, const std::vector<int>& previous, const Vec2& p,
-                      std::vector<int>* out) {
+// get_route_obj_with_candidates: the objects of `candidates` containing p, else (when there is
+// exactly one candidate) its outgoing edges containing p. Empty when neither holds.
+void WithCandidates(const MapIndex& map, const std::vector<int>& candidates, const Vec2& p,
+                    std::vector<int>* out) {
   out->clear();
-  for (int index : previous) {
+  for (int index : candidates) {
     if (map.LaneContains(index, p)) out->push_back(index);
   }
-  if (out->empty() && previous.size() == 1) {
-    for (int index : map.lane(previous[0]).outgoing) {
+  if (out->empty() && candidates.size() == 1) {
+    for (int index : map.lane(candidates[0]).outgoing) {
       if (map.LaneContains(index, p)) out->push_back(index);
     }
   }
-  if (out->empty()) map.RouteObjectsAt(p, out);
+}
+
+// Appends the ids of `objects` that `list` does not hold yet (nuPlan's id-deduplicated +=).
+void AppendNew(const std::vector<int>& objects, std::vector<int>* list) {
+  for (int o : objects) {
+    if (!HasId(*list, o)) list->push_back(o);
+  }
 }
 
 bool IsSubset(const std::vector<int>& small, const std::vector<int>& large) {
@@ -33,28 +39,6 @@ bool IsSubset(const std::vector<int>& small, const std::vector<int>& large) {
     if (!HasId(large, v)) return false;
   }
   return true;
-}
-
-void RemoveExtraLaneConnectors(const MapIndex& map, RouteObjects* route) {
-  for (int i = static_cast<int>(route->size()) - 2; i >= 0; --i) {
-    std::vector<int>& entry = (*route)[i];
-    const std::vector<int>& next = (*route)[i + 1];
-    if (entry.size() <= 1 || next.empty()) continue;
-    if (IsSubset(next, entry)) {
-      entry = next;
-      continue;
-    }
-    std::vector<int> kept;
-    for (int c : entry) {
-      for (int n : next) {
-        if (HasId(map.lane(n).incoming, c)) {
-          kept.push_back(c);
-          break;
-        }
-      }
-    }
-    if (!kept.empty()) entry = kept;
-  }
 }
 
 // Intersection of two sorted-free id lists.
@@ -87,45 +71,75 @@ const Vec2& LastPoint(const MapIndex& map, int lane) {
   return map.lane(lane).lane->centerline.points().back();
 }
 
+// The anti-flicker condition of get_route after a fresh map search: the previous entry holds lane
+// connectors and the new one holds connectors too, or is empty inside an intersection.
+bool AntiFlickerApplies(const MapIndex& map, const std::vector<int>& previous,
+                        const std::vector<int>& current, const Vec2& p) {
+  if (previous.empty() || !map.lane(previous[0]).is_connector) return false;
+  if (!current.empty()) return map.lane(current[0]).is_connector;
+  return map.InIntersection(p);
+}
+
 }  // namespace
+
+RouteObjects RemoveExtraLaneConnectors(const MapIndex& map, RouteObjects route) {
+  for (int i = static_cast<int>(route.size()) - 2; i >= 0; --i) {
+    // nuPlan tests and trims the entry as it was before this pass touched it.
+    const std::vector<int> original = route[i];
+    if (original.size() <= 1) continue;
+    const std::vector<int>& next = route[i + 1];  // already trimmed
+    if (original.size() > next.size() && IsSubset(next, original)) route[i] = next;
+    if (next.empty() || map.lane(next[0]).is_connector) continue;
+    const std::vector<int>& incoming = map.lane(next[0]).incoming;
+    std::vector<int> kept;
+    for (int c : original) {
+      if (HasId(incoming, c)) kept.push_back(c);
+    }
+    if (!kept.empty()) route[i] = kept;
+  }
+  return route;
+}
 
 RouteObjects ExtractCenterRoute(const MapIndex& map, const std::vector<Vec2>& points) {
   RouteObjects route;
   route.reserve(points.size());
   std::vector<int> current;
-  const std::vector<int> none;
   for (size_t ind = 0; ind < points.size(); ++ind) {
     const Vec2& p = points[ind];
-    const std::vector<int>& previous = route.empty() ? none : route.back();
-    CandidateObjects(map, previous, p, &current);
-    if (ind > 1 && !previous.empty() && map.lane(previous[0]).is_connector &&
-        ((!current.empty() && map.lane(current[0]).is_connector) ||
-         (current.empty() && map.InIntersection(p)))) {
-      current.clear();
-      for (int c : previous) {
-        if (map.DistanceToLane(c, p) < kAntiFlickerDistance) current.push_back(c);
+    if (!route.empty()) WithCandidates(map, route.back(), p, &current);
+    if (route.empty() || current.empty()) {
+      map.RouteObjectsAt(p, &current);
+      if (ind > 1 && AntiFlickerApplies(map, route.back(), current, p)) {
+        std::vector<int> proximal;
+        for (int c : route.back()) {
+          if (map.DistanceToLane(c, p) < kAntiFlickerDistance) proximal.push_back(c);
+        }
+        if (!proximal.empty()) current = proximal;
       }
     }
     route.push_back(current);
   }
-  RemoveExtraLaneConnectors(map, &route);
-  return route;
+  return RemoveExtraLaneConnectors(map, std::move(route));
 }
 
 std::vector<std::array<std::vector<int>, 4>> ExtractCornerRoutes(
     const MapIndex& map, const std::vector<std::array<Vec2, 4>>& corners) {
   std::vector<std::array<std::vector<int>, 4>> out(corners.size());
   std::vector<int> candidates;
-  for (size_t i = 0; i < corners.size(); ++i) {
-    candidates.clear();
-    if (i > 0) {
-      for (const std::vector<int>& objects : out[i - 1]) {
-        for (int o : objects) {
-          if (!HasId(candidates, o)) candidates.push_back(o);
-        }
+  std::vector<int> next_candidates;
+  for (size_t ind = 0; ind < corners.size(); ++ind) {
+    next_candidates.clear();
+    for (int c = 0; c < 4; ++c) {
+      std::vector<int>& objects = out[ind][c];
+      if (!candidates.empty()) WithCandidates(map, candidates, corners[ind][c], &objects);
+      if (objects.empty()) {
+        map.RouteObjectsAt(corners[ind][c], &objects);
+        // nuPlan's quirk: the seeding it means for the first pose happens at index 1.
+        if (ind == 1) AppendNew(objects, &candidates);
       }
+      AppendNew(objects, &next_candidates);
     }
-    for (int c = 0; c < 4; ++c) CandidateObjects(map, candidates, corners[i][c], &out[i][c]);
+    candidates.swap(next_candidates);
   }
   return out;
 }
@@ -144,11 +158,13 @@ bool CornersInCommonOrConnected(const MapIndex& map,
                               !Common(rl, WithEdges(map, rr, true)).empty() ||
                               !Common(rr, WithEdges(map, rl, true)).empty();
   if (!rear_connected) return false;
-  const std::vector<int> front_left_right =
+  const std::vector<int> front_left_rear_right =
       Common(WithEdges(map, fl, false), WithEdges(map, rr, true));
-  const std::vector<int> front_right_left =
+  const std::vector<int> front_right_rear_left =
       Common(WithEdges(map, fr, false), WithEdges(map, rl, true));
-  return !front_left_right.empty() && !front_right_left.empty();
+  // get_connecting_route_object: the objects passing both checks (A intersect B), not A and B
+  // each non-empty.
+  return !Common(front_left_rear_right, front_right_rear_left).empty();
 }
 
 RouteRoadblocks BuildRouteRoadblocks(const MapIndex& map, const RouteObjects& center_route) {

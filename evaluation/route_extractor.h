@@ -13,20 +13,33 @@ namespace g2dp {
 // Route objects (lane indices into MapIndex) per sample.
 using RouteObjects = std::vector<std::vector<int>>;
 
-// get_route: per point, the previous objects that still contain it, else the outgoing edges of a
-// single previous object, else the map search (one lane, else all connectors); the anti-flicker
-// rule for connectors (kept when within 5 m) from the third point on; then the backward pass that
-// trims multi-connector entries to the next entry (if a subset) or to incoming edges of the next.
+// nuPlan's get_route. Per point p_i: when the previous entry R_{i-1} is non-empty, the objects of
+// R_{i-1} containing p_i, else (|R_{i-1}| = 1) its outgoing edges containing p_i. When that finds
+// nothing (or R_{i-1} is empty), the map search (one lane, else all connectors containing p_i);
+// after a map search only, from i = 2 on, the anti-flicker rule: when R_{i-1} holds connectors and
+// the result holds connectors or is empty inside an intersection, the objects of R_{i-1} within
+// 5 m of p_i replace the result if there are any. Then RemoveExtraLaneConnectors.
 RouteObjects ExtractCenterRoute(const MapIndex& map, const std::vector<Vec2>& points);
 
-// The same candidate logic for each of the 4 box corners (FL, RL, RR, FR); the candidates of a
-// step are the union of all corners' objects of the previous step. corners[i][c] = objects.
+// nuPlan's remove_extra_lane_connectors, from the second-last entry backwards; for an entry E with
+// |E| > 1 and the (already trimmed) next entry N:
+//   |E| > |N| and N subset of E  ->  E := N   (so E before an empty N becomes empty, cascading);
+//   N non-empty and N[0] a lane  ->  E := {e in E : e an incoming edge of N[0]} if that is
+//   non-empty (tested on E as it was, and overriding the subset rule).
+RouteObjects RemoveExtraLaneConnectors(const MapIndex& map, RouteObjects route);
+
+// nuPlan's extract_corners_route: the candidate logic of get_route (without anti-flicker and the
+// backward pass) for each of the 4 box corners (FL, RL, RR, FR); the candidates of a step are the
+// union of all corners' objects of the previous step. At step 1 only (nuPlan's quirk) a corner's
+// map-search result also joins the candidates of the corners after it. corners[i][c] = objects.
 std::vector<std::array<std::vector<int>, 4>> ExtractCornerRoutes(
     const MapIndex& map, const std::vector<std::array<Vec2, 4>>& corners);
 
-// common_or_connected for one sample: true when the result is a non-empty set, i.e. all four
-// corners share an object, or the rear corners are in one object (or one's outgoing edges) and FL
-// (or its incoming) shares with RR (or its outgoing) and FR likewise with RL.
+// common_or_connected for one sample: true when the result is a non-empty set. With out(S) and
+// in(S) the outgoing / incoming edges of the objects of S: all four corners share an object, or the
+// rear corners are connected (RL meets RR + out(RR), or RR meets RL + out(RL)) and A intersect B is
+// non-empty, A = (FL + in(FL)) intersect (RR + out(RR)), B = (FR + in(FR)) intersect (RL + out(RL))
+// (nuPlan's get_connecting_route_object).
 bool CornersInCommonOrConnected(const MapIndex& map,
                                 const std::array<std::vector<int>, 4>& corners);
 

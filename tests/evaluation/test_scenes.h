@@ -18,6 +18,20 @@ Map StraightRoad(int num_lanes = 2, double x0 = -100.0, double x1 = 300.0,
 // A lane along +x from x0 to x1 at lateral y, with the given id / roadblock.
 Lane StraightLane(int id, double x0, double x1, double y, int roadblock, double speed_limit);
 
+// A fork through an intersection (x in [0, 20], y in [-4, 12], intersection id 1), lanes 3.5 m
+// wide, ids = lane ids:
+//   lane 1 (roadblock 10, 10 m/s): y = 0, x in [-100, 0]; successors connectors 11 and 12;
+//   connector 11 (roadblock 20, 5 m/s): (0, 0) -> (20, 0), successor lane 2;
+//   connector 12 (roadblock 21, 5 m/s): (0, 0) -> (20, 8), successor lane 3;
+//   lane 2 (roadblock 30, 20 m/s): y = 0, x in [20, 200];
+//   lane 3 (roadblock 31, `lane3_speed_limit`): y = 8, x in [20, 200].
+// Near x = 0..5 the two connectors overlap. The drivable area is the lanes' boxes and the
+// intersection.
+Map ForkIntersection(double lane3_speed_limit = 25.0);
+// A lane (or connector) with a straight centreline from a to b (points every <= 2 m).
+Lane SegmentLane(int id, const Vec2& a, const Vec2& b, int roadblock, double speed_limit,
+                 bool is_connector);
+
 // Ego state at the rear axle.
 EgoState Ego(double time, double x, double y, double heading, double speed, double ax = 0.0);
 // Rear-axle x such that the box centre is at `center_x` (heading 0).

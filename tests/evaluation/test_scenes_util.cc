@@ -22,6 +22,53 @@ Lane StraightLane(int id, double x0, double x1, double y, int roadblock, double 
   return lane;
 }
 
+Lane SegmentLane(int id, const Vec2& a, const Vec2& b, int roadblock, double speed_limit,
+                 bool is_connector) {
+  Lane lane;
+  lane.id = id;
+  const Vec2 d = b - a;
+  const Vec2 left = Vec2(-d.y(), d.x()).normalized() * (0.5 * kLaneWidth);
+  const int n = static_cast<int>(std::ceil(d.norm() / 2.0));
+  std::vector<Vec2> points;
+  for (int k = 0; k <= n; ++k) {
+    points.push_back(a + d * (static_cast<double>(k) / n));
+    lane.left_boundary.push_back(points.back() + left);
+    lane.right_boundary.push_back(points.back() - left);
+  }
+  lane.centerline = Polyline(points);
+  lane.width = kLaneWidth;
+  lane.speed_limit = speed_limit;
+  lane.roadblock_id = roadblock;
+  lane.is_connector = is_connector;
+  if (is_connector) lane.intersection_id = 1;
+  return lane;
+}
+
+Map ForkIntersection(double lane3_speed_limit) {
+  Map map;
+  Lane l1 = SegmentLane(1, {-100, 0}, {0, 0}, 10, 10.0, false);
+  Lane c11 = SegmentLane(11, {0, 0}, {20, 0}, 20, 5.0, true);
+  Lane c12 = SegmentLane(12, {0, 0}, {20, 8}, 21, 5.0, true);
+  Lane l2 = SegmentLane(2, {20, 0}, {200, 0}, 30, 20.0, false);
+  Lane l3 = SegmentLane(3, {20, 8}, {200, 8}, 31, lane3_speed_limit, false);
+  l1.successors = {11, 12};
+  c11.predecessors = {1};
+  c11.successors = {2};
+  c12.predecessors = {1};
+  c12.successors = {3};
+  l2.predecessors = {11};
+  l3.predecessors = {12};
+  map.lanes = {l1, c11, c12, l2, l3};
+  map.intersections.push_back({1, {{0, -4}, {20, -4}, {20, 12}, {0, 12}}});
+  const double h = 0.5 * kLaneWidth;
+  map.drivable_area = {{{-100, -h}, {0, -h}, {0, h}, {-100, h}},
+                       {{0, -4}, {20, -4}, {20, 12}, {0, 12}},
+                       {{20, -h}, {200, -h}, {200, h}, {20, h}},
+                       {{20, 8 - h}, {200, 8 - h}, {200, 8 + h}, {20, 8 + h}}};
+  map.BuildIndex();
+  return map;
+}
+
 Map StraightRoad(int num_lanes, double x0, double x1, double speed_limit, int roadblock) {
   Map map;
   for (int k = 0; k < num_lanes; ++k) {
