@@ -104,9 +104,27 @@ void CheckPlan(const Trajectory& plan, const Planner& planner, int frame) {
 
 }  // namespace
 
+EgoState InitialEgoState(const Scenario& scenario, const std::string& initial_state) {
+  EgoState ego = scenario.ego_initial;
+  ego.time = 0.0;
+  if (initial_state == "log") return ego;
+  if (initial_state != "nuplan") {
+    throw std::invalid_argument("initial_state must be nuplan or log, not '" + initial_state + "'");
+  }
+  ego.steering_angle = 0.0;
+  ego.steering_rate = 0.0;
+  ego.yaw_rate = 0.0;
+  ego.yaw_acceleration = 0.0;
+  return ego;
+}
+
 bool SimulatorOptions::IsValid(std::string* error) const {
   if (!(duration > 0.0) || history_samples < 1) {
     if (error) *error = "duration must be positive and history_samples >= 1";
+    return false;
+  }
+  if (initial_state != "nuplan" && initial_state != "log") {
+    if (error) *error = "initial_state must be nuplan or log, not '" + initial_state + "'";
     return false;
   }
   return controller.tracker.IsValid(error) && controller.bicycle.IsValid(error) &&
@@ -130,8 +148,7 @@ SimulationLog Simulator::Run(const Scenario& scenario, Planner& planner,
   const int start = scenario.start_frame();
   const MapIndex map(scenario.map);
   TwoStageController controller(scenario.ego_vehicle, options_.controller);
-  EgoState ego = scenario.ego_initial;
-  ego.time = 0.0;
+  EgoState ego = InitialEgoState(scenario, options_.initial_state);
   std::unique_ptr<IdmAgents> idm;
   if (mode == SimulationMode::kReactive) {
     idm = std::make_unique<IdmAgents>(scenario, map, options_.idm, ego);

@@ -18,6 +18,8 @@ namespace g2dp {
 struct SimulatorOptions {
   double duration = 15.0;    // s, capped by the scenario's length
   int history_samples = 21;  // ego / agent history given to the planner (2 s + current)
+  // The ego state the run starts from (InitialEgoState): "nuplan" or "log".
+  std::string initial_state = "nuplan";
   ControllerOptions controller;
   IdmOptions idm;
   MetricOptions metrics;
@@ -26,6 +28,8 @@ struct SimulatorOptions {
   void Visit(V& v) {
     v("duration", duration, "simulated time (s), capped by the scenario");
     v("history_samples", history_samples, "history samples in each PlannerInput");
+    v("initial_state", initial_state,
+      "nuplan (steering, steering rate, yaw rate, yaw acceleration 0) | log (log-derived)");
     v("controller", controller, "two-stage controller (LQR + kinematic bicycle)");
     v("idm", idm, "reactive IDM agents");
     v("metrics", metrics, "metric thresholds");
@@ -52,6 +56,14 @@ class Simulator {
  private:
   SimulatorOptions options_;
 };
+
+// The state a run starts from. "nuplan", as nuPlan's database loader builds it
+// (EgoState.build_from_rear_axle with tire_steering_angle = 0 and the default angular_vel,
+// angular_accel and tire_steering_rate = 0): scenario.ego_initial's pose, velocity and
+// acceleration with steering angle, steering rate, yaw rate and yaw acceleration 0. "log":
+// scenario.ego_initial as it is (the generator's finite differences of the log, so a start in a
+// curve starts with its steering). Time is 0 in both. Throws std::invalid_argument on another name.
+EgoState InitialEgoState(const Scenario& scenario, const std::string& initial_state);
 
 // The expert's box centres at every iteration of the run (start frame on). Without an expert log
 // (CommonRoad), the route itself stands in for the expert: RouteReferenceCenters.

@@ -48,6 +48,55 @@ TEST(SimulatorTest, IdmPlannerFollowsSlowLead) {
   EXPECT_GT(r.scores.progress_along_route, 0.4);
 }
 
+// A start with the log's steering: nuPlan's initial state drops steering angle, steering rate,
+// yaw rate and yaw acceleration (its database loader builds the ego with tire_steering_angle 0
+// and the default angular velocity / acceleration / steering rate 0) and keeps the rest.
+Scenario SteeringStart() {
+  Scenario s = testing::StraightScenario(10.0, 40.0, 10.0);
+  s.ego_initial.ax = 0.7;
+  s.ego_initial.ay = 0.3;
+  s.ego_initial.steering_angle = 0.05;
+  s.ego_initial.steering_rate = 0.02;
+  s.ego_initial.yaw_rate = 0.16;
+  s.ego_initial.yaw_acceleration = 0.1;
+  return s;
+}
+
+TEST(InitialEgoStateTest, NuplanZeroesSteeringAndYawKeepsPoseSpeedAcceleration) {
+  const Scenario s = SteeringStart();
+  const EgoState e = InitialEgoState(s, "nuplan");
+  EXPECT_EQ(e.steering_angle, 0.0);
+  EXPECT_EQ(e.steering_rate, 0.0);
+  EXPECT_EQ(e.yaw_rate, 0.0);
+  EXPECT_EQ(e.yaw_acceleration, 0.0);
+  EXPECT_EQ(e.pose.x, s.ego_initial.pose.x);
+  EXPECT_EQ(e.vx, s.ego_initial.vx);
+  EXPECT_EQ(e.ax, 0.7);
+  EXPECT_EQ(e.ay, 0.3);
+  EXPECT_EQ(e.time, 0.0);
+  const EgoState log = InitialEgoState(s, "log");
+  EXPECT_EQ(log.steering_angle, 0.05);
+  EXPECT_EQ(log.yaw_rate, 0.16);
+  EXPECT_THROW(InitialEgoState(s, "logged"), std::invalid_argument);
+}
+
+TEST(InitialEgoStateTest, SimulatorStartsFromTheChosenState) {
+  const Scenario s = SteeringStart();
+  LogReplayPlanner planner;
+  const SimulationLog nuplan = Simulator().Run(s, planner, SimulationMode::kNonReactive);
+  EXPECT_EQ(nuplan.steps.front().ego.steering_angle, 0.0);
+  EXPECT_EQ(nuplan.steps.front().ego.yaw_rate, 0.0);
+  SimulatorOptions options;
+  options.initial_state = "log";
+  const SimulationLog log = Simulator(options).Run(s, planner, SimulationMode::kNonReactive);
+  EXPECT_EQ(log.steps.front().ego.steering_angle, 0.05);
+  // The log's steering turns the ego at the start; nuPlan's start does not.
+  EXPECT_GT(log.steps[1].ego.pose.heading, 1e-4);
+  EXPECT_NEAR(nuplan.steps[1].ego.pose.heading, 0.0, 1e-9);
+  options.initial_state = "logged";
+  EXPECT_THROW(Simulator{options}, std::invalid_argument);
+}
+
 // Without an expert log (CommonRoad) the route from the start to the goal is the expert's path.
 Scenario WithoutExpertLog(double speed, double goal_x) {
   Scenario s = testing::StraightScenario(speed, 0.0, 0.0);
