@@ -227,8 +227,8 @@ bool IpoptRefinerOptions::IsValid(std::string* error) const {
   if (!nlp.IsValid(error)) return false;
   if (max_iter < 0) return fail("max_iter must be >= 0");
   if (!(max_time_ms > 0.0)) return fail("max_time_ms must be > 0");
-  if (budget_clock != "wall" && budget_clock != "thread_cpu") {
-    return fail("budget_clock must be wall or thread_cpu, not '" + budget_clock + "'");
+  if (budget_clock != "none" && budget_clock != "wall" && budget_clock != "thread_cpu") {
+    return fail("budget_clock must be none, wall or thread_cpu, not '" + budget_clock + "'");
   }
   if (!(tol > 0.0 && acceptable_tol >= tol)) return fail("need 0 < tol <= acceptable_tol");
   if (limited_memory_history < 1) return fail("limited_memory_history must be >= 1");
@@ -266,8 +266,11 @@ class IpoptRefiner::Impl {
     options->SetIntegerValue("max_iter", o.max_iter);
     // The time budget is ours (RefineBudget, polled per iteration): Ipopt 3.11's max_cpu_time
     // counts the CPU of every thread of the process, which would cut solves short under
-    // `simulate --threads N`. A generous backstop only.
-    options->SetNumericValue("max_cpu_time", std::max(1.0, 100.0 * o.max_time_ms / 1000.0));
+    // `simulate --threads N`. A generous backstop only, and none without a time budget (Ipopt's
+    // default, 1e6 s), so that max_iter alone decides there.
+    if (o.budget_clock != "none") {
+      options->SetNumericValue("max_cpu_time", std::max(1.0, 100.0 * o.max_time_ms / 1000.0));
+    }
     options->SetNumericValue("tol", o.tol);
     options->SetNumericValue("acceptable_tol", o.acceptable_tol);
     options->SetNumericValue("constr_viol_tol", 0.1 * o.nlp.feasibility_tol);
@@ -333,10 +336,10 @@ IpoptRefiner::IpoptRefiner(const IpoptRefinerOptions& options) : options_(option
 IpoptRefiner::~IpoptRefiner() = default;
 
 RefineResult IpoptRefiner::Refine(const RefineRequest& request) {
-  return RunNlpRefine(request, name(), options_.nlp, StringToBudgetClock(options_.budget_clock),
-                      options_.max_time_ms, [this](TrajectoryNlp* nlp, const RefineBudget& budget) {
-                        return impl_->Solve(nlp, budget);
-                      });
+  return RunNlpRefine(
+      request, name(), options_.nlp, "max_iter " + std::to_string(options_.max_iter),
+      StringToBudgetClock(options_.budget_clock), options_.max_time_ms,
+      [this](TrajectoryNlp* nlp, const RefineBudget& budget) { return impl_->Solve(nlp, budget); });
 }
 
 }  // namespace g2dp

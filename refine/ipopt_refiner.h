@@ -4,11 +4,12 @@
 // or a limited-memory (L-BFGS) approximation, warm-started from the sample. Ipopt stays behind a
 // pointer to implementation: this header does not include it.
 //
-// Budget: max_iter iterations and max_time_ms on `budget_clock` (wall or thread_cpu, polled in
-// the iteration callback; refine/nlp_refine.h RefineBudget). A budget hit returns the best feasible
-// iterate; no feasible point returns the input with kFailed. `derivative_test = first-order` runs
-// Ipopt's derivative checker at the warm start; the number of errors it reports lands in the
-// summary.
+// Budget: max_iter iterations, and max_time_ms on `budget_clock` when that is wall or thread_cpu
+// (polled in the iteration callback; refine/nlp_refine.h RefineBudget). The default `none` leaves
+// the iteration count alone, so a result does not depend on the machine. A budget hit returns the
+// best feasible iterate; no feasible point returns the input with kFailed. `derivative_test =
+// first-order` runs Ipopt's derivative checker at the warm start; the number of errors it reports
+// lands in the summary.
 #pragma once
 
 #include <memory>
@@ -23,7 +24,7 @@ struct IpoptRefinerOptions {
   TrajectoryNlpOptions nlp;
   int max_iter = 100;
   double max_time_ms = 50.0;
-  std::string budget_clock = "wall";  // wall | thread_cpu (nlp_refine.h BudgetClock)
+  std::string budget_clock = "none";  // none | wall | thread_cpu (nlp_refine.h BudgetClock)
   double tol = 1e-4;                  // Ipopt's tol (scaled NLP error)
   double acceptable_tol = 1e-2;       // Ipopt's acceptable_tol
   std::string hessian = "analytic";   // analytic | limited-memory
@@ -57,7 +58,8 @@ struct IpoptRefinerOptions {
     v("nlp", nlp, "the trajectory NLP");
     v("max_iter", max_iter, "Ipopt iteration budget");
     v("max_time_ms", max_time_ms, "time budget per call (ms) on budget_clock");
-    v("budget_clock", budget_clock, "wall | thread_cpu: the clock of max_time_ms");
+    v("budget_clock", budget_clock,
+      "none (max_iter alone) | wall | thread_cpu: clock of max_time_ms");
     v("tol", tol, "Ipopt convergence tolerance");
     v("acceptable_tol", acceptable_tol, "Ipopt acceptable tolerance");
     v("hessian", hessian,

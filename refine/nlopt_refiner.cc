@@ -277,8 +277,8 @@ bool NloptRefinerOptions::IsValid(std::string* error) const {
   }
   if (max_eval < 1) return fail("max_eval must be >= 1");
   if (!(max_time_ms > 0.0)) return fail("max_time_ms must be > 0");
-  if (budget_clock != "wall" && budget_clock != "thread_cpu") {
-    return fail("budget_clock must be wall or thread_cpu, not '" + budget_clock + "'");
+  if (budget_clock != "none" && budget_clock != "wall" && budget_clock != "thread_cpu") {
+    return fail("budget_clock must be none, wall or thread_cpu, not '" + budget_clock + "'");
   }
   if (!(ftol_rel >= 0.0 && xtol_rel >= 0.0 && ftol_abs >= 0.0)) {
     return fail("ftol_rel, xtol_rel and ftol_abs must be >= 0");
@@ -323,10 +323,10 @@ NlpSolveOutcome NloptRefiner::Solve(TrajectoryNlp* nlp, const RefineBudget& budg
 }
 
 RefineResult NloptRefiner::Refine(const RefineRequest& request) {
-  return RunNlpRefine(request, name(), options_.nlp, StringToBudgetClock(options_.budget_clock),
-                      options_.max_time_ms, [this](TrajectoryNlp* nlp, const RefineBudget& budget) {
-                        return Solve(nlp, budget);
-                      });
+  return RunNlpRefine(
+      request, name(), options_.nlp, "max_eval " + std::to_string(options_.max_eval),
+      StringToBudgetClock(options_.budget_clock), options_.max_time_ms,
+      [this](TrajectoryNlp* nlp, const RefineBudget& budget) { return Solve(nlp, budget); });
 }
 
 }  // namespace g2dp

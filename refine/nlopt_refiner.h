@@ -26,7 +26,7 @@ struct NloptRefinerOptions {
   std::string algorithm = "slsqp";    // slsqp | lbfgs_penalty
   int max_eval = 300;                 // objective evaluations (all rounds together)
   double max_time_ms = 50.0;          // time budget per call on budget_clock
-  std::string budget_clock = "wall";  // wall | thread_cpu (nlp_refine.h BudgetClock)
+  std::string budget_clock = "none";  // none | wall | thread_cpu (nlp_refine.h BudgetClock)
   // 1e-4 (was 1e-7): around refine_bench's obstacle SLSQP stops after 19 evaluations instead of
   // 34 at an objective 0.03% above the optimum (79.611 against 79.586).
   double ftol_rel = 1e-4;
@@ -47,7 +47,8 @@ struct NloptRefinerOptions {
     v("algorithm", algorithm, "slsqp | lbfgs_penalty");
     v("max_eval", max_eval, "objective-evaluation budget");
     v("max_time_ms", max_time_ms, "time budget per call (ms) on budget_clock");
-    v("budget_clock", budget_clock, "wall | thread_cpu: the clock of max_time_ms");
+    v("budget_clock", budget_clock,
+      "none (max_eval alone) | wall | thread_cpu: clock of max_time_ms");
     v("ftol_rel", ftol_rel, "relative objective tolerance");
     v("xtol_rel", xtol_rel, "relative step tolerance");
     v("ftol_abs", ftol_abs, "absolute objective tolerance");

@@ -38,20 +38,37 @@ std::string EnergyBreakdown(const std::vector<WeightedEnergy>& energies, const T
 }  // namespace
 
 const char* BudgetClockToString(BudgetClock clock) {
-  return clock == BudgetClock::kWall ? "wall" : "thread_cpu";
+  switch (clock) {
+    case BudgetClock::kNone:
+      return "none";
+    case BudgetClock::kWall:
+      return "wall";
+    case BudgetClock::kThreadCpu:
+      return "thread_cpu";
+  }
+  return "none";
 }
 
 BudgetClock StringToBudgetClock(const std::string& name) {
+  if (name == "none") return BudgetClock::kNone;
   if (name == "wall") return BudgetClock::kWall;
   if (name == "thread_cpu") return BudgetClock::kThreadCpu;
-  throw std::invalid_argument("budget clock must be wall or thread_cpu, not '" + name + "'");
+  throw std::invalid_argument("budget clock must be none, wall or thread_cpu, not '" + name + "'");
 }
 
 double ClockNowMs(BudgetClock clock) {
-  if (clock == BudgetClock::kWall) return SteadyNowMs();
+  if (clock != BudgetClock::kThreadCpu) return SteadyNowMs();
   timespec now{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
   return 1e3 * static_cast<double>(now.tv_sec) + 1e-6 * static_cast<double>(now.tv_nsec);
+}
+
+std::string DescribeBudget(std::string_view count_budget, BudgetClock clock, double max_time_ms) {
+  std::string out(count_budget);
+  if (clock == BudgetClock::kNone) return out;
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), " or %g ms %s", max_time_ms, BudgetClockToString(clock));
+  return out + buffer;
 }
 
 RefineBudget::RefineBudget(BudgetClock clock, double max_ms)
@@ -128,8 +145,8 @@ RefineResult FinishNlpRefine(const RefineRequest& request, std::string_view refi
 }
 
 RefineResult RunNlpRefine(const RefineRequest& request, std::string_view refiner,
-                          const TrajectoryNlpOptions& options, BudgetClock clock,
-                          double max_time_ms, const NlpSolveFunction& solve) {
+                          const TrajectoryNlpOptions& options, std::string_view count_budget,
+                          BudgetClock clock, double max_time_ms, const NlpSolveFunction& solve) {
   const RefineBudget budget(clock, max_time_ms);
   RefineResult result;
   if (!ValidateRequest(request, refiner, &result)) return result;
@@ -144,6 +161,7 @@ RefineResult RunNlpRefine(const RefineRequest& request, std::string_view refiner
         FinishNlpRefine(request, refiner, nlp, outcome, objective_before, options.feasibility_tol);
   }
   result.summary.time_ms = budget.ElapsedMs();
+  result.summary.budget = DescribeBudget(count_budget, clock, max_time_ms);
   return result;
 }
 

@@ -40,24 +40,30 @@ Trajectory AttachTail(const Trajectory& refined_ego, const Trajectory& sample, c
 // The steady clock now, in milliseconds (differences give elapsed times).
 double SteadyNowMs();
 
-// The clock a refine call's time budget runs on: `wall` (steady clock: what a 10 Hz planner
-// has) or `thread_cpu` (the calling thread's CPU time: the same budget whatever the machine's
-// load or the number of simulation threads, so closed-loop results are reproducible there).
-enum class BudgetClock { kWall, kThreadCpu };
+// The clock a refine call's time budget runs on: `none` (no time budget: the solver's count budget
+// alone stops it, max_iter / max_eval, so a result is the same on every machine and under any
+// load: the benchmark default), `wall` (steady clock: what a 10 Hz planner has, the real-time
+// option) or `thread_cpu` (the calling thread's CPU time: independent of --threads and of other
+// processes' load, but not of the CPU's speed or of cache contention).
+enum class BudgetClock { kNone, kWall, kThreadCpu };
 const char* BudgetClockToString(BudgetClock clock);
 // Throws std::invalid_argument naming the value.
 BudgetClock StringToBudgetClock(const std::string& name);
-// Milliseconds on `clock` (differences give elapsed times).
+// Milliseconds on `clock` (differences give elapsed times); `none` measures the steady clock.
 double ClockNowMs(BudgetClock clock);
+// The budget a refine call ran under, for its summary: "max_iter 100" with `none`, else e.g.
+// "max_iter 100 or 50 ms thread_cpu" (`count_budget` names the solver's count budget).
+std::string DescribeBudget(std::string_view count_budget, BudgetClock clock, double max_time_ms);
 
 // A time budget of max_ms on one clock, started at construction. Solvers poll Expired() once per
-// iteration / evaluation and stop; the refiner then returns the best feasible point.
+// iteration / evaluation and stop; the refiner then returns the best feasible point. With
+// BudgetClock::kNone it never expires (ElapsedMs still reports the steady clock).
 class RefineBudget {
  public:
   RefineBudget(BudgetClock clock, double max_ms);
   double ElapsedMs() const { return ClockNowMs(clock_) - start_ms_; }
   double RemainingMs() const { return max_ms_ - ElapsedMs(); }
-  bool Expired() const { return ElapsedMs() >= max_ms_; }
+  bool Expired() const { return clock_ != BudgetClock::kNone && ElapsedMs() >= max_ms_; }
   BudgetClock clock() const { return clock_; }
 
  private:
@@ -73,9 +79,9 @@ using NlpSolveFunction =
 // The refine loop both NLP refiners share: start the budget (max_time_ms on `clock`), validate
 // the request, build the NLP (warm start = the sample), return the input (kInvalidInput) when the
 // objective is not finite there, else run `solve` and finish with FinishNlpRefine. The summary's
-// time_ms is the whole call on the budget's clock.
+// time_ms is the whole call on the budget's clock; its `budget` is DescribeBudget's.
 RefineResult RunNlpRefine(const RefineRequest& request, std::string_view refiner,
-                          const TrajectoryNlpOptions& options, BudgetClock clock,
-                          double max_time_ms, const NlpSolveFunction& solve);
+                          const TrajectoryNlpOptions& options, std::string_view count_budget,
+                          BudgetClock clock, double max_time_ms, const NlpSolveFunction& solve);
 
 }  // namespace g2dp

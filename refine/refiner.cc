@@ -59,6 +59,7 @@ std::string RefineSummary::BriefReport() const {
                 solver_status.c_str(), solver_status.empty() ? "" : ")", iterations, time_ms,
                 objective_before, objective_after, constraint_violation);
   std::string report = buffer;
+  if (!budget.empty()) report += " budget " + budget;
   if (warm_start == "previous") report += " from previous";
   if (!winner_name.empty()) {
     report += " winner " + winner_name + " of " + std::to_string(num_candidates);

@@ -60,10 +60,12 @@ struct RefineSummary {
   int derivative_check_errors = -1;   // Ipopt derivative checker errors (-1: not run)
   std::string energy_breakdown;       // per-term energy values at the result, when known
   std::string warm_start;             // NLP refiners: where the solver started (sample | previous)
+  std::string budget;  // NLP refiners: what could stop the solver, e.g. "max_iter 100"
 
   // kSuccess, kApproximate, kBudgetExceeded (a refined trajectory came back) or kSkipped.
   bool ok() const;
-  // One line: "ipopt: success (Solve_Succeeded) 12 it 3.1 ms obj 4.2->1.3 viol 1e-9".
+  // One line: "ipopt: success (Solve_Succeeded) 12 it 3.1 ms obj 4.2->1.3 viol 1e-9", then
+  // " budget <budget>" when one is named.
   std::string BriefReport() const;
 };
 

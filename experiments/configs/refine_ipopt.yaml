@@ -1,15 +1,17 @@
 # refiner: ipopt, the trajectory NLP (refine/trajectory_nlp.h) solved by Ipopt. Parsed by
 # CreateRefiner (refine/refiner.h): `type` picks the refiner, `ipopt` holds IpoptRefinerOptions.
-# Override from the command line, e.g. refiner.ipopt.max_time_ms=30 refiner.ipopt.nlp.clearance=false
+# Override from the command line, e.g. refiner.ipopt.max_iter=50 refiner.ipopt.nlp.clearance=false
 # refiner.ipopt.derivative_test=first-order (Ipopt's derivative checker; errors land in the summary).
 refiner:
   type: ipopt
   ipopt:
     max_iter: 100
     max_time_ms: 50.0
-    # thread_cpu: the budget counts this thread's CPU time, so results do not depend on the
-    # machine's load or on --threads (wall: the steady clock, what a real-time planner has).
-    budget_clock: thread_cpu
+    # none: max_iter alone stops the solver, so results are the same on every machine and under
+    # any load (the benchmark setting). The real-time option: wall (the steady clock, what a
+    # 10 Hz planner has) or thread_cpu (this thread's CPU time), each with max_time_ms; the
+    # summary of every refine call names the budget it ran under.
+    budget_clock: none
     hessian: analytic       # exact except the energy terms' curvature; or limited-memory
     mu_strategy: monotone
     mu_init: 1.0e-2

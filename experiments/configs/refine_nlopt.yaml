@@ -7,9 +7,11 @@ refiner:
     algorithm: slsqp
     max_eval: 300
     max_time_ms: 50.0
-    # thread_cpu: the budget counts this thread's CPU time, so results do not depend on the
-    # machine's load or on --threads (wall: the steady clock, what a real-time planner has).
-    budget_clock: thread_cpu
+    # none: max_eval alone stops the solver, so results are the same on every machine and under
+    # any load (the benchmark setting). The real-time option: wall (the steady clock, what a
+    # 10 Hz planner has) or thread_cpu (this thread's CPU time), each with max_time_ms; the
+    # summary of every refine call names the budget it ran under.
+    budget_clock: none
     penalty_initial: 100.0
     penalty_growth: 10.0
     penalty_rounds: 4

@@ -19,7 +19,7 @@ using testing::MakeStraightScene;
 using testing::RequestOf;
 
 TEST(BudgetClockTest, NamesRoundTripAndBadNamesThrow) {
-  for (BudgetClock clock : {BudgetClock::kWall, BudgetClock::kThreadCpu}) {
+  for (BudgetClock clock : {BudgetClock::kNone, BudgetClock::kWall, BudgetClock::kThreadCpu}) {
     EXPECT_EQ(StringToBudgetClock(BudgetClockToString(clock)), clock);
   }
   EXPECT_THROW(StringToBudgetClock("cpu"), std::invalid_argument);
