@@ -99,9 +99,22 @@ std::vector<std::string> ConfigNode::Keys() const {
   return keys;
 }
 
+int ConfigNode::LineOf(const std::string& key) const {
+  if (!node_) return -1;
+  YAML::Mark mark = node_.Mark();
+  if (!key.empty() && node_.IsMap()) {
+    for (const auto& entry : node_) {
+      if (entry.first.IsScalar() && entry.first.Scalar() == key) mark = entry.first.Mark();
+    }
+  }
+  return mark.is_null() ? -1 : mark.line + 1;
+}
+
 std::string ConfigNode::Where(const std::string& key) const {
   const std::string field = key.empty() ? path_ : PathOf(key);
-  const std::string source = source_.empty() ? "<config>" : source_;
+  std::string source = source_.empty() ? "<config>" : source_;
+  const int line = LineOf(key);
+  if (line > 0) source += ":" + std::to_string(line);
   if (field.empty()) return source + ": top level";
   return source + ": field '" + field + "'";
 }

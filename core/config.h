@@ -64,8 +64,11 @@ class ConfigNode {
   std::string PathOf(const std::string& key) const {
     return path_.empty() ? key : path_ + "." + key;
   }
-  // "file: field 'a.b' ..." prefix for error messages.
+  // "file:line: field 'a.b' ..." prefix for error messages (the line of `key` in this map, else
+  // of this node; "file: field ..." when the node came from no text).
   std::string Where(const std::string& key) const;
+  // 1-based line of `key` in this map (of this node when key is empty or absent), -1 when unknown.
+  int LineOf(const std::string& key) const;
 
  private:
   YAML::Node node_;

@@ -1,5 +1,6 @@
 // Lanelet2 OSM -> Map (see interaction_importer.h for the rules).
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <numeric>
@@ -17,6 +18,7 @@ constexpr double kEarthRadius = 6378137.0;  // m, as Lanelet2's projector
 constexpr double kJoinTolerance = 0.3;      // m, bound end points that meet
 constexpr double kCrossingAngle = kPi / 6;  // lanes crossing at more than this form a junction
 constexpr double kJunctionLink = 10.0;      // m, crossing points this close join one junction
+constexpr double kMaxMapRadius = 50e3;      // m, nodes farther from the origin are rejected
 
 struct OsmFile {
   std::string path;
@@ -69,14 +71,39 @@ void AlignBounds(RawLanelet* l) {
   }
 }
 
+// The attribute as a number in [lo, hi]: the whole text must parse (pugixml's as_double reads
+// "4x9" as 4 and garbage as 0).
+double Degrees(const OsmFile& file, const pugi::xml_node& node, const char* name, double lo,
+               double hi) {
+  const char* text = node.attribute(name).value();
+  char* end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !(value >= lo && value <= hi)) {
+    Fail(file, node,
+         std::string(name) + " '" + text + "' is not a number in [" + std::to_string(lo) + ", " +
+             std::to_string(hi) + "]");
+  }
+  return value;
+}
+
 std::map<long, Vec2> ReadNodes(const OsmFile& file, const RecordingInfo& info) {
   std::map<long, Vec2> nodes;
   for (pugi::xml_node node : file.doc.child("osm").children("node")) {
-    const pugi::xml_attribute lat = node.attribute("lat");
-    const pugi::xml_attribute lon = node.attribute("lon");
-    if (!lat || !lon || !node.attribute("id")) Fail(file, node, "needs id, lat and lon");
-    nodes[node.attribute("id").as_llong()] =
-        ProjectLatLon(lat.as_double(), lon.as_double(), info.origin_lat, info.origin_lon);
+    if (!node.attribute("lat") || !node.attribute("lon") || !node.attribute("id")) {
+      Fail(file, node, "needs id, lat and lon");
+    }
+    const Vec2 p =
+        ProjectLatLon(Degrees(file, node, "lat", -85.0, 85.0),
+                      Degrees(file, node, "lon", -180.0, 180.0), info.origin_lat, info.origin_lon);
+    // One recording's map spans a few km; a node far away is a broken coordinate (and would make
+    // lanes thousands of km long, which the junction search walks metre by metre).
+    if (!(p.norm() <= kMaxMapRadius)) {
+      Fail(file, node,
+           "lies " + std::to_string(p.norm() / 1000.0) +
+               " km from the recording origin (more than " +
+               std::to_string(kMaxMapRadius / 1000.0) + " km)");
+    }
+    nodes[node.attribute("id").as_llong()] = p;
   }
   return nodes;
 }

@@ -164,8 +164,11 @@ TEST(ConfigTest, NodeAccessors) {
   EXPECT_TRUE(absent.IsMap());
   EXPECT_TRUE(absent.Keys().empty());
   EXPECT_EQ(absent.path(), "beta");
-  EXPECT_EQ(node.Child("alpha").Where("x"), "f.yaml: field 'alpha.x'");
-  EXPECT_EQ(node.Where("mid"), "f.yaml: field 'mid'");
+  // Where names the key's line (1-based).
+  EXPECT_EQ(node.Child("alpha").Where("x"), "f.yaml:3: field 'alpha.x'");
+  EXPECT_EQ(node.Where("mid"), "f.yaml:4: field 'mid'");
+  EXPECT_EQ(node.LineOf("zeta"), 1);
+  EXPECT_EQ(absent.Where("x"), "f.yaml: field 'beta.x'");  // not in the text: no line
   EXPECT_EQ(node.Child("alpha").source(), "f.yaml");
   EXPECT_FALSE(node.Child("zeta").Has("anything"));  // a scalar has no children
 }
