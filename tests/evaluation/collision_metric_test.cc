@@ -17,15 +17,7 @@ class CollisionTest : public ::testing::Test {
 
   // Three identical samples of `ego` with `objects`.
   MetricInput Input(const EgoState& ego, const std::vector<TrackedObject>& objects) {
-    MetricInput in;
-    in.map = &index_;
-    for (int i = 0; i < 3; ++i) {
-      EgoState e = ego;
-      e.time = 0.1 * i;
-      in.ego.push_back(e);
-      in.objects.push_back(objects);
-    }
-    return in;
+    return testing::StillSamples(&index_, ego, objects);
   }
   CollisionResult Run(const MetricInput& in) {
     return NoAtFaultCollisions(in, ComputeEgoGeometry(index_, in.vehicle, in.ego));

@@ -4,9 +4,6 @@
 // heading with two kinks that crosses +-pi. Polynomial inputs pass any window; these do not.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
-
 #include "core/savitzky_golay.h"
 #include "tests/evaluation/test_scenes.h"
 
@@ -14,13 +11,7 @@ namespace g2dp {
 namespace {
 
 const nlohmann::json& Golden() {
-  static const nlohmann::json golden = [] {
-    const std::string path =
-        std::string(G2DP_SOURCE_DIR) + "/tests/evaluation/golden/comfort_golden.json";
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    return nlohmann::json::parse(in);
-  }();
+  static const nlohmann::json golden = testing::ReadGolden("comfort_golden.json");
   return golden;
 }
 

@@ -4,22 +4,14 @@
 // penalties and weights are pinned: another value moves the command past the tolerance.
 #include <gtest/gtest.h>
 
-#include <fstream>
-#include <nlohmann/json.hpp>
-
 #include "evaluation/lqr_tracker.h"
+#include "tests/evaluation/test_scenes.h"
 
 namespace g2dp {
 namespace {
 
 const nlohmann::json& Golden() {
-  static const nlohmann::json golden = [] {
-    const std::string path =
-        std::string(G2DP_SOURCE_DIR) + "/tests/evaluation/golden/lqr_golden.json";
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read " + path);
-    return nlohmann::json::parse(in);
-  }();
+  static const nlohmann::json golden = testing::ReadGolden("lqr_golden.json");
   return golden;
 }
 

@@ -19,15 +19,7 @@ class MetricBoundaryTest : public ::testing::Test {
 
   // Three identical samples of `ego` with `objects`.
   MetricInput Input(const EgoState& ego, const std::vector<TrackedObject>& objects) const {
-    MetricInput in;
-    in.map = &index_;
-    for (int i = 0; i < 3; ++i) {
-      EgoState e = ego;
-      e.time = 0.1 * i;
-      in.ego.push_back(e);
-      in.objects.push_back(objects);
-    }
-    return in;
+    return testing::StillSamples(&index_, ego, objects);
   }
   CollisionResult Collide(const EgoState& ego, const std::vector<TrackedObject>& objects) const {
     const MetricInput in = Input(ego, objects);

@@ -1,6 +1,8 @@
 // Hand-built scenes for the evaluation tests: straight roads along +x, ego states and objects.
 #pragma once
 
+#include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "core/scenario.h"
@@ -39,6 +41,13 @@ double RearAxleForCenter(double center_x);
 
 TrackedObject Object(int id, AgentType type, double x, double y, double heading, double speed,
                      double length = 4.5, double width = 2.0);
+
+// `n` identical samples 0.1 s apart of `ego` with `objects`.
+MetricInput StillSamples(const MapIndex* map, const EgoState& ego,
+                         const std::vector<TrackedObject>& objects, int n = 3);
+
+// The JSON file tests/evaluation/golden/<name> (made by the scripts beside it).
+nlohmann::json ReadGolden(const std::string& name);
 
 // A metric input with `n` samples of ego moving along +x at `speed` from rear-axle x0 on lane y,
 // no objects.

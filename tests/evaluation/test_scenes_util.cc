@@ -1,5 +1,7 @@
 // Hand-built scenes for the evaluation tests (see test_scenes.h).
 #include <cmath>
+#include <fstream>
+#include <stdexcept>
 
 #include "tests/evaluation/test_scenes.h"
 
@@ -105,6 +107,26 @@ TrackedObject Object(int id, AgentType type, double x, double y, double heading,
   o.box = OrientedBox{Vec2(x, y), heading, length, width};
   o.velocity = speed * Vec2(std::cos(heading), std::sin(heading));
   return o;
+}
+
+MetricInput StillSamples(const MapIndex* map, const EgoState& ego,
+                         const std::vector<TrackedObject>& objects, int n) {
+  MetricInput in;
+  in.map = map;
+  for (int i = 0; i < n; ++i) {
+    EgoState e = ego;
+    e.time = 0.1 * i;
+    in.ego.push_back(e);
+    in.objects.push_back(objects);
+  }
+  return in;
+}
+
+nlohmann::json ReadGolden(const std::string& name) {
+  const std::string path = std::string(G2DP_SOURCE_DIR) + "/tests/evaluation/golden/" + name;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  return nlohmann::json::parse(in);
 }
 
 MetricInput StraightDrive(const MapIndex* map, int n, double x0, double y, double speed) {
