@@ -56,7 +56,13 @@ class CsvReader {
     std::string header;
     if (!std::getline(in_, header)) Fail(1, "is empty");
     const std::vector<std::string> names = SplitCsv(header);
-    for (size_t i = 0; i < names.size(); ++i) columns_[names[i]] = static_cast<int>(i);
+    for (size_t i = 0; i < names.size(); ++i) {
+      // A repeated name would leave fewer columns than header fields, and a row of that many
+      // fields would pass the count check yet miss the later index (found by the fuzzer).
+      if (!columns_.emplace(names[i], static_cast<int>(i)).second) {
+        Fail(1, "names column '" + names[i] + "' twice");
+      }
+    }
   }
   bool Has(const std::string& column) const { return columns_.count(column) > 0; }
   void Require(const std::vector<std::string>& columns) const {

@@ -228,6 +228,22 @@ TEST_F(ReaderFuzzTest, Lanelet2RejectsBadAndFarCoordinates) {
   EXPECT_NE(error_of("0.4").find("no road lanelets"), std::string::npos) << error_of("0.4");
 }
 
+// What the fuzzer found under AddressSanitizer: a header naming a column twice left fewer
+// columns than fields, so a row of that many fields passed the count check and was read out of
+// bounds.
+TEST_F(ReaderFuzzTest, InteractionCsvRejectsARepeatedColumn) {
+  const std::string path = (dir_ / "repeated.csv").string();
+  std::ofstream(path) << "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,x\n"
+                      << "1,1,100,car,0,0,1,0\n";
+  try {
+    ImportInteractionTracks(path, Map{}, RecordingInfo{}, "fuzz");
+    ADD_FAILURE() << "read";
+  } catch (const ScenarioFormatError& e) {
+    EXPECT_NE(std::string(e.what()).find(path + ":1: names column 'x' twice"), std::string::npos)
+        << e.what();
+  }
+}
+
 // A configuration as g2dp writes it into provenance.json (simulator and importer sections).
 std::string ConfigYaml() {
   YAML::Node root;
