@@ -84,7 +84,8 @@ Vec2 ProjectLatLon(double lat, double lon, double origin_lat, double origin_lon)
 // The Lanelet2 map; every road lane gets info.speed_limit_mps. Throws ScenarioFormatError naming
 // the file and line on malformed XML, unknown top-level elements (other than node, way,
 // relation, bounds), missing nodes / ways, lanelets without bounds, a lat / lon that is not a
-// number in range, and a node more than 50 km from the recording origin.
+// number in range, a node more than 50 km from the recording origin and a lanelet bound longer
+// than 2 km.
 Map ReadLanelet2Map(const std::string& osm_path, const RecordingInfo& info);
 
 // meta_data.csv rows by their `id` (e.g. "000"): frameRate_hz, originLat, originLon required;

@@ -19,6 +19,7 @@ constexpr double kJoinTolerance = 0.3;      // m, bound end points that meet
 constexpr double kCrossingAngle = kPi / 6;  // lanes crossing at more than this form a junction
 constexpr double kJunctionLink = 10.0;      // m, crossing points this close join one junction
 constexpr double kMaxMapRadius = 50e3;      // m, nodes farther from the origin are rejected
+constexpr double kMaxBoundLength = 2e3;     // m, longer lanelet bounds are rejected
 
 struct OsmFile {
   std::string path;
@@ -140,6 +141,16 @@ std::vector<RawLanelet> ReadLanelets(const OsmFile& file,
       (role == "left" ? l.left : l.right) = it->second;
     }
     if (l.left.size() < 2 || l.right.size() < 2) Fail(file, rel, "needs left and right bounds");
+    // A broken coordinate that stays within kMaxMapRadius still makes a bound kilometres long,
+    // which the junction search walks metre by metre (165 s under ASan, found by the fuzzer).
+    for (const std::vector<Vec2>* bound : {&l.left, &l.right}) {
+      const double length = Polyline(*bound).length();
+      if (!(length <= kMaxBoundLength)) {
+        Fail(file, rel,
+             "has a bound " + std::to_string(length) + " m long (more than " +
+                 std::to_string(kMaxBoundLength) + " m)");
+      }
+    }
     AlignBounds(&l);
     out.push_back(std::move(l));
   }

@@ -228,6 +228,33 @@ TEST_F(ReaderFuzzTest, Lanelet2RejectsBadAndFarCoordinates) {
   EXPECT_NE(error_of("0.4").find("no road lanelets"), std::string::npos) << error_of("0.4");
 }
 
+// A coordinate broken within the 50 km radius still made a bound kilometres long, whose junction
+// search took 165 s under ASan: bounds longer than 2 km are rejected.
+TEST_F(ReaderFuzzTest, Lanelet2RejectsKilometreLongBounds) {
+  const std::string path = (dir_ / "long.osm").string();
+  auto error_of = [&](double far_lat) -> std::string {
+    std::ofstream(path, std::ios::trunc)
+        << "<?xml version=\"1.0\"?>\n<osm>\n"
+        << "<node id=\"1\" lat=\"0\" lon=\"0\"/><node id=\"2\" lat=\"" << far_lat
+        << "\" lon=\"0\"/>\n<node id=\"3\" lat=\"0\" lon=\"0.00003\"/><node id=\"4\" lat=\""
+        << far_lat << "\" lon=\"0.00003\"/>\n"
+        << "<way id=\"10\"><nd ref=\"1\"/><nd ref=\"2\"/></way>\n"
+        << "<way id=\"11\"><nd ref=\"3\"/><nd ref=\"4\"/></way>\n"
+        << "<relation id=\"20\"><member type=\"way\" ref=\"10\" role=\"left\"/>"
+        << "<member type=\"way\" ref=\"11\" role=\"right\"/>"
+        << "<tag k=\"type\" v=\"lanelet\"/><tag k=\"subtype\" v=\"road\"/></relation>\n</osm>\n";
+    try {
+      ReadLanelet2Map(path, RecordingInfo{});
+    } catch (const ScenarioFormatError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(error_of(0.03).find(path + ":7: <relation id='20'> has a bound"), std::string::npos)
+      << error_of(0.03);                                                                 // 3.3 km
+  EXPECT_EQ(error_of(0.001).find("has a bound"), std::string::npos) << error_of(0.001);  // 111 m
+}
+
 // What the fuzzer found under AddressSanitizer: a header naming a column twice left fewer
 // columns than fields, so a row of that many fields passed the count check and was read out of
 // bounds.
