@@ -205,6 +205,16 @@ TEST_F(ReaderFuzzTest, Lanelet2Osm) {
   ExpectClean(Fuzz<ScenarioFormatError>(target, dir_, CasesPerReader(), 4));
 }
 
+// The reader's error for the map at `path` ("" when it reads).
+std::string Lanelet2Error(const std::string& path) {
+  try {
+    ReadLanelet2Map(path, RecordingInfo{});
+  } catch (const ScenarioFormatError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // What the fuzzer found: pugixml read a garbage lat as 0 or a prefix ("4x9" as 4), and a node
 // thousands of km away made a lane whose junction search, metre by metre, never ended.
 TEST_F(ReaderFuzzTest, Lanelet2RejectsBadAndFarCoordinates) {
@@ -213,12 +223,7 @@ TEST_F(ReaderFuzzTest, Lanelet2RejectsBadAndFarCoordinates) {
     std::ofstream(path, std::ios::trunc)
         << "<?xml version=\"1.0\"?>\n<osm>\n  <node id=\"1\" lat=\"" << lat
         << "\" lon=\"0.0\"/>\n</osm>\n";
-    try {
-      ReadLanelet2Map(path, RecordingInfo{});
-    } catch (const ScenarioFormatError& e) {
-      return e.what();
-    }
-    return "";
+    return Lanelet2Error(path);
   };
   EXPECT_NE(error_of("4x9").find(path + ":3:"), std::string::npos) << error_of("4x9");
   EXPECT_NE(error_of("abc").find("not a number"), std::string::npos);
@@ -243,12 +248,7 @@ TEST_F(ReaderFuzzTest, Lanelet2RejectsKilometreLongBounds) {
         << "<relation id=\"20\"><member type=\"way\" ref=\"10\" role=\"left\"/>"
         << "<member type=\"way\" ref=\"11\" role=\"right\"/>"
         << "<tag k=\"type\" v=\"lanelet\"/><tag k=\"subtype\" v=\"road\"/></relation>\n</osm>\n";
-    try {
-      ReadLanelet2Map(path, RecordingInfo{});
-    } catch (const ScenarioFormatError& e) {
-      return e.what();
-    }
-    return "";
+    return Lanelet2Error(path);
   };
   EXPECT_NE(error_of(0.03).find(path + ":7: <relation id='20'> has a bound"), std::string::npos)
       << error_of(0.03);                                                                 // 3.3 km
