@@ -205,6 +205,16 @@ TEST_F(ReaderFuzzTest, Lanelet2Osm) {
   ExpectClean(Fuzz<ScenarioFormatError>(target, dir_, CasesPerReader(), 4));
 }
 
+// The reader's error for the map at `path` ("" when it reads).
+std::string Lanelet2Error(const std::string& path) {
+  try {
+    ReadLanelet2Map(path, RecordingInfo{});
+  } catch (const ScenarioFormatError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // What the fuzzer found: pugixml read a garbage lat as 0 or a prefix ("4x9" as 4), and a node
 // thousands of km away made a lane whose junction search, metre by metre, never ended.
 TEST_F(ReaderFuzzTest, Lanelet2RejectsBadAndFarCoordinates) {
@@ -213,12 +223,7 @@ TEST_F(ReaderFuzzTest, Lanelet2RejectsBadAndFarCoordinates) {
     std::ofstream(path, std::ios::trunc)
         << "<?xml version=\"1.0\"?>\n<osm>\n  <node id=\"1\" lat=\"" << lat
         << "\" lon=\"0.0\"/>\n</osm>\n";
-    try {
-      ReadLanelet2Map(path, RecordingInfo{});
-    } catch (const ScenarioFormatError& e) {
-      return e.what();
-    }
-    return "";
+    return Lanelet2Error(path);
   };
   EXPECT_NE(error_of("4x9").find(path + ":3:"), std::string::npos) << error_of("4x9");
   EXPECT_NE(error_of("abc").find("not a number"), std::string::npos);
@@ -226,6 +231,28 @@ TEST_F(ReaderFuzzTest, Lanelet2RejectsBadAndFarCoordinates) {
   EXPECT_NE(error_of("0.5").find("km from the recording origin"), std::string::npos);  // 55 km
   // 44 km: the node passes (the map then has no lanelets).
   EXPECT_NE(error_of("0.4").find("no road lanelets"), std::string::npos) << error_of("0.4");
+}
+
+// A coordinate broken within the 50 km radius still made a bound kilometres long, whose junction
+// search took 165 s under ASan: bounds longer than 2 km are rejected.
+TEST_F(ReaderFuzzTest, Lanelet2RejectsKilometreLongBounds) {
+  const std::string path = (dir_ / "long.osm").string();
+  auto error_of = [&](double far_lat) -> std::string {
+    std::ofstream(path, std::ios::trunc)
+        << "<?xml version=\"1.0\"?>\n<osm>\n"
+        << "<node id=\"1\" lat=\"0\" lon=\"0\"/><node id=\"2\" lat=\"" << far_lat
+        << "\" lon=\"0\"/>\n<node id=\"3\" lat=\"0\" lon=\"0.00003\"/><node id=\"4\" lat=\""
+        << far_lat << "\" lon=\"0.00003\"/>\n"
+        << "<way id=\"10\"><nd ref=\"1\"/><nd ref=\"2\"/></way>\n"
+        << "<way id=\"11\"><nd ref=\"3\"/><nd ref=\"4\"/></way>\n"
+        << "<relation id=\"20\"><member type=\"way\" ref=\"10\" role=\"left\"/>"
+        << "<member type=\"way\" ref=\"11\" role=\"right\"/>"
+        << "<tag k=\"type\" v=\"lanelet\"/><tag k=\"subtype\" v=\"road\"/></relation>\n</osm>\n";
+    return Lanelet2Error(path);
+  };
+  EXPECT_NE(error_of(0.03).find(path + ":7: <relation id='20'> has a bound"), std::string::npos)
+      << error_of(0.03);                                                                 // 3.3 km
+  EXPECT_EQ(error_of(0.001).find("has a bound"), std::string::npos) << error_of(0.001);  // 111 m
 }
 
 // What the fuzzer found under AddressSanitizer: a header naming a column twice left fewer
