@@ -27,6 +27,7 @@
 #include "experiments/assembly/planner_registry.h"
 #include "experiments/assembly/refined_planner.h"
 #include "experiments/cli/commands.h"
+#include "experiments/report/experiment_rows.h"
 #include "experiments/report/result_table.h"
 #include "experiments/sweep/progress.h"
 #include "scenarios/scenario_io.h"
@@ -113,6 +114,8 @@ void RunSimulate(const SimulateArgs& args) {
   fs::create_directories(out_dir);
   if (args.save_logs) fs::create_directories(out_dir / "logs");
   const std::string csv_path = (out_dir / "results.csv").string();
+  // A run killed mid-write leaves at most a torn last line: drop it, rerun that scenario.
+  if (RepairTornLastLine(csv_path)) std::cerr << csv_path << ": removed a torn last row\n";
   std::set<std::pair<std::string, std::string>> done;
   for (const ResultRow& row : ReadResultCsv(csv_path)) done.insert({row.scenario_id, row.mode});
   const bool fresh = !fs::exists(csv_path);
@@ -143,7 +146,9 @@ void RunSimulate(const SimulateArgs& args) {
   const Simulator simulator(sim_options);
   auto record = [&](const ResultRow& row) {
     std::lock_guard<std::mutex> lock(mutex);
-    csv << CsvRow(row) << "\n" << std::flush;
+    const std::string line = CsvRow(row) + "\n";  // one write per row: a kill tears at most one
+    csv.write(line.data(), static_cast<std::streamsize>(line.size()));
+    csv.flush();
   };
   auto worker = [&]() {
     for (size_t i = next++; i < total; i = next++) {

@@ -94,7 +94,7 @@ std::vector<ExperimentRow> ReadExperimentRows(const std::string& path, bool* tor
   return rows;
 }
 
-bool RepairExperimentRows(const std::string& path) {
+bool RepairTornLastLine(const std::string& path) {
   if (!fs::exists(path) || EndsWith(path, ".gz")) return false;
   const std::string text = ReadAll(path);
   if (text.empty() || text.back() == '\n') return false;

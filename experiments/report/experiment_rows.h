@@ -5,7 +5,7 @@
 //
 // Crash safety: a line is written with its newline in one write and flushed, so a writer killed
 // mid-run leaves at most one torn line at the end (no newline). ReadExperimentRows drops that
-// line and says so; RepairExperimentRows truncates it from the file, so the next append starts on
+// line and says so; RepairTornLastLine truncates it from the file, so the next append starts on
 // a fresh line. No finished row is lost.
 #pragma once
 
@@ -33,8 +33,9 @@ std::string ExperimentCsvRow(const ExperimentRow& row);
 // is dropped (*torn = true when given); any other malformed line throws std::runtime_error naming
 // the file and line.
 std::vector<ExperimentRow> ReadExperimentRows(const std::string& path, bool* torn = nullptr);
-// Truncates a torn last line from a plain rows file; returns true when it did.
-bool RepairExperimentRows(const std::string& path);
+// Truncates a torn last line (no newline) from a plain CSV file (experiment rows, or the
+// results.csv of `g2dp simulate`); returns true when it did.
+bool RepairTornLastLine(const std::string& path);
 // Writes `rows` sorted by Key() (duplicates: the last one wins) to `path` (.gz: compressed),
 // through a temporary file renamed over it, so a reader never sees half a file.
 void WriteExperimentRows(const std::string& path, std::vector<ExperimentRow> rows);

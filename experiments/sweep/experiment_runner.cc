@@ -142,7 +142,7 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
   RunSummary summary;
   fs::create_directories(options.out_dir);
   summary.rows_path = RowsPath(options.out_dir, options.shard);
-  summary.repaired = RepairExperimentRows(summary.rows_path);
+  summary.repaired = RepairTornLastLine(summary.rows_path);
   std::set<std::string> done;
   for (const ExperimentRow& row : ReadExperimentRows(summary.rows_path)) done.insert(row.Key());
   if (!fs::exists(summary.rows_path) || fs::file_size(summary.rows_path) == 0) {

@@ -132,7 +132,7 @@ TEST_F(ExperimentTest, RowsRoundTripPlainAndCompressedAndDropATornLine) {
   bool torn = false;
   EXPECT_EQ(ReadExperimentRows(s.rows_path, &torn).size(), 18u);
   EXPECT_TRUE(torn);
-  EXPECT_TRUE(RepairExperimentRows(s.rows_path));
+  EXPECT_TRUE(RepairTornLastLine(s.rows_path));
   EXPECT_EQ(ReadExperimentRows(s.rows_path, &torn).size(), 18u);
   EXPECT_FALSE(torn);
   // A malformed complete line is an error naming the file and line.

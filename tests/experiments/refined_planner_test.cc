@@ -325,6 +325,40 @@ TEST_F(SimulateRefinerTest, RefinerNamesTheRowsAndProvenance) {
   EXPECT_NE(table.str().find("constant_velocity+pdm"), std::string::npos) << table.str();
 }
 
+TEST_F(SimulateRefinerTest, AResumeRepairsATornRowAndLosesNoFinishedOne) {
+  const std::string out = (dir_ / "torn").string();
+  const std::vector<std::string> args = {"simulate",
+                                         "--suite",
+                                         (dir_ / "suite").string(),
+                                         "--planner",
+                                         "constant_velocity",
+                                         "--mode",
+                                         "nr",
+                                         "--threads",
+                                         "1",
+                                         "--out",
+                                         out,
+                                         "simulator.duration=2.0"};
+  Simulate(args);
+  const std::string csv = out + "/results.csv";
+  const std::vector<ResultRow> complete = ReadResultCsv(csv);
+  ASSERT_EQ(complete.size(), 2u);
+  // As a kill mid-write would leave it: the last row cut in half, no newline.
+  std::ifstream in(csv);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string whole = text.str();
+  const size_t last = whole.rfind('\n', whole.size() - 2);
+  const std::string torn = whole.substr(0, last + 1 + (whole.size() - last) / 2);
+  std::ofstream(csv, std::ios::trunc) << torn;
+  EXPECT_THROW(ReadResultCsv(csv), std::runtime_error);  // unreadable as it is
+  Simulate(args);
+  const std::vector<ResultRow> resumed = ReadResultCsv(csv);
+  ASSERT_EQ(resumed.size(), 2u);
+  EXPECT_EQ(resumed[0].scenario_id, complete[0].scenario_id);           // the finished row was kept
+  EXPECT_DOUBLE_EQ(resumed[1].scores.score, complete[1].scores.score);  // the torn one rerun
+}
+
 TEST_F(SimulateRefinerTest, BadRefinerFailsBeforeAnyRow) {
   const std::string out = (dir_ / "bad").string();
   EXPECT_THROW(
