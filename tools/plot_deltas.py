@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Draws an experiment's per-variant score deltas to its baseline (the first variant) with paired
+"""Draws an experiment's per-variant score deltas to its baseline (--baseline, else the first
+variant of the rows file, which is sorted by label) with paired
 95 % bootstrap intervals over scenarios (2000 resamples, seeded), one panel per suite and mode.
 
 Usage: tools/plot_deltas.py ROWS.csv.gz OUT.png [--baseline LABEL]

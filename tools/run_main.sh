@@ -16,4 +16,6 @@ experiment=${EXPERIMENT:-experiments/ablations/main_job.yaml}
 name=$(basename "$experiment" .yaml)
 "$bin" experiment merge "runs/experiments/$name" --out "runs/experiments/$name/$name.csv.gz"
 "$bin" experiment report "$experiment" --rows "runs/experiments/$name/$name.csv.gz"
-tools/plot_deltas.py "runs/experiments/$name/$name.csv.gz" "runs/experiments/$name/$name.png"
+baseline=$(sed -n 's/^baseline: *//p' "$experiment")
+tools/plot_deltas.py "runs/experiments/$name/$name.csv.gz" "runs/experiments/$name/$name.png" \
+  ${baseline:+--baseline "$baseline"}
