@@ -43,7 +43,7 @@ std::vector<SuiteEntry> SuiteEntries(const SuiteSpec& spec, int count = 0);
 
 // Score of a candidate in [0, 1], lower = harder: a pool suite keeps the lowest-scoring candidates
 // of each type. scenarios/ knows no planner, so the caller supplies it (the command line: the
-// IDM planner's nuPlan score in closed loop, experiments/cmd_scenarios_generate.cc).
+// IDM planner's nuPlan score in closed loop, experiments/cli/cmd_scenarios_generate.cc).
 using ScenarioScorer = std::function<double(const Scenario&)>;
 
 struct SuiteRunOptions {
