@@ -70,9 +70,8 @@ const EnergyContext& PlanningContext::For(const PlannerInput& input) {
   }
   const auto built = std::chrono::steady_clock::now();
   cost_volume_ms_ = Ms(built - start).count();
-  PlannerInput honest = input;
-  if (!needs_.oracle_futures) honest.scenario = nullptr;  // only oracle terms may read the log
-  context_ = MakeEnergyContext(honest, std::move(volume), options_.horizon, options_.dt,
+  // The log is read only for oracle futures, which needs_ holds only when a term asks for them.
+  context_ = MakeEnergyContext(input, std::move(volume), options_.horizon, options_.dt,
                                options_.context, needs_);
   context_ms_ = Ms(std::chrono::steady_clock::now() - built).count();
   key_ = key;

@@ -78,25 +78,9 @@ std::string Report(const ReportArgs& args, const Experiment& e) {
     throw std::runtime_error("experiment " + e.name + ": no rows at " + rows_path +
                              " (run `g2dp experiment run " + e.source + "` first)");
   }
-  std::vector<std::string> order;
-  for (const ExperimentVariant& v : e.variants) order.push_back(v.label);
   ReportOptions options;
   options.failures = StringToFailurePolicy(args.failed);
-  return ExperimentReport(ReadExperimentRows(rows_path), order, e.baseline, options);
-}
-
-// `text` with the block of experiment `name` replaced by `report`; throws when there is none.
-std::string WithBlock(const std::string& text, const std::string& name, const std::string& report,
-                      const std::string& doc) {
-  const std::string open = "<!-- experiment: " + name + " -->\n";
-  const std::string close = "<!-- /experiment: " + name + " -->";
-  const size_t begin = text.find(open);
-  const size_t end = begin == std::string::npos ? begin : text.find(close, begin);
-  if (begin == std::string::npos || end == std::string::npos) {
-    throw std::runtime_error(doc + ": no block '" + open.substr(0, open.size() - 1) + "' ... '" +
-                             close + "'");
-  }
-  return text.substr(0, begin + open.size()) + report + text.substr(end);
+  return ExperimentReport(ReadExperimentRows(rows_path), e.Labels(), e.baseline, options);
 }
 
 std::string ReadText(const std::string& path) {
@@ -112,7 +96,7 @@ int ReportCommand(const ReportArgs& args) {
   const std::string report = Report(args, e);
   if (!args.check.empty()) {
     const std::string text = ReadText(args.check);
-    if (WithBlock(text, e.name, report, args.check) != text) {
+    if (WithExperimentBlock(text, e.name, report, args.check) != text) {
       std::cerr << args.check << ": the block of experiment " << e.name
                 << " differs from its committed rows; run `g2dp experiment report " << args.file
                 << " --update " << args.check << "`\n";
@@ -122,7 +106,8 @@ int ReportCommand(const ReportArgs& args) {
     return 0;
   }
   if (!args.update.empty()) {
-    const std::string text = WithBlock(ReadText(args.update), e.name, report, args.update);
+    const std::string text =
+        WithExperimentBlock(ReadText(args.update), e.name, report, args.update);
     std::ofstream(args.update) << text;
     std::cout << "updated the " << e.name << " block of " << args.update << "\n";
     return 0;

@@ -102,17 +102,10 @@ int UpdateDocs(const std::vector<Experiment>& experiments, const std::string& re
     std::string text = ReadText(doc);
     const std::string original = text;
     for (const Experiment& e : experiments) {
-      const std::string open = "<!-- experiment: " + e.name + " -->\n";
-      const std::string close = "<!-- /experiment: " + e.name + " -->";
-      const size_t begin = text.find(open);
-      if (begin == std::string::npos) continue;
-      const size_t end = text.find(close, begin);
-      if (end == std::string::npos) throw std::runtime_error(doc + ": unclosed block " + e.name);
-      std::vector<std::string> order;
-      for (const ExperimentVariant& v : e.variants) order.push_back(v.label);
+      if (!HasExperimentBlock(text, e.name)) continue;
       const std::string table = ExperimentReport(
-          ReadExperimentRows(results + "/" + e.name + ".csv.gz"), order, e.baseline);
-      text = text.substr(0, begin + open.size()) + table + text.substr(end);
+          ReadExperimentRows(results + "/" + e.name + ".csv.gz"), e.Labels(), e.baseline);
+      text = WithExperimentBlock(text, e.name, table, doc);
       ++updated;
     }
     if (text != original) std::ofstream(doc) << text;
@@ -143,10 +136,8 @@ void Reproduce(const ReproduceArgs& args) {
                     results + "/" + e.name + ".provenance.json",
                     fs::copy_options::overwrite_existing);
     }
-    std::vector<std::string> order;
-    for (const ExperimentVariant& v : e.variants) order.push_back(v.label);
     std::cout << "## " << e.name << " (" << e.description << ")\n\n"
-              << ExperimentReport(rows, order, e.baseline);
+              << ExperimentReport(rows, e.Labels(), e.baseline);
     timing << "| " << e.name << " | " << s.jobs << " | " << s.ran << " | " << s.failed << " | "
            << Progress::Clock(s.wall_s) << " |\n";
     done.push_back(e);

@@ -100,19 +100,22 @@ void MetricTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
   out << "\n|---|";
   for (size_t k = 0; k < options.metrics.size(); ++k) out << "---:|";
   out << "\n";
+  std::vector<UnitValues> base;  // the baseline's values of each metric, read once
+  for (const std::string& metric : options.metrics) {
+    base.push_back(ValuesOf(rows, baseline, suite, mode, metric, options.failures));
+  }
   for (const std::string& variant : order) {
     out << "| " << variant << " |";
-    for (const std::string& metric : options.metrics) {
-      const UnitValues v = ValuesOf(rows, variant, suite, mode, metric, options.failures);
+    for (size_t m = 0; m < options.metrics.size(); ++m) {
+      const UnitValues v =
+          ValuesOf(rows, variant, suite, mode, options.metrics[m], options.failures);
       if (v.values.empty()) {
         out << " missing |";
         continue;
       }
       out << " " << Cell(Scaled(BootstrapMean(v.values, options.bootstrap), 100.0), false);
-      if (variant != baseline) {
-        const UnitValues base = ValuesOf(rows, baseline, suite, mode, metric, options.failures);
-        if (!base.values.empty())
-          out << ", " << Cell(PairedDelta(base, v, options.bootstrap), true);
+      if (variant != baseline && !base[m].values.empty()) {
+        out << ", " << Cell(PairedDelta(base[m], v, options.bootstrap), true);
       }
       out << " |";
     }
@@ -175,6 +178,23 @@ std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
     out << "\n";
   }
   return out.str();
+}
+
+bool HasExperimentBlock(const std::string& text, const std::string& name) {
+  return text.find("<!-- experiment: " + name + " -->\n") != std::string::npos;
+}
+
+std::string WithExperimentBlock(const std::string& text, const std::string& name,
+                                const std::string& report, const std::string& doc) {
+  const std::string open = "<!-- experiment: " + name + " -->\n";
+  const std::string close = "<!-- /experiment: " + name + " -->";
+  const size_t begin = text.find(open);
+  const size_t end = begin == std::string::npos ? begin : text.find(close, begin);
+  if (begin == std::string::npos || end == std::string::npos) {
+    throw std::runtime_error(doc + ": no block '" + open.substr(0, open.size() - 1) + "' ... '" +
+                             close + "'");
+  }
+  return text.substr(0, begin + open.size()) + report + text.substr(end);
 }
 
 }  // namespace g2dp

@@ -54,4 +54,12 @@ std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
                              const std::vector<std::string>& order, const std::string& baseline,
                              const ReportOptions& options = {});
 
+// A doc embeds a report between the lines `<!-- experiment: NAME -->` and
+// `<!-- /experiment: NAME -->`.
+bool HasExperimentBlock(const std::string& text, const std::string& name);
+// `text` with the body of experiment `name`'s block replaced by `report`; throws
+// std::runtime_error naming `doc` when the block is missing or unclosed.
+std::string WithExperimentBlock(const std::string& text, const std::string& name,
+                                const std::string& report, const std::string& doc);
+
 }  // namespace g2dp

@@ -73,6 +73,12 @@ const ExperimentVariant& Experiment::Variant(const std::string& label) const {
   throw std::invalid_argument(source + ": no variant labelled '" + label + "'");
 }
 
+std::vector<std::string> Experiment::Labels() const {
+  std::vector<std::string> labels;
+  for (const ExperimentVariant& v : variants) labels.push_back(v.label);
+  return labels;
+}
+
 Experiment ParseExperiment(const ConfigNode& node) {
   RequireKnownKeys(node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit",
                           "stride", "simulator", "variants"});

@@ -52,6 +52,7 @@ struct Experiment {
   std::vector<std::string> simulator_overrides;
 
   const ExperimentVariant& Variant(const std::string& label) const;  // throws naming the label
+  std::vector<std::string> Labels() const;                           // the variants', in order
 };
 
 // Throws ConfigError naming the file and field on unknown keys, missing or duplicate labels,

@@ -113,9 +113,12 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
 // The key of the row a job will produce, before it runs: the scenario id is taken to be the file
 // name up to its first dot (true of every suite g2dp writes); a file whose id differs is rerun on
 // resume, and its row is not appended twice.
-std::string JobKey(const ExperimentJob& job, const std::string& scenario_id) {
-  return job.variant + "|" + job.suite + "|" + job.mode + "|" + std::to_string(job.seed) + "|" +
-         scenario_id;
+std::string JobKey(const ExperimentJob& job) {
+  const std::string stem = fs::path(job.scenario).filename().string();
+  ExperimentRow row{job.variant, job.suite, job.seed, {}};
+  row.row.mode = job.mode;
+  row.row.scenario_id = stem.substr(0, stem.find('.'));
+  return row.Key();
 }
 
 void WriteProvenance(const Experiment& experiment, const RunOptions& options,
@@ -162,9 +165,7 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
   for (size_t i = 0; i < all.size(); ++i) {
     if (!options.shard.Holds(i)) continue;
     ++summary.jobs;
-    const std::string stem = fs::path(all[i].scenario).filename().string();
-    const std::string id = stem.substr(0, stem.find('.'));
-    if (done.count(JobKey(all[i], id))) {
+    if (done.count(JobKey(all[i]))) {
       ++summary.skipped;
       continue;
     }
