@@ -1,11 +1,25 @@
 #include "diffusion/denoiser_net.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace g2dp {
 
 namespace F = torch::nn::functional;
+
+namespace {
+
+// The slots [0, n) that hold every valid row of the batch: n = 1 + the last slot valid in any
+// scene (0 when none is). The slots after it are padding in every scene, so dropping them changes
+// no output (as keys they are masked to exactly zero weight, as tokens they are zeroed) and saves
+// their share of the encoder's and of the cross-attention's work.
+int64_t UsedSlots(const torch::Tensor& valid) {
+  const torch::Tensor used = valid.any(0).nonzero();
+  return used.numel() == 0 ? 0 : used.max().item<int64_t>() + 1;
+}
+
+}  // namespace
 
 bool DenoiserNetOptions::IsValid(std::string* error) const {
   auto fail = [error](const std::string& message) {
@@ -137,16 +151,23 @@ torch::Tensor DenoiserNetImpl::TimeEmbedding(const torch::Tensor& t) {
 EncodedScene DenoiserNetImpl::Encode(const SceneFeatures& features) {
   const int64_t b = features.ego_current.size(0);
   auto valid = [](const torch::Tensor& x) { return x.flatten(2).abs().sum(-1) > 0; };
-  const torch::Tensor nb = features.neighbours.flatten(2);
-  const torch::Tensor lanes = torch::cat({features.lanes.flatten(2), features.lane_speed}, -1);
+  const torch::Tensor nb_valid = valid(features.neighbours);
+  const torch::Tensor st_valid = features.statics.abs().sum(-1) > 0;
+  const torch::Tensor ln_valid = valid(features.lanes);
+  const int64_t nb_used = UsedSlots(nb_valid), st_used = UsedSlots(st_valid),
+                ln_used = UsedSlots(ln_valid);
+  const torch::Tensor nb = features.neighbours.slice(1, 0, nb_used).flatten(2);
+  const torch::Tensor lanes = torch::cat(
+      {features.lanes.slice(1, 0, ln_used).flatten(2), features.lane_speed.slice(1, 0, ln_used)},
+      -1);
   const torch::Tensor ego = features.ego_current.slice(1, 0, 4).unsqueeze(1);
-  std::vector<torch::Tensor> groups = {ego_mlp_->forward(ego) + type_embedding_[0],
-                                       neighbour_mlp_->forward(nb) + type_embedding_[1],
-                                       static_mlp_->forward(features.statics) + type_embedding_[2],
-                                       lane_mlp_->forward(lanes) + type_embedding_[3]};
+  std::vector<torch::Tensor> groups = {
+      ego_mlp_->forward(ego) + type_embedding_[0], neighbour_mlp_->forward(nb) + type_embedding_[1],
+      static_mlp_->forward(features.statics.slice(1, 0, st_used)) + type_embedding_[2],
+      lane_mlp_->forward(lanes) + type_embedding_[3]};
   EncodedScene scene;
-  scene.mask = torch::cat({torch::ones({b, 1}, torch::kBool), valid(features.neighbours),
-                           features.statics.abs().sum(-1) > 0, valid(features.lanes)},
+  scene.mask = torch::cat({torch::ones({b, 1}, torch::kBool), nb_valid.slice(1, 0, nb_used),
+                           st_valid.slice(1, 0, st_used), ln_valid.slice(1, 0, ln_used)},
                           1);
   scene.bias = AttentionImpl::MaskBias(scene.mask);
   torch::Tensor x = torch::cat(groups, 1);
@@ -156,8 +177,10 @@ EncodedScene DenoiserNetImpl::Encode(const SceneFeatures& features) {
   }
   scene.tokens = encoder_norm_->forward(x) * scene.mask.unsqueeze(-1).to(torch::kFloat32);
 
-  const torch::Tensor route_in = features.route_lanes.slice(3, 0, 4).flatten(2);
-  const torch::Tensor route_valid = valid(features.route_lanes).unsqueeze(-1);
+  const int64_t route_used = std::max<int64_t>(1, UsedSlots(valid(features.route_lanes)));
+  const torch::Tensor route_lanes = features.route_lanes.slice(1, 0, route_used);
+  const torch::Tensor route_in = route_lanes.slice(3, 0, 4).flatten(2);
+  const torch::Tensor route_valid = valid(route_lanes).unsqueeze(-1);
   const torch::Tensor route =
       route_mlp_->forward(route_in).masked_fill(route_valid.logical_not(), -1e4).amax(1);
   scene.condition = route * route_valid.any(1).to(torch::kFloat32);

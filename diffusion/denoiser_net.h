@@ -2,7 +2,8 @@
 //
 //   SceneEncoder: per-entity MLPs over neighbours (F x 11 flattened), static objects and lanes
 //     (20 x 12 + speed limit), plus one always-valid ego token, fused by `encoder_layers`
-//     pre-LN self-attention blocks with a key-padding mask -> context tokens C [B, 108, d];
+//     pre-LN self-attention blocks with a key-padding mask -> context tokens C [B, n, d], n <= 108
+//     (the slots after the last valid one of every scene in the batch are dropped: exact);
 //     route lanes -> masked max-pooled MLP -> route vector r [B, d].
 //   DiT decoder: the 30 future poses of x_t in tokens of `poses_per_token` poses (6 tokens),
 //     Linear + position embedding; conditioning c = MLP(sinusoid(t)) + r (+ MLP(ego speed, accel)

@@ -29,6 +29,7 @@
 #include "experiments/cli/commands.h"
 #include "experiments/report/experiment_rows.h"
 #include "experiments/report/result_table.h"
+#include "experiments/report/statistics.h"
 #include "experiments/sweep/progress.h"
 #include "scenarios/scenario_io.h"
 
@@ -144,6 +145,7 @@ void RunSimulate(const SimulateArgs& args) {
   const size_t total = files.size();
   Progress progress("simulate " + planner_name, total);
   const Simulator simulator(sim_options);
+  std::vector<double> call_ms;  // every planning call of this run, for the latency summary
   auto record = [&](const ResultRow& row) {
     std::lock_guard<std::mutex> lock(mutex);
     const std::string line = CsvRow(row) + "\n";  // one write per row: a kill tears at most one
@@ -183,6 +185,12 @@ void RunSimulate(const SimulateArgs& args) {
           row.planner = planner_name;
           row.scores = result.scores;
           row.planner_ms = 1e3 * result.log.MeanPlannerSeconds();
+          {
+            std::lock_guard<std::mutex> lock(mutex);
+            for (const SimulationStep& step : result.log.steps) {
+              call_ms.push_back(1e3 * step.planner_seconds);
+            }
+          }
           row.wall_s =
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
           if (args.save_logs) {
@@ -209,7 +217,8 @@ void RunSimulate(const SimulateArgs& args) {
   const std::vector<ResultRow> rows = ReadResultCsv(csv_path);
   const std::string table = MarkdownScoreTable(rows, suite_name) + MarkdownBreakdown(rows);
   std::ofstream((out_dir / "summary.md").string()) << table;
-  std::cout << table << "\nresults: " << csv_path << "\n";
+  std::cout << table << "\n"
+            << PlannerLatencyLine(call_ms, threads) << "\nresults: " << csv_path << "\n";
 }
 
 }  // namespace

@@ -50,4 +50,13 @@ Interval PairedBootstrapDelta(const std::vector<double>& before, const std::vect
 std::string FormatInterval(const Interval& interval, double scale = 1.0,
                            bool signed_values = false);
 
+// The q-quantile (q in [0, 1]) of `values` by linear interpolation between order statistics
+// (numpy's default): x_(floor(h)) + (h - floor(h)) (x_(floor(h)+1) - x_(floor(h))), h = q (n - 1).
+// Throws std::invalid_argument on empty input or q outside [0, 1].
+double Quantile(std::vector<double> values, double q);
+
+// "planner ms per call: median 19.70, p90 24.10, max 61.20 over 12345 calls, 2 workers"; "planner
+// ms per call: no calls" when `call_ms` is empty.
+std::string PlannerLatencyLine(const std::vector<double>& call_ms, int workers);
+
 }  // namespace g2dp

@@ -170,6 +170,49 @@ TEST(DenoiserNetTest, NeighbourOrderDoesNotMatterAndPaddingIsMasked) {
   EXPECT_FALSE(torch::allclose(net->forward(x, t, moved), base, 1e-4, 1e-5));
 }
 
+// The encoder drops the slots after the last valid one of the batch. A scene batched with a
+// fuller one keeps padded slots that it alone would drop: equal outputs show that dropping them
+// is exact. A scene with no agent, static object or route lane at all still encodes.
+TEST(DenoiserNetTest, DroppingTrailingPaddingIsExact) {
+  Scene scene;
+  DenoiserNet net(SmallNet());
+  Randomise(net, 4);
+  FeatureBuilder builder(net->options().features());
+  const SceneFeatures sparse = builder.Build(scene.input).Clone();  // 2 agents, 1 static, 1 lane
+  Scene dense_scene;
+  for (int i = 0; i < 6; ++i) {  // a fuller scene: 8 agents, 5 lanes
+    ObservedAgent car = dense_scene.input.agents[0];
+    car.id = 10 + i;
+    for (AgentState& s : car.history) s.x = 96.0 + 1.5 * i;
+    dense_scene.input.agents.push_back(car);
+    Lane lane = dense_scene.map.lanes[0];
+    lane.id = 20 + i;
+    lane.centerline = Polyline({Vec2(96.0 + 1.5 * i, 0), Vec2(96.0 + 1.5 * i, 200)});
+    if (i < 4) dense_scene.map.lanes.push_back(lane);
+  }
+  dense_scene.map.BuildIndex();
+  const SceneFeatures dense = builder.Build(dense_scene.input).Clone();
+  torch::manual_seed(5);
+  const torch::Tensor x = torch::randn({2, 31, 4});
+  const torch::Tensor t = torch::full({2}, 0.4);
+  torch::NoGradGuard no_grad;
+  const torch::Tensor both = net->forward(x, t, SceneFeatures::Stack({sparse, dense}));
+  EXPECT_TRUE(torch::allclose(
+      both.slice(0, 0, 1), net->forward(x.slice(0, 0, 1), t.slice(0, 0, 1), sparse), 1e-5, 1e-5));
+  EXPECT_TRUE(torch::allclose(both.slice(0, 1, 2),
+                              net->forward(x.slice(0, 1, 2), t.slice(0, 1, 2), dense), 1e-5, 1e-5));
+  EXPECT_GT(net->Encode(SceneFeatures::Stack({sparse, dense})).tokens.size(1),
+            net->Encode(sparse).tokens.size(1));
+  SceneFeatures empty = sparse.Clone();
+  for (torch::Tensor* part :
+       {&empty.neighbours, &empty.statics, &empty.lanes, &empty.lane_speed, &empty.route_lanes}) {
+    part->zero_();
+  }
+  const EncodedScene encoded = net->Encode(empty);
+  EXPECT_EQ(encoded.tokens.size(1), 1);  // the ego token only
+  EXPECT_TRUE(torch::isfinite(net->forward(x, t, empty)).all().item<bool>());
+}
+
 TEST(DenoiserNetTest, CheckpointRoundTrip) {
   DenoiserNetOptions options = SmallNet();
   options.features().neighbour_history = false;

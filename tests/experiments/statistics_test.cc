@@ -82,6 +82,23 @@ TEST(BootstrapTest, FormatsCellsAndMarksDifferences) {
   EXPECT_EQ(FormatInterval(d, 100.0, true), "-1.21 [-4.30, -0.10] *");
 }
 
+TEST(QuantileTest, InterpolatesBetweenOrderStatistics) {
+  const std::vector<double> v = {4.0, 1.0, 3.0, 2.0};  // sorted 1 2 3 4
+  EXPECT_DOUBLE_EQ(Quantile(v, 0.5), 2.5);
+  EXPECT_DOUBLE_EQ(Quantile(v, 0.9), 3.7);  // h = 2.7
+  EXPECT_DOUBLE_EQ(Quantile(v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(Quantile(v, 1.0), 4.0);
+  EXPECT_DOUBLE_EQ(Quantile({7.0}, 0.5), 7.0);
+  EXPECT_THROW(Quantile({}, 0.5), std::invalid_argument);
+  EXPECT_THROW(Quantile(v, 1.5), std::invalid_argument);
+}
+
+TEST(QuantileTest, LatencyLineNamesMedianP90MaxCallsAndWorkers) {
+  EXPECT_EQ(PlannerLatencyLine({10.0, 30.0, 20.0}, 2),
+            "planner ms per call: median 20.00, p90 28.00, max 30.00 over 3 calls, 2 workers");
+  EXPECT_EQ(PlannerLatencyLine({}, 1), "planner ms per call: no calls");
+}
+
 TEST(BootstrapTest, BadInputIsRejected) {
   EXPECT_THROW(BootstrapMean({}), std::invalid_argument);
   EXPECT_THROW(PairedBootstrapDelta({1.0, 2.0}, {1.0}), std::invalid_argument);
