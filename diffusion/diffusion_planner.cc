@@ -109,7 +109,8 @@ Trajectory DiffusionPlanner::Plan(const PlannerInput& input, PlannerReport* repo
   request.num_poses = features_.options().num_poses();
   request.seed = DeriveSeed(static_cast<std::uint64_t>(options_.seed), scenario_id_, input.frame);
   SamplerHook* hook = hook_provider_ ? hook_provider_(input) : nullptr;
-  sampler_.Sample(*denoiser_, request, hook, &result_);
+  if (trace_ != nullptr) trace_->entries.clear();
+  sampler_.Sample(*denoiser_, request, hook, &result_, trace_);
   timings_.sampling_ms = MsSince(start);
 
   start = std::chrono::steady_clock::now();

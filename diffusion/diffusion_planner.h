@@ -101,6 +101,8 @@ class DiffusionPlanner : public Planner, public CandidateSource {
   Trajectory Plan(const PlannerInput& input, PlannerReport* report = nullptr) override;
 
   void SetHookProvider(HookProvider provider) { hook_provider_ = std::move(provider); }
+  // Records the sampler's trace of every later call into `trace` (cleared per call; null: off).
+  void set_trace(SamplerTrace* trace) { trace_ = trace; }
 
   struct Timings {
     double features_ms = 0.0, sampling_ms = 0.0, conversion_ms = 0.0;
@@ -121,6 +123,7 @@ class DiffusionPlanner : public Planner, public CandidateSource {
   FeatureBuilder features_;
   DpmSolverSampler sampler_;
   HookProvider hook_provider_;
+  SamplerTrace* trace_ = nullptr;
   std::string scenario_id_;
   SampleResult result_;
   Timings timings_;

@@ -57,12 +57,20 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
     RequireCheckpoint(diffusion_options.checkpoint, options_.model, config);
     planner_ = DiffusionPlanner::FromOptions(diffusion_options);
     planner_->SetHookProvider([this](const PlannerInput& input) { return Hook(input); });
+    if (options_.diagnostics.enabled) {
+      diagnostics_ =
+          std::make_unique<OpenLoopDiagnostics>(options_.diagnostics, config.Child("diagnostics"));
+    }
   }
 
   std::string_view name() const override { return name_; }
   void Reset(const Scenario& scenario) override {
     context_->Reset();
     planner_->Reset(scenario);
+    if (diagnostics_) diagnostics_->Reset();
+  }
+  std::map<std::string, double> ScenarioDiagnostics() const override {
+    return diagnostics_ ? diagnostics_->Scenario() : std::map<std::string, double>{};
   }
   const DiffusionPlanner& diffusion() const override { return *planner_; }
   std::shared_ptr<PlanningContext> planning_context() const override { return context_; }
@@ -71,7 +79,19 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
   }
 
   Trajectory Plan(const PlannerInput& input, PlannerReport* report) override {
+    SamplerTrace trace;
+    Trajectory before;
+    if (diagnostics_) {
+      before = PlanUnguided(input);
+      planner_->set_trace(&trace);
+    }
     Trajectory plan = planner_->Plan(input, report);
+    if (diagnostics_) {
+      planner_->set_trace(nullptr);
+      const auto* guidance = dynamic_cast<const EnergyGuidance*>(hook_.get());
+      diagnostics_->Record(input, before, plan, guidance ? &guidance->energy() : nullptr, trace,
+                           planner_->last_result().guidance_failures);
+    }
     hook_.reset();  // the terms' copies of the cost volume go; the context keeps it for a refiner
     if (report != nullptr) {
       std::ostringstream extra;
@@ -82,11 +102,17 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
     return plan;
   }
 
+  // The call with the hook off (the call's seed, so the plan before guidance).
+  Trajectory PlanUnguided(const PlannerInput& input) {
+    planner_->SetHookProvider(nullptr);
+    Trajectory plan = planner_->Plan(input, nullptr);
+    planner_->SetHookProvider([this](const PlannerInput& in) { return Hook(in); });
+    return plan;
+  }
+
   GuidanceSnapshot Snapshot(const PlannerInput& input) override {
     GuidanceSnapshot snapshot;
-    planner_->SetHookProvider(nullptr);
-    snapshot.unguided = planner_->Plan(input, nullptr);
-    planner_->SetHookProvider([this](const PlannerInput& in) { return Hook(in); });
+    snapshot.unguided = PlanUnguided(input);
     snapshot.guided = planner_->Plan(input, nullptr);
     const EnergyContext& context = context_->For(input);
     snapshot.cost_volume = context.cost_volume;
@@ -122,6 +148,7 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
   std::shared_ptr<PlanningContext> context_;
   std::unique_ptr<DiffusionPlanner> planner_;
   std::unique_ptr<SamplerHook> hook_;
+  std::unique_ptr<OpenLoopDiagnostics> diagnostics_;
   double context_ms_ = 0.0;
 };
 

@@ -20,6 +20,7 @@
 
 #include "core/config.h"
 #include "core/trajectory.h"
+#include "experiments/assembly/open_loop_diagnostics.h"
 #include "experiments/assembly/planner_registry.h"
 #include "experiments/assembly/planning_context.h"
 #include "guidance/energy_context.h"
@@ -35,6 +36,7 @@ struct GuidedPlannerOptions {
                                    // dt: top-level keys of the file, shared with a refiner
   YAML::Node diffusion;            // DiffusionPlannerOptions
   YAML::Node guidance;             // GuidanceOptions
+  OpenLoopDiagnosticsOptions diagnostics;
 
   template <typename V>
   void Visit(V& v) {
@@ -43,8 +45,11 @@ struct GuidedPlannerOptions {
     context.Visit(v);
     v("diffusion", diffusion, "diffusion planner options (sampler, samples, checkpoint)");
     v("guidance", guidance, "guidance strategy options (guidance/guidance_strategy.h)");
+    v("diagnostics", diagnostics, "open-loop diagnostics per call (open_loop_diagnostics.h)");
   }
-  bool IsValid(std::string* error) const { return context.IsValid(error); }
+  bool IsValid(std::string* error) const {
+    return context.IsValid(error) && diagnostics.IsValid(error);
+  }
 };
 
 // The denoiser checkpoint of a model family, checkpoints/denoiser_<model>, the output_dir of
@@ -78,7 +83,7 @@ struct GuidanceSnapshot {
   TrajectoryGradient unguided_gradient;
 };
 
-class GuidedPlanner : public Planner, public CandidateSource {
+class GuidedPlanner : public Planner, public CandidateSource, public DiagnosticsSource {
  public:
   // Plans `input` unguided, then guided (both with the call's seed), keeping the cost volume.
   virtual GuidanceSnapshot Snapshot(const PlannerInput& input) = 0;

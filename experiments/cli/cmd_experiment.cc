@@ -20,6 +20,7 @@
 #include <stdexcept>
 
 #include "experiments/cli/commands.h"
+#include "experiments/report/diagnostics_report.h"
 #include "experiments/report/experiment_report.h"
 #include "experiments/sweep/experiment_runner.h"
 #include "experiments/sweep/progress.h"
@@ -32,6 +33,10 @@ namespace fs = std::filesystem;
 std::string DefaultRunDir(const Experiment& e) { return "runs/experiments/" + e.name; }
 std::string CommittedRows(const Experiment& e) {
   return "experiments/results/" + e.name + ".csv.gz";
+}
+
+std::string CommittedDiagnostics(const Experiment& e) {
+  return "experiments/results/" + e.name + ".diagnostics.csv.gz";
 }
 
 struct RunArgs {
@@ -80,7 +85,14 @@ std::string Report(const ReportArgs& args, const Experiment& e) {
   }
   ReportOptions options;
   options.failures = StringToFailurePolicy(args.failed);
-  return ExperimentReport(ReadExperimentRows(rows_path), e.Labels(), e.baseline, options);
+  const std::vector<ExperimentRow> rows = ReadExperimentRows(rows_path);
+  // Diagnostics beside the rows: the committed <name>.diagnostics.csv.gz, or the run folder's.
+  const DiagnosticsByKey diagnostics =
+      rows_path == CommittedRows(e)
+          ? ReadDiagnostics(CommittedDiagnostics(e))
+          : ReadDiagnosticsDir(fs::path(rows_path).parent_path().string());
+  return ExperimentReport(rows, e.Labels(), e.baseline, options) +
+         DiagnosticsReport(rows, diagnostics, e.Labels(), options.bootstrap);
 }
 
 std::string ReadText(const std::string& path) {

@@ -1,6 +1,7 @@
 // `g2dp reproduce [--only NAME,...] [--threads N] [--quick]`: every committed experiment of
 // experiments/ablations/ run (resuming what is already in runs/experiments/<name>), its rows
-// committed as experiments/results/<name>.csv.gz (+ .provenance.json), and every table block of
+// committed as experiments/results/<name>.csv.gz (+ .provenance.json, + .diagnostics.csv.gz when
+// the experiment records open-loop diagnostics), and every table block of
 // the docs regenerated from them (README.md, docs/*.md: `<!-- experiment: <name> -->` blocks, see
 // cmd_experiment.cc). Prints each experiment's wall time, so a reader knows what a table costs.
 //
@@ -19,6 +20,7 @@
 
 #include "core/provenance.h"
 #include "experiments/cli/commands.h"
+#include "experiments/report/diagnostics_report.h"
 #include "experiments/report/experiment_report.h"
 #include "experiments/sweep/experiment_runner.h"
 #include "experiments/sweep/progress.h"
@@ -103,8 +105,12 @@ int UpdateDocs(const std::vector<Experiment>& experiments, const std::string& re
     const std::string original = text;
     for (const Experiment& e : experiments) {
       if (!HasExperimentBlock(text, e.name)) continue;
-      const std::string table = ExperimentReport(
-          ReadExperimentRows(results + "/" + e.name + ".csv.gz"), e.Labels(), e.baseline);
+      const std::vector<ExperimentRow> rows =
+          ReadExperimentRows(results + "/" + e.name + ".csv.gz");
+      const std::string table =
+          ExperimentReport(rows, e.Labels(), e.baseline) +
+          DiagnosticsReport(rows, ReadDiagnostics(results + "/" + e.name + ".diagnostics.csv.gz"),
+                            e.Labels());
       text = WithExperimentBlock(text, e.name, table, doc);
       ++updated;
     }
@@ -131,6 +137,7 @@ void Reproduce(const ReproduceArgs& args) {
     const RunSummary s = RunExperiment(e, options);
     const std::vector<ExperimentRow> rows = MergeShardRows(options.out_dir);
     WriteExperimentRows(results + "/" + e.name + ".csv.gz", rows);
+    MergeDiagnosticsFiles(options.out_dir, results + "/" + e.name + ".diagnostics.csv.gz");
     if (fs::exists(options.out_dir + "/provenance.json")) {
       fs::copy_file(options.out_dir + "/provenance.json",
                     results + "/" + e.name + ".provenance.json",

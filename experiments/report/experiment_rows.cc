@@ -20,8 +20,9 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// The whole file as text (.gz decompressed); empty when it does not exist.
-std::string ReadAll(const std::string& path) {
+}  // namespace
+
+std::string ReadMaybeGzipped(const std::string& path) {
   if (!fs::exists(path)) return "";
   if (!EndsWith(path, ".gz")) {
     std::ifstream in(path, std::ios::binary);
@@ -41,8 +42,6 @@ std::string ReadAll(const std::string& path) {
   return text;
 }
 
-}  // namespace
-
 std::string ExperimentRow::Key() const {
   return variant + "|" + suite + "|" + row.mode + "|" + std::to_string(seed) + "|" +
          row.scenario_id;
@@ -57,7 +56,7 @@ std::string ExperimentCsvRow(const ExperimentRow& row) {
 
 std::vector<ExperimentRow> ReadExperimentRows(const std::string& path, bool* torn) {
   if (torn != nullptr) *torn = false;
-  const std::string text = ReadAll(path);
+  const std::string text = ReadMaybeGzipped(path);
   std::vector<ExperimentRow> rows;
   size_t start = 0;
   int number = 0;
@@ -96,7 +95,7 @@ std::vector<ExperimentRow> ReadExperimentRows(const std::string& path, bool* tor
 
 bool RepairTornLastLine(const std::string& path) {
   if (!fs::exists(path) || EndsWith(path, ".gz")) return false;
-  const std::string text = ReadAll(path);
+  const std::string text = ReadMaybeGzipped(path);
   if (text.empty() || text.back() == '\n') return false;
   const size_t last = text.rfind('\n');
   fs::resize_file(path, last == std::string::npos ? 0 : last + 1);

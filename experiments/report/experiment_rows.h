@@ -9,6 +9,7 @@
 // a fresh line. No finished row is lost.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,16 @@ struct ExperimentRow {
   std::string suite;
   int seed = 0;
   ResultRow row;  // row.mode and row.scenario_id complete the key
+  // Open-loop diagnostics of the job's planner (experiments/assembly/open_loop_diagnostics.h),
+  // kept in the diagnostics file beside the rows (diagnostics_rows.h), not in the rows file.
+  std::map<std::string, double> diagnostics;
 
   // "variant|suite|mode|seed|scenario", unique per experiment.
   std::string Key() const;
 };
+
+// The whole file as text (.gz decompressed); empty when it does not exist.
+std::string ReadMaybeGzipped(const std::string& path);
 
 std::string ExperimentCsvHeader();
 std::string ExperimentCsvRow(const ExperimentRow& row);

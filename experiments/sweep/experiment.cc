@@ -81,7 +81,7 @@ std::vector<std::string> Experiment::Labels() const {
 
 Experiment ParseExperiment(const ConfigNode& node) {
   RequireKnownKeys(node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit",
-                          "stride", "simulator", "variants"});
+                          "stride", "simulator", "diagnostics", "variants"});
   Experiment e;
   e.source = node.source();
   if (!node.Has("name")) throw ConfigError(node.Where("name") + " is missing");
@@ -102,6 +102,8 @@ Experiment ParseExperiment(const ConfigNode& node) {
   if (node.Has("stride")) e.stride = config_internal::ReadScalar<int>(node, "stride");
   if (e.stride < 1) throw ConfigError(node.Where("stride") + " must be >= 1");
   e.simulator_overrides = ReadOverrides(node, "simulator");
+  if (node.Has("diagnostics"))
+    e.diagnostics = config_internal::ReadScalar<bool>(node, "diagnostics");
   const YAML::Node variants = node.yaml()["variants"];
   if (!variants.IsSequence() || variants.size() == 0) {
     throw ConfigError(node.Where("variants") + " must be a non-empty list");

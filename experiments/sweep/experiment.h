@@ -10,6 +10,9 @@
 //   limit: 0                    # only the first N scenarios of each suite (0: all)
 //   stride: 1                   # every k-th scenario (5: a stratified fifth of a suite)
 //   simulator: {}               # SimulatorOptions overrides
+//   diagnostics: false          # true: open-loop diagnostics of every guided-planner variant,
+//                               # written to diagnostics.csv beside the rows
+//                               # (experiments/assembly/open_loop_diagnostics.h)
 //   variants:
 //     - {label: None, planner: unguided}
 //     - {label: Sparse (Oracle), planner: sparse_oracle}
@@ -50,6 +53,7 @@ struct Experiment {
   int limit = 0;
   int stride = 1;
   std::vector<std::string> simulator_overrides;
+  bool diagnostics = false;  // open-loop diagnostics of every guided-planner variant
 
   const ExperimentVariant& Variant(const std::string& label) const;  // throws naming the label
   std::vector<std::string> Labels() const;                           // the variants', in order

@@ -16,8 +16,10 @@
 
 #include "core/provenance.h"
 #include "evaluation/simulator.h"
+#include "experiments/assembly/guided_planner_factory.h"
 #include "experiments/assembly/planner_registry.h"
 #include "experiments/assembly/refined_planner.h"
+#include "experiments/report/diagnostics_rows.h"
 #include "experiments/sweep/progress.h"
 #include "scenarios/scenario_io.h"
 
@@ -63,12 +65,31 @@ ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const s
   return row;
 }
 
+// True when `planner` names a guided planner file (the planners that record diagnostics).
+bool IsGuidedPlanner(const std::string& planner) {
+  return fs::exists(fs::path(GuidanceConfigDir()) / (planner + ".yaml"));
+}
+
+// The diagnostics `planner` recorded over its last scenario (a refined planner: its base's).
+std::map<std::string, double> DiagnosticsOf(Planner& planner) {
+  if (auto* refined = dynamic_cast<RefinedPlanner*>(&planner))
+    return DiagnosticsOf(refined->base());
+  if (auto* source = dynamic_cast<const DiagnosticsSource*>(&planner)) {
+    return source->ScenarioDiagnostics();
+  }
+  return {};
+}
+
 std::unique_ptr<Planner> MakeJobPlanner(const Experiment& experiment, const ExperimentJob& job,
                                         const PlannerRegistry& registry) {
   const ExperimentVariant& variant = experiment.Variant(job.variant);
   ConfigNode planner = ConfigNode::FromString(
       "{}", experiment.source + ": variant '" + variant.label + "' overrides");
-  planner.ApplyOverrides(JobPlannerOverrides(variant, job.seed));
+  std::vector<std::string> overrides = JobPlannerOverrides(variant, job.seed);
+  if (experiment.diagnostics && IsGuidedPlanner(variant.planner)) {
+    overrides.push_back("diagnostics.enabled=true");
+  }
+  planner.ApplyOverrides(overrides);
   ConfigNode refiner_overrides;
   refiner_overrides.ApplyOverrides(variant.refiner_overrides);
   return WrapWithRefiner(registry.Create(variant.planner, planner),
@@ -102,6 +123,7 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
     row.row.planner = job.variant;
     row.row.scores = result.scores;
     row.row.planner_ms = 1e3 * result.log.MeanPlannerSeconds();
+    row.diagnostics = DiagnosticsOf(*planner);
     row.row.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return row;
@@ -184,6 +206,15 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
     }
   }
   LineAppender rows(summary.rows_path);
+  std::unique_ptr<LineAppender> diagnostics;
+  if (experiment.diagnostics) {
+    const std::string path = DiagnosticsPath(options.out_dir, options.shard);
+    RepairTornLastLine(path);
+    if (!fs::exists(path) || fs::file_size(path) == 0) {
+      std::ofstream(path) << DiagnosticsCsvHeader() << "\n";
+    }
+    diagnostics = std::make_unique<LineAppender>(path);
+  }
   Progress progress("experiment " + experiment.name, jobs.size(), options.interactive);
   std::mutex create_mutex;
   std::atomic<size_t> next{0}, failed{0};
@@ -192,7 +223,12 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
     for (size_t i = next++; i < jobs.size(); i = next++) {
       const ExperimentRow row = RunJob(experiment, jobs[i], registry, simulator, &create_mutex);
       if (row.row.status != "ok") ++failed;
-      if (!done.count(row.Key())) rows.Append(ExperimentCsvRow(row));
+      if (!done.count(row.Key())) {
+        if (diagnostics) {  // before the row: a resumed run skips jobs by their row
+          for (const std::string& line : DiagnosticsCsvLines(row)) diagnostics->Append(line);
+        }
+        rows.Append(ExperimentCsvRow(row));
+      }
       progress.Done();
     }
   };
@@ -209,6 +245,11 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
   summary.failed = failed;
   summary.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return summary;
+}
+
+std::string DiagnosticsPath(const std::string& out_dir, const Shard& shard) {
+  const std::string rows = fs::path(RowsPath(out_dir, shard)).filename().string();
+  return (fs::path(out_dir) / ("diagnostics" + rows.substr(4))).string();
 }
 
 std::vector<ExperimentRow> MergeShardRows(const std::string& out_dir) {

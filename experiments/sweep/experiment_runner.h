@@ -39,6 +39,9 @@ struct RunSummary {
 // The rows file of a shard in `out_dir`: rows.csv for 1/1, rows.shard-K-of-N.csv otherwise.
 std::string RowsPath(const std::string& out_dir, const Shard& shard);
 
+// Its diagnostics file (experiments/report/diagnostics_rows.h): diagnostics.csv, or
+// diagnostics.shard-K-of-N.csv.
+std::string DiagnosticsPath(const std::string& out_dir, const Shard& shard);
 // Runs the experiment's jobs of `options.shard` that the rows file lacks.
 RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options);
 
