@@ -87,6 +87,23 @@ void DpmSolverSampler::PinCurrentState() {
   }
 }
 
+namespace {
+
+// 1, or the factor c < 1 that brings the largest position shift |factor g_p| (metres) of one
+// sample's correction down to `cap` (0: no cap).
+double CapFactor(const double* g, int num_poses, double factor, double cap) {
+  if (!(cap > 0.0)) return 1.0;
+  double largest = 0.0;
+  for (int p = 1; p < num_poses; ++p) {
+    largest = std::max(largest, std::hypot(g[p * 4] * NormalisedState::kStd[0],
+                                           g[p * 4 + 1] * NormalisedState::kStd[1]));
+  }
+  largest *= std::abs(factor);
+  return largest > cap ? cap / largest : 1.0;
+}
+
+}  // namespace
+
 void DpmSolverSampler::Correct(SamplerHook* hook, const SamplerStep& st, const torch::Tensor& x_t,
                                const torch::Tensor& x0_out, std::vector<double>* x0,
                                SampleResult* result) {
@@ -117,9 +134,12 @@ void DpmSolverSampler::Correct(SamplerHook* hook, const SamplerStep& st, const t
         std::copy(vjp.data_ptr<double>(), vjp.data_ptr<double>() + n, grad_.begin());
       }
     }
-    for (int i = 0; i < n; ++i) {
-      if (i % pose_stride < 4) continue;  // pose 0 is the current state
-      (*x0)[i] -= factor * grad_[i];
+    const double cap = hook->max_shift_m();
+    for (int s = 0; s < st.num_samples; ++s) {
+      double* g = grad_.data() + s * pose_stride;
+      const double f = factor * CapFactor(g, st.num_poses, factor, cap);
+      double* x = x0->data() + s * pose_stride;
+      for (int i = 4; i < pose_stride; ++i) x[i] -= f * g[i];  // pose 0 is the current state
     }
   }
   result->energies.assign(energies_.begin(), energies_.end());

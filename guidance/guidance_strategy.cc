@@ -27,6 +27,10 @@ bool GuidanceOptions::IsValid(std::string* error) const {
     *error = e.what();
     return false;
   }
+  if (!(max_shift_m >= 0.0)) {
+    *error = "max_shift_m must be >= 0 (0: no cap), got " + std::to_string(max_shift_m);
+    return false;
+  }
   if (inner_steps < 1) {
     *error = "inner_steps must be >= 1";
     return false;
@@ -82,6 +86,7 @@ EnergyGuidance::EnergyGuidance(std::unique_ptr<EnergyTerm> energy, const Guidanc
       scale_(options.scale),
       injection_(StringToInjectionForm(options.injection)),
       inner_steps_(options.inner_steps),
+      max_shift_m_(options.max_shift_m),
       dt_(dt) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument("guidance: " + error);

@@ -41,7 +41,8 @@ struct GuidanceOptions {
   std::vector<int> window = {7, 8};  // [first, last] SamplerStep::step, inclusive (see above)
   std::string injection = "x0_straight_through";
   int inner_steps = 1;
-  YAML::Node terms;  // list of {name, weight, options} (energy_registry.h)
+  double max_shift_m = 0.0;  // cap of one correction's largest position shift (0: none)
+  YAML::Node terms;          // list of {name, weight, options} (energy_registry.h)
 
   template <typename V>
   void Visit(V& v) {
@@ -52,6 +53,8 @@ struct GuidanceOptions {
       "are [7, 8]; N = denoise-to-zero)");
     v("injection", injection, "x0_straight_through | backprop");
     v("inner_steps", inner_steps, "gradient corrections per guided step");
+    v("max_shift_m", max_shift_m,
+      "m, largest position shift one correction may make to a sample (0: no cap)");
     v("terms", terms, "energy terms: list of {name, weight, options}");
   }
   bool IsValid(std::string* error) const;
@@ -87,6 +90,7 @@ class EnergyGuidance : public SamplerHook {
   double Scale(const SamplerStep&) const override { return scale_; }
   InjectionForm injection() const override { return injection_; }
   int inner_steps() const override { return inner_steps_; }
+  double max_shift_m() const override { return max_shift_m_; }
   bool EnergyGradient(const SamplerStep& step, const double* x0_hat, double* grad,
                       double* energies) override;
 
@@ -99,6 +103,7 @@ class EnergyGuidance : public SamplerHook {
   bool has_terms_ = true;
   InjectionForm injection_;
   int inner_steps_;
+  double max_shift_m_;
   double dt_;
   Trajectory trajectory_;        // scratch, one sample in metres
   TrajectoryGradient gradient_;  // scratch

@@ -1,8 +1,8 @@
 # Does the grid-guidance mechanism move plans away from future occupancy? One factor at a time
 # against unguided, with the open-loop diagnostics of every call (experiments/assembly/
 # open_loop_diagnostics.h): occupancy source, the final guided correction (window through the
-# denoise-to-zero evaluation), the route term (gamma 1: occupancy only) and a footprint with a
-# safety margin. On the tuning suite (every 8th scenario of it), NR; nothing here is reported
+# denoise-to-zero evaluation), the route term (gamma 1: occupancy only), a footprint with a
+# safety margin (inflation) and a cap on the position shift of one correction (max_shift_m). On the tuning suite (every 8th scenario of it), NR; nothing here is reported
 # on `hard` or `interplan`.
 name: guidance_mechanism
 description: grid guidance mechanism, one factor at a time, tune NR (every 8th scenario), with open-loop diagnostics
@@ -18,3 +18,7 @@ variants:
   - {label: Grid (oracle) to the end, planner: grid, overrides: {occupancy: oracle, guidance.window: [7, 10]}}
   - {label: Grid (oracle) gamma 1, planner: grid, overrides: {occupancy: oracle, cost_volume.gamma: 1.0}}
   - {label: Grid (oracle) inflation 1 m, planner: grid, overrides: {occupancy: oracle, "guidance.terms": [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 1.0}}]}}
+  - {label: Grid (U-Net) cap 0.5 m, planner: grid, overrides: {guidance.max_shift_m: 0.5}}
+  - {label: Grid (U-Net) cap 1 m, planner: grid, overrides: {guidance.max_shift_m: 1.0}}
+  - {label: Grid (U-Net) inflation 1 m, planner: grid, overrides: {"guidance.terms": [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 1.0}}]}}
+  - {label: Grid (U-Net) inflation 1 m cap 1 m, planner: grid, overrides: {guidance.max_shift_m: 1.0, "guidance.terms": [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 1.0}}]}}

@@ -37,6 +37,7 @@ class ConstantHook : public SamplerHook {
   double Scale(const SamplerStep&) const override { return scale_; }
   InjectionForm injection() const override { return form_; }
   int inner_steps() const override { return inner_; }
+  double max_shift_m() const override { return cap_m; }
   bool EnergyGradient(const SamplerStep& step, const double*, double* grad,
                       double* energies) override {
     ++calls;
@@ -50,6 +51,7 @@ class ConstantHook : public SamplerHook {
   static double G(int i) { return 0.5 - 0.01 * (i % 37); }
   int calls = 0;
   bool fail = false;
+  double cap_m = 0.0;
 
  private:
   std::set<int> steps_;
@@ -236,6 +238,46 @@ TEST(DpmSolverTest, InnerStepsRepeatTheCorrection) {
 TEST(DpmSolverTest, BackpropAppliesTheDenoiserJacobian) {
   ExpectConstantShift(InjectionForm::kBackprop, 1);
   ExpectConstantShift(InjectionForm::kBackprop, 2);
+}
+
+// With a cap, each sample's correction keeps its direction and its largest position shift is the
+// cap (in metres: normalised x, y times 20) when uncapped it would be larger; smaller ones stay.
+TEST(DpmSolverTest, MaxShiftCapsTheLargestPositionShiftPerSample) {
+  GaussianData data;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  ConstantHook free({7, 8}, 50.0, InjectionForm::kX0StraightThrough, 1);
+  ConstantHook capped = free;
+  capped.cap_m = 0.3;
+  SamplerTrace a, b;
+  sampler.Sample(denoiser, Request(2), &free, &a);
+  sampler.Sample(denoiser, Request(2), &capped, &b);
+  for (int e : {7, 8}) {
+    for (int s = 0; s < 2; ++s) {
+      double largest_free = 0.0, largest_capped = 0.0;
+      std::vector<double> d_free, d_capped;
+      for (int p = 1; p < kPoses; ++p) {
+        const int i = (s * kPoses + p) * 4;
+        auto shift = [i](const SamplerTrace::Entry& x) {
+          return std::hypot(20.0 * (x.x0_corrected[i] - x.x0_raw[i]),
+                            20.0 * (x.x0_corrected[i + 1] - x.x0_raw[i + 1]));
+        };
+        largest_free = std::max(largest_free, shift(a.entries[e]));
+        largest_capped = std::max(largest_capped, shift(b.entries[e]));
+        d_free.push_back(a.entries[e].x0_corrected[i] - a.entries[e].x0_raw[i]);
+        d_capped.push_back(b.entries[e].x0_corrected[i] - b.entries[e].x0_raw[i]);
+      }
+      ASSERT_GT(largest_free, 0.3) << "the test needs a correction above the cap";
+      EXPECT_NEAR(largest_capped, 0.3, 1e-9);
+      for (size_t k = 0; k < d_free.size(); ++k) {  // same direction, one common factor
+        EXPECT_NEAR(d_capped[k], d_free[k] * 0.3 / largest_free, 1e-12);
+      }
+    }
+  }
+  ConstantHook loose = free;
+  loose.cap_m = 1e9;  // never binds: bit for bit the uncapped sample
+  EXPECT_EQ(sampler.Sample(denoiser, Request(2), &loose).x0,
+            sampler.Sample(denoiser, Request(2), &free).x0);
 }
 
 TEST(DpmSolverTest, FailedGradientLeavesX0UnchangedAndIsReported) {
