@@ -62,9 +62,13 @@ void LoadFile(const std::string& path, XmlFile* file) {
   }
 }
 
-AgentType ObstacleType(const XmlFile& file, const pugi::xml_node& obstacle) {
-  const std::string type = Child(file, obstacle, "type").child_value();
-  for (const char* v : {"car", "truck", "bus", "motorcycle", "taxi", "priorityVehicle"}) {
+// CommonRoad's obstacle types (2018b and 2020a). An unknown type is kept as a vehicle (the
+// conservative type) with a warning naming file, line, element and type.
+AgentType ObstacleType(const XmlFile& file, const pugi::xml_node& obstacle,
+                       std::vector<std::string>* warnings) {
+  const pugi::xml_node node = Child(file, obstacle, "type");
+  const std::string type = node.child_value();
+  for (const char* v : {"car", "truck", "bus", "motorcycle", "taxi", "priorityVehicle", "train"}) {
     if (type == v) return AgentType::kVehicle;
   }
   if (type == "bicycle") return AgentType::kBicycle;
@@ -73,7 +77,9 @@ AgentType ObstacleType(const XmlFile& file, const pugi::xml_node& obstacle) {
                         "median_strip", "unknown"}) {
     if (type == s) return AgentType::kStaticObject;
   }
-  Fail(file, obstacle, "has unknown obstacle type '" + type + "'");
+  warnings->push_back(commonroad_internal::Locate(file, obstacle) + " unknown obstacle type '" +
+                      type + "', kept as a vehicle");
+  return AgentType::kVehicle;
 }
 
 // Box size from <shape>: rectangle, circle (square of the diameter) or polygon (bounding box).
@@ -142,14 +148,14 @@ struct Obstacle {
   bool is_static = false;
 };
 
-std::vector<Obstacle> ReadObstacles(const XmlFile& file) {
+std::vector<Obstacle> ReadObstacles(const XmlFile& file, std::vector<std::string>* warnings) {
   std::vector<Obstacle> out;
   for (pugi::xml_node node : file.doc.child("commonRoad").children()) {
     const std::string tag = node.name();
     if (tag != "obstacle" && tag != "dynamicObstacle" && tag != "staticObstacle") continue;
     Obstacle o;
     o.agent.id = commonroad_internal::IntAttribute(file, node, "id");
-    o.agent.type = ObstacleType(file, node);
+    o.agent.type = ObstacleType(file, node, warnings);
     ShapeSize(file, node, &o.agent);
     o.is_static = tag == "staticObstacle" ||
                   (tag == "obstacle" && std::string(node.child_value("role")) == "static");
@@ -332,7 +338,9 @@ std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
   const pugi::xml_node root = file.doc.child("commonRoad");
   const std::string benchmark = root.attribute("benchmarkID").value();
   if (benchmark.empty()) Fail(file, root, "has no benchmarkID");
-  const std::vector<Obstacle> obstacles = ReadObstacles(file);
+  std::vector<std::string> warnings;
+  const std::vector<Obstacle> obstacles = ReadObstacles(file, &warnings);
+  AddWarnings(warnings, report);
   std::vector<pugi::xml_node> problems(root.children("planningProblem").begin(),
                                        root.children("planningProblem").end());
   if (problems.empty()) Fail(file, root, "has no planningProblem");

@@ -9,9 +9,12 @@
 // - The drivable area is the union of the lanelets (one polygon per lanelet).
 // - Dynamic obstacles become agents with their recorded states (CommonRoad's velocity is the
 //   speed along the orientation, so vx = v cos(theta), vy = v sin(theta)); static obstacles are
-//   valid throughout. Car, truck, bus, motorcycle, taxi, priorityVehicle -> vehicle; bicycle;
-//   pedestrian; parkedVehicle, constructionZone, roadBoundary, building, pillar, median_strip ->
-//   static object. Rectangles give the box; circles a square of the diameter; polygons their
+//   valid throughout. Car, truck, bus, motorcycle, taxi, priorityVehicle, train -> vehicle (the
+//   scene model has no motorcycle type); bicycle; pedestrian; parkedVehicle, constructionZone,
+//   roadBoundary, building, pillar, median_strip, unknown -> static object. Any other type is
+//   kept as a vehicle (the conservative type) with a warning "<file>:<line>: <element id=...>
+//   unknown obstacle type '<type>', kept as a vehicle" in report->warnings (stderr without a
+//   report). Rectangles give the box; circles a square of the diameter; polygons their
 //   bounding box. An agent is invalid before its first and after its last recorded state.
 // - Each planning problem becomes one scenario: CommonRoad time step 0 is the start frame; there
 //   are `history_frames` frames before it in which nothing was observed. The ego's initial
@@ -52,11 +55,11 @@ struct CommonRoadImportOptions {
 };
 
 // Every planning problem of one CommonRoad file as a scenario. Throws ScenarioFormatError naming
-// the file, the line and the element on malformed XML, unknown versions / obstacle types /
-// shapes, missing elements, bad numbers and a time step other than 0.1 s. A planning problem with
-// less than min_future_s of recorded traffic after its start (e.g. the set-based "S" scenarios,
-// whose obstacles hold an initial state only) is counted in report->windows_skipped when
-// `report` is given, else it throws too.
+// the file, the line and the element on malformed XML, unknown versions / shapes, missing elements,
+// bad numbers and a time step other than 0.1 s. A planning problem with less than min_future_s of
+// recorded traffic after its start (e.g. the set-based "S" scenarios, whose obstacles hold an
+// initial state only) is counted in report->windows_skipped when `report` is given, else it throws
+// too.
 std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
                                            const CommonRoadImportOptions& options = {},
                                            ImportReport* report = nullptr);

@@ -11,13 +11,16 @@
 namespace g2dp {
 namespace commonroad_internal {
 
-void Fail(const XmlFile& file, const pugi::xml_node& node, const std::string& what) {
+std::string Locate(const XmlFile& file, const pugi::xml_node& node) {
   std::string element = "<" + std::string(node.name());
   if (node.attribute("id")) element += " id=\"" + std::string(node.attribute("id").value()) + "\"";
   element += ">";
-  throw ScenarioFormatError(file.path + ":" +
-                            std::to_string(LineOfOffset(file.text, node.offset_debug())) + ": " +
-                            element + " " + what);
+  return file.path + ":" + std::to_string(LineOfOffset(file.text, node.offset_debug())) + ": " +
+         element;
+}
+
+void Fail(const XmlFile& file, const pugi::xml_node& node, const std::string& what) {
+  throw ScenarioFormatError(Locate(file, node) + " " + what);
 }
 
 pugi::xml_node Child(const XmlFile& file, const pugi::xml_node& node, const char* name) {

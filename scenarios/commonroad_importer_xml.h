@@ -19,7 +19,9 @@ struct XmlFile {
   std::string version;  // commonRoadVersion: "2018b" or "2020a"
 };
 
-// Throws ScenarioFormatError "<path>:<line>: <element id=...>: <what>".
+// "<path>:<line>: <element id=...>" of `node`.
+std::string Locate(const XmlFile& file, const pugi::xml_node& node);
+// Throws ScenarioFormatError "<path>:<line>: <element id=...> <what>".
 [[noreturn]] void Fail(const XmlFile& file, const pugi::xml_node& node, const std::string& what);
 
 // The child `name` (required).

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
 #include <limits>
 #include <map>
 #include <queue>
@@ -43,6 +44,7 @@ void ImportReport::Merge(const ImportReport& other) {
   scenarios_filtered += other.scenarios_filtered;
   file_errors.insert(file_errors.end(), other.file_errors.begin(), other.file_errors.end());
   filtered.insert(filtered.end(), other.filtered.begin(), other.filtered.end());
+  warnings.insert(warnings.end(), other.warnings.begin(), other.warnings.end());
   for (const auto& [reason, n] : other.filtered_by_reason) filtered_by_reason[reason] += n;
   for (const auto& [reason, n] : other.windows_skipped) windows_skipped[reason] += n;
 }
@@ -59,7 +61,18 @@ std::string ImportReport::Summary() const {
     out += ", " + std::to_string(skipped) + " candidate windows skipped (" +
            CountsText(windows_skipped).substr(2) + ")";
   }
+  if (!warnings.empty()) out += ", " + std::to_string(warnings.size()) + " warnings";
   return out;
+}
+
+void AddWarnings(const std::vector<std::string>& warnings, ImportReport* report) {
+  for (const std::string& w : warnings) {
+    if (report != nullptr) {
+      report->warnings.push_back(w);
+    } else {
+      std::cerr << "warning: " << w << "\n";
+    }
+  }
 }
 
 bool LaneFromBounds(int id, std::vector<Vec2> left, std::vector<Vec2> right, Lane* lane) {

@@ -21,6 +21,9 @@ struct ImportReport {
   int scenarios_filtered = 0;
   std::vector<std::string> file_errors;  // "<file>: <message>", one per skipped file
   std::vector<std::string> filtered;     // "<scenario id>: <reason>"
+  // Input that was read with a conservative choice ("<file>:<line>: unknown agent_type 'X', kept
+  // as a vehicle") or left out (a signal connection without lanes); the import goes on.
+  std::vector<std::string> warnings;
   // Filtered scenarios per reason class ("ego overlaps an agent", "ego off the drivable area",
   // "no usable route"), and candidate windows skipped before a scenario was made, per reason.
   std::map<std::string, int> filtered_by_reason;
@@ -29,9 +32,13 @@ struct ImportReport {
   int scenarios_made() const { return scenarios_kept + scenarios_filtered; }
   void Merge(const ImportReport& other);
   // "N files read, K scenarios kept, F filtered (invalid initial state: r1 n1, ...), E files
-  // failed; M windows made, S candidate windows skipped (r n, ...)".
+  // failed; M windows made, S candidate windows skipped (r n, ...)[, W warnings]".
   std::string Summary() const;
 };
+
+// Appends `warnings` to report->warnings, or prints each as "warning: <text>" on stderr when
+// `report` is null.
+void AddWarnings(const std::vector<std::string>& warnings, ImportReport* report);
 
 // A lane from its left and right bounds (same direction of travel). When their point counts
 // differ both are resampled to the larger count by arc length. Centreline c_i = (l_i + r_i) / 2

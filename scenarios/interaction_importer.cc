@@ -6,16 +6,36 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <sstream>
 #include <tuple>
 
 #include "core/savitzky_golay.h"
+#include "scenarios/csv_reader.h"
+#include "scenarios/interaction_signals.h"
 #include "scenarios/scenario_io.h"
 
 namespace g2dp {
 namespace {
 
 namespace fs = std::filesystem;
+using interaction_internal::CsvReader;
+
+// Agent types by name (any case). Unknown names are kept as vehicles (the conservative type: the
+// largest default box, at-fault rules of a car), with one warning per file and name.
+enum class RecordedType { kVehicle, kBicycle, kPedestrian, kPedestrianOrBicycle, kUnknown };
+
+RecordedType ParseType(const std::string& name) {
+  std::string t = name;
+  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const char* v : {"car", "van", "truck", "bus", "motorcycle", "motorbike"}) {
+    if (t == v) return RecordedType::kVehicle;
+  }
+  if (t == "bike" || t == "bicycle" || t == "cyclist") return RecordedType::kBicycle;
+  if (t == "pedestrian") return RecordedType::kPedestrian;
+  if (t == "pedestrian/bicycle") return RecordedType::kPedestrianOrBicycle;
+  return RecordedType::kUnknown;
+}
 
 struct TrackPoint {
   long step = 0;  // timestamp / frame period
@@ -25,9 +45,12 @@ struct TrackPoint {
 struct Track {
   int id = 0;
   AgentType type = AgentType::kVehicle;
-  double length = 4.0;
-  double width = 2.0;
+  RecordedType recorded = RecordedType::kVehicle;
+  double length = 0.0;  // 0 = not in the file (default box)
+  double width = 0.0;
   std::vector<TrackPoint> points;  // ordered by step
+  // Only recorded cars, trucks, ... drive an ego (not a vehicle of unknown type).
+  bool CanBeEgo() const { return recorded == RecordedType::kVehicle; }
 };
 
 bool EndsWith(const std::string& text, const std::string& suffix) {
@@ -37,87 +60,23 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
 
 double Cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-std::vector<std::string> SplitCsv(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) {
-    if (!field.empty() && field.back() == '\r') field.pop_back();
-    fields.push_back(field);
-  }
-  if (!line.empty() && line.back() == ',') fields.emplace_back();
-  return fields;
+// INTERACTION's "pedestrian/bicycle": a bicycle when the track's 90th-percentile recorded speed
+// exceeds kCyclistSpeed, else a pedestrian.
+AgentType PedestrianOrBicycle(const Track& track) {
+  constexpr double kCyclistSpeed = 3.0;  // m/s, faster than a jogger
+  std::vector<double> speeds;
+  for (const TrackPoint& p : track.points) speeds.push_back(std::hypot(p.state.vx, p.state.vy));
+  if (speeds.empty()) return AgentType::kPedestrian;
+  std::sort(speeds.begin(), speeds.end());
+  return speeds[speeds.size() * 9 / 10] > kCyclistSpeed ? AgentType::kBicycle
+                                                        : AgentType::kPedestrian;
 }
 
-// A CSV file read by header: Number/Text of a named column on the current line.
-class CsvReader {
- public:
-  CsvReader(std::string path, const std::string& text) : path_(std::move(path)), in_(text) {
-    std::string header;
-    if (!std::getline(in_, header)) Fail(1, "is empty");
-    const std::vector<std::string> names = SplitCsv(header);
-    for (size_t i = 0; i < names.size(); ++i) {
-      // A repeated name would leave fewer columns than header fields, and a row of that many
-      // fields would pass the count check yet miss the later index (found by the fuzzer).
-      if (!columns_.emplace(names[i], static_cast<int>(i)).second) {
-        Fail(1, "names column '" + names[i] + "' twice");
-      }
-    }
-  }
-  bool Has(const std::string& column) const { return columns_.count(column) > 0; }
-  void Require(const std::vector<std::string>& columns) const {
-    for (const std::string& c : columns) {
-      if (!Has(c)) Fail(1, "has no column '" + c + "'");
-    }
-  }
-  bool Next() {
-    std::string line;
-    while (std::getline(in_, line)) {
-      ++line_;
-      if (line.find_first_not_of(" \r") == std::string::npos) continue;
-      fields_ = SplitCsv(line);
-      if (fields_.size() != columns_.size()) {
-        Fail(line_, "has " + std::to_string(fields_.size()) + " fields, the header " +
-                        std::to_string(columns_.size()));
-      }
-      return true;
-    }
-    return false;
-  }
-  const std::string& Text(const std::string& column) const { return fields_[columns_.at(column)]; }
-  double Number(const std::string& column) const {
-    const std::string& text = Text(column);
-    char* end = nullptr;
-    const double value = std::strtod(text.c_str(), &end);
-    if (text.empty() || *end != '\0' || !std::isfinite(value)) {
-      Fail(line_, "column '" + column + "': not a finite number '" + text + "'");
-    }
-    return value;
-  }
-  [[noreturn]] void Fail(int line, const std::string& what) const {
-    throw ScenarioFormatError(path_ + ":" + std::to_string(line) + ": " + what);
-  }
-  int line() const { return line_; }
-
- private:
-  std::string path_;
-  std::istringstream in_;
-  std::map<std::string, int> columns_;
-  std::vector<std::string> fields_;
-  int line_ = 1;
-};
-
-AgentType ParseType(const CsvReader& csv, const std::string& name) {
-  std::string t = name;
-  std::transform(t.begin(), t.end(), t.begin(), [](unsigned char c) { return std::tolower(c); });
-  if (t == "car" || t == "truck" || t == "bus" || t == "motorcycle" || t == "van") {
-    return AgentType::kVehicle;
-  }
-  if (t == "pedestrian") return AgentType::kPedestrian;
-  if (t == "bicycle" || t == "pedestrian/bicycle") {
-    return t == "bicycle" ? AgentType::kBicycle : AgentType::kPedestrian;
-  }
-  csv.Fail(csv.line(), "unknown agent_type '" + name + "'");
+// Default box (length, width) of a type when the file has none.
+std::pair<double, double> DefaultBox(AgentType type) {
+  if (type == AgentType::kPedestrian) return {0.6, 0.6};
+  if (type == AgentType::kBicycle) return {1.8, 0.6};
+  return {4.0, 2.0};
 }
 
 // Recorded velocity and heading checked against the motion: where the track moves faster than
@@ -159,16 +118,47 @@ void RepairDirections(double dt, Track* track) {
   }
 }
 
-std::map<int, Track> ReadTracks(const std::string& path, const RecordingInfo& info) {
+// The type of a track from its rows' names; unknown names warn once per file and name.
+void ResolveType(Track* track) {
+  if (track->recorded == RecordedType::kPedestrianOrBicycle) {
+    track->type = PedestrianOrBicycle(*track);
+  } else if (track->recorded == RecordedType::kBicycle) {
+    track->type = AgentType::kBicycle;
+  } else if (track->recorded == RecordedType::kPedestrian) {
+    track->type = AgentType::kPedestrian;
+  } else {
+    track->type = AgentType::kVehicle;
+  }
+  const auto [length, width] = DefaultBox(track->type);
+  if (track->length == 0.0) track->length = length;
+  if (track->width == 0.0) track->width = width;
+}
+
+// Optional box column: 0 when absent or empty.
+double BoxSize(const CsvReader& csv, const std::string& column) {
+  if (!csv.Has(column) || csv.Text(column).empty()) return 0.0;
+  const double value = csv.Number(column);
+  if (!(value > 0)) csv.Fail(csv.line(), "column '" + column + "': non-positive box size");
+  return value;
+}
+
+std::map<int, Track> ReadTracks(const std::string& path, const RecordingInfo& info,
+                                std::vector<std::string>* warnings) {
   CsvReader csv(path, ReadFileMaybeGzipped(path));
   csv.Require({"track_id", "frame_id", "timestamp_ms", "agent_type", "x", "y", "vx", "vy"});
   const double period_ms = 1000.0 / info.frame_rate_hz;
   std::map<int, Track> tracks;
+  std::set<std::string> unknown;
   while (csv.Next()) {
     const int id = static_cast<int>(csv.Number("track_id"));
     Track& track = tracks[id];
     track.id = id;
-    track.type = ParseType(csv, csv.Text("agent_type"));
+    const std::string& name = csv.Text("agent_type");
+    track.recorded = ParseType(name);
+    if (track.recorded == RecordedType::kUnknown && unknown.insert(name).second) {
+      warnings->push_back(path + ":" + std::to_string(csv.line()) + ": unknown agent_type '" +
+                          name + "', kept as a vehicle");
+    }
     const double ms = csv.Number("timestamp_ms");
     const long step = std::lround(ms / period_ms);
     if (std::abs(step * period_ms - ms) > 1.0) {
@@ -185,15 +175,14 @@ std::map<int, Track> ReadTracks(const std::string& path, const RecordingInfo& in
     p.state.heading = csv.Has("psi_rad") && !csv.Text("psi_rad").empty()
                           ? csv.Number("psi_rad")
                           : std::atan2(p.state.vy, p.state.vx);
-    const bool pedestrian = track.type == AgentType::kPedestrian;
-    track.length = csv.Has("length") && !csv.Text("length").empty() ? csv.Number("length")
-                                                                    : (pedestrian ? 0.6 : 4.0);
-    track.width = csv.Has("width") && !csv.Text("width").empty() ? csv.Number("width")
-                                                                 : (pedestrian ? 0.6 : 2.0);
-    if (!(track.length > 0 && track.width > 0)) csv.Fail(csv.line(), "non-positive box size");
+    track.length = BoxSize(csv, "length");
+    track.width = BoxSize(csv, "width");
     track.points.push_back(p);
   }
-  for (auto& [id, track] : tracks) RepairDirections(period_ms / 1000.0, &track);
+  for (auto& [id, track] : tracks) {
+    ResolveType(&track);
+    RepairDirections(period_ms / 1000.0, &track);
+  }
   return tracks;
 }
 
@@ -304,7 +293,7 @@ std::string FileNumber(const std::string& csv_path) {
 // One scene: `ego` drives frames [first_step, first_step + n).
 Scenario MakeScene(const std::map<int, Track>& tracks, const Track& ego, long first_step, int n,
                    const Map& map, const std::string& id, const RecordingInfo& info,
-                   const InteractionImportOptions& options) {
+                   const InteractionImportOptions& options, const RecordingSignals* signals) {
   Scenario s;
   s.id = id;
   s.type = info.location.empty() ? "interaction" : "interaction_" + info.location;
@@ -313,6 +302,7 @@ Scenario MakeScene(const std::map<int, Track>& tracks, const Track& ego, long fi
   s.history_frames = options.history_frames;
   s.num_frames = n;
   s.map = map;
+  if (signals != nullptr) s.map.traffic_lights = LightsForWindow(*signals, first_step, n);
   for (const auto& [track_id, track] : tracks) {
     if (track_id == ego.id) continue;
     Agent agent;
@@ -361,19 +351,22 @@ std::vector<Scenario> ImportInteractionTracks(const std::string& csv_path, const
                                               const RecordingInfo& info,
                                               const std::string& recording,
                                               const InteractionImportOptions& options,
-                                              ImportReport* report) {
+                                              ImportReport* report,
+                                              const RecordingSignals* signals) {
   auto skip = [report](const std::string& reason) {
     if (report != nullptr) ++report->windows_skipped[reason];
   };
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument("interaction options: " + error);
-  const std::map<int, Track> tracks = ReadTracks(csv_path, info);
+  std::vector<std::string> warnings;
+  const std::map<int, Track> tracks = ReadTracks(csv_path, info, &warnings);
+  AddWarnings(warnings, report);
   const double dt = 1.0 / info.frame_rate_hz;
   const long window = std::lround(options.window_s / dt);
   const long min_future = std::lround(options.min_ego_future_s / dt);
   std::vector<Scenario> scenes;
   for (const auto& [id, track] : tracks) {
-    if (track.type != AgentType::kVehicle) continue;
+    if (!track.CanBeEgo()) continue;
     const long last = track.points.back().step;
     long start = track.points.front().step + options.history_frames;
     for (int w = 0; start + min_future <= last; ++w, start += window) {
@@ -392,7 +385,7 @@ std::vector<Scenario> ImportInteractionTracks(const std::string& csv_path, const
       const std::string scene_id = recording + "_" + FileNumber(csv_path) + "_ego" +
                                    std::to_string(id) + "_" + std::to_string(w);
       scenes.push_back(MakeScene(tracks, track, first, static_cast<int>(end - first + 1), map,
-                                 scene_id, info, options));
+                                 scene_id, info, options, signals));
     }
   }
   return scenes;
@@ -443,6 +436,41 @@ std::vector<std::string> TrackFiles(const fs::path& folder) {
   return files;
 }
 
+// The folder's MAP .kml (the first by name), or "" when it has none.
+std::string SignalMapFile(const fs::path& folder) {
+  std::vector<std::string> files;
+  for (const fs::directory_entry& e : fs::directory_iterator(folder)) {
+    if (e.is_regular_file() && EndsWith(e.path().filename().string(), ".kml")) {
+      files.push_back(e.path().string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files.empty() ? "" : files.front();
+}
+
+// Lights for one track file: signal_phases_<number>.csv beside it, linked by the folder's .kml
+// (phases without a .kml are a warning: no lights). `linked` caches the lights per map.
+RecordingSignals SignalsFor(const fs::path& folder, const std::string& csv, const Map& map,
+                            const RecordingInfo& info,
+                            std::map<const Map*, std::vector<SignalLight>>* linked,
+                            ImportReport* report) {
+  RecordingSignals signals;
+  const fs::path phases = folder / ("signal_phases_" + FileNumber(csv) + ".csv");
+  if (!fs::exists(phases)) return signals;
+  const std::string kml = SignalMapFile(folder);
+  if (kml.empty()) {
+    report->warnings.push_back(phases.string() + ": no .kml in " + folder.string() +
+                               " links the signal groups to lanes; no traffic lights");
+    return signals;
+  }
+  signals.phases = ReadSignalPhases(phases.string(), info.frame_rate_hz);
+  if (!linked->count(&map)) {
+    (*linked)[&map] = LinkSignals(ReadSignalMap(kml, info), map, kml, &report->warnings);
+  }
+  signals.lights = linked->at(&map);
+  return signals;
+}
+
 // One recording folder: its map (per origin) and every track file.
 void ImportRecording(const fs::path& folder, const fs::path& maps,
                      const InteractionImportOptions& options, ImportReport* report,
@@ -457,6 +485,7 @@ void ImportRecording(const fs::path& folder, const fs::path& maps,
     return;
   }
   std::map<std::tuple<double, double, double>, Map> maps_by_origin;
+  std::map<const Map*, std::vector<SignalLight>> linked;
   for (const std::string& csv : TrackFiles(folder)) {
     ++report->files_read;
     try {
@@ -465,8 +494,10 @@ void ImportRecording(const fs::path& folder, const fs::path& maps,
       if (!maps_by_origin.count(key)) {
         maps_by_origin[key] = ReadLanelet2Map((maps / (recording + ".osm")).string(), info);
       }
+      const Map& map = maps_by_origin[key];
+      const RecordingSignals signals = SignalsFor(folder, csv, map, info, &linked, report);
       for (Scenario& s :
-           ImportInteractionTracks(csv, maps_by_origin[key], info, recording, options, report)) {
+           ImportInteractionTracks(csv, map, info, recording, options, report, &signals)) {
         if (KeepImportedScenario(s, report)) out->push_back(std::move(s));
       }
     } catch (const ScenarioFormatError& e) {

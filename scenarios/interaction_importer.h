@@ -23,24 +23,31 @@
 //
 // Tracks. Columns are found by header name (track_id, frame_id, timestamp_ms, agent_type, x, y,
 // vx, vy required; psi_rad, length, width optional: heading from the velocity, default boxes
-// 4 x 2 m for vehicles and 0.6 x 0.6 m for pedestrians). Car / truck / bus / motorcycle ->
-// vehicle, bicycle, pedestrian. Timestamps must be multiples of the frame period (10 Hz) and
-// increase along a track; a row repeating its track's last timestamp is dropped (k733 has some).
-// Where a track moves (> 1 m/s by position differences), a recorded velocity pointing against
-// the motion is replaced by the position difference and a heading more than 90 degrees off the
-// motion is turned by pi (k733_2018-05-02 records its velocities against the motion); a car
+// 4 x 2 m for vehicles, 1.8 x 0.6 m for bicycles and 0.6 x 0.6 m for pedestrians). Agent types,
+// any case: car, van, truck, bus, motorcycle, motorbike -> vehicle (the scene model has no
+// motorcycle type); bike, bicycle, cyclist -> bicycle; pedestrian; INTERACTION's
+// pedestrian/bicycle -> bicycle when the track's 90th-percentile speed exceeds 3 m/s, else
+// pedestrian. Any other type is kept as a vehicle (the conservative type) with a warning naming
+// file, line and type, and never drives an ego. Timestamps must be multiples of the frame period
+// (10 Hz) and increase along a track; a row repeating its track's last timestamp is dropped (k733
+// has some). Where a track moves (> 1 m/s by position differences), a recorded velocity pointing
+// against the motion is replaced by the position difference and a heading more than 90 degrees off
+// the motion is turned by pi (k733_2018-05-02 records its velocities against the motion); a car
 // standing (<= 1 m/s) keeps the heading of its last moving row, or of its first before it moves
 // (psi jitters, or is 0, at rest).
 //
-// Scenes. Every car whose track covers the history and at least min_ego_future_s after it can be
-// the ego: its track is the expert log (positions and headings smoothed by a 1 s cubic
-// Savitzky-Golay filter, velocities and accelerations its derivatives: roadside-sensor tracks
-// jitter by about 0.1 m per frame; box centre moved to the rear axle; the ego box is the
-// recorded box), the others are replayed. Windows of window_s (15 s) follow each other along the
-// ego's track. The route is the sequence of lanes the ego drove (map-matched poses, gaps closed by
-// a route search; where it changes lanes, a route to the same final roadblock with fewer lane
-// changes replaces it); the goal is the ego's last pose in the window. An agent whose track ends is
-// invalid from then on (it leaves the scene).
+// Signals. A recording folder with signal_phases_NNN.csv and a MAP .kml gets per-frame
+// traffic-light states on the lanes the signal groups control (rules: interaction_signals.h).
+//
+// Scenes. Every recorded vehicle of a known type whose track covers the history and at least
+// min_ego_future_s after it can be the ego: its track is the expert log (positions and headings
+// smoothed by a 1 s cubic Savitzky-Golay filter, velocities and accelerations its derivatives:
+// roadside-sensor tracks jitter by about 0.1 m per frame; box centre moved to the rear axle; the
+// ego box is the recorded box), the others are replayed. Windows of window_s (15 s) follow each
+// other along the ego's track. The route is the sequence of lanes the ego drove (map-matched poses,
+// gaps closed by a route search; where it changes lanes, a route to the same final roadblock with
+// fewer lane changes replaces it); the goal is the ego's last pose in the window. An agent whose
+// track ends is invalid from then on (it leaves the scene).
 #pragma once
 
 #include <string>
@@ -50,6 +57,8 @@
 #include "scenarios/importer_common.h"
 
 namespace g2dp {
+
+struct RecordingSignals;  // interaction_signals.h
 
 struct InteractionImportOptions {
   int history_frames = 20;           // frames of recorded history before the start
@@ -94,14 +103,18 @@ std::vector<std::pair<std::string, RecordingInfo>> ReadRecordingMeta(const std::
 
 // The scenes of one track file on `map`. `recording` names the scenes
 // ("<recording>_<file number>_ego<id>_<window>"). Throws ScenarioFormatError naming the file and
-// line on missing columns, bad numbers, unknown agent types and an inconsistent frame rate.
-// When `report` is given, candidate windows that make no scene are counted in
-// report->windows_skipped ("ego moves < min_ego_distance_m", "ego track has a gap").
+// line on missing columns, bad numbers, timestamps off the frame grid and non-positive boxes.
+// Unknown agent types are warnings "<file>:<line>: unknown agent_type '<name>', kept as a
+// vehicle" (once per name) in report->warnings, or on stderr without a report. When `report` is
+// given, candidate windows that make no scene are counted in report->windows_skipped ("ego moves
+// < min_ego_distance_m", "ego track has a gap"). With `signals`, every scene gets their traffic
+// lights with states for its frames (interaction_signals.h).
 std::vector<Scenario> ImportInteractionTracks(const std::string& csv_path, const Map& map,
                                               const RecordingInfo& info,
                                               const std::string& recording,
                                               const InteractionImportOptions& options = {},
-                                              ImportReport* report = nullptr);
+                                              ImportReport* report = nullptr,
+                                              const RecordingSignals* signals = nullptr);
 
 // Every recording of a dataset folder (layout above): bad files are reported in `report` and
 // skipped, invalid initial states filtered and counted.

@@ -56,6 +56,7 @@ int ImportWithSuiteName(const std::string& format, const std::string& in,
   }
   for (const std::string& error : report.file_errors) out << "skipped: " << error << "\n";
   for (const std::string& reason : report.filtered) out << "filtered: " << reason << "\n";
+  for (const std::string& warning : report.warnings) out << "warning: " << warning << "\n";
   std::vector<std::string> files;
   fs::create_directories(out_dir);
   for (const Scenario& s : scenes) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -165,11 +166,6 @@ TEST_F(CommonRoadBadInputTest, ErrorsNameFileLineAndElement) {
   const std::string rate =
       ErrorOf(Write("rate.xml", Replaced("timeStepSize=\"0.1\"", "timeStepSize=\"0.2\"")));
   EXPECT_NE(rate.find("only 0.1 s"), std::string::npos) << rate;
-  const std::string type =
-      ErrorOf(Write("type.xml", Replaced("<type>car</type>", "<type>spaceship</type>")));
-  EXPECT_NE(type.find("<obstacle id=\"363\"> has unknown obstacle type 'spaceship'"),
-            std::string::npos)
-      << type;
   const std::string number = ErrorOf(Write("num.xml", Replaced("<x>-44.8542</x>", "<x>abc</x>")));
   EXPECT_NE(number.find("num.xml:5: <x> is not a finite number: 'abc'"), std::string::npos)
       << number;
@@ -177,6 +173,36 @@ TEST_F(CommonRoadBadInputTest, ErrorsNameFileLineAndElement) {
   no_shape.replace(no_shape.find("</shape>"), 8, "</form>");
   const std::string shape = ErrorOf(Write("shape.xml", no_shape));
   EXPECT_NE(shape.find("<obstacle id=\"363\"> has no <shape>"), std::string::npos) << shape;
+}
+
+// Obstacle 363 of the fixture as another type: mapped (trains, motorcycles as vehicles), or, when
+// unknown, kept as a vehicle with a warning naming file, line and type.
+TEST_F(CommonRoadBadInputTest, ObstacleTypesMappedAndUnknownKeptWithAWarning) {
+  const std::vector<std::pair<std::string, AgentType>> cases = {
+      {"bicycle", AgentType::kBicycle},    {"pedestrian", AgentType::kPedestrian},
+      {"motorcycle", AgentType::kVehicle}, {"train", AgentType::kVehicle},
+      {"bus", AgentType::kVehicle},        {"spaceship", AgentType::kVehicle}};
+  for (const auto& [name, type] : cases) {
+    ImportReport report;
+    const std::string text = Replaced("<type>car</type>", "<type>" + name + "</type>");
+    const std::vector<Scenario> scenes =
+        ImportCommonRoadFile(Write(name + ".xml", text), {}, &report);
+    ASSERT_EQ(scenes.size(), 1u) << name;
+    const auto it = std::find_if(scenes[0].agents.begin(), scenes[0].agents.end(),
+                                 [](const Agent& a) { return a.id == 363; });
+    ASSERT_NE(it, scenes[0].agents.end()) << name;
+    EXPECT_EQ(it->type, type) << name;
+    EXPECT_EQ(report.warnings.size(), name == "spaceship" ? 1u : 0u) << name;
+  }
+  ImportReport report;
+  ImportCommonRoadFile(Write("type.xml", Replaced("<type>car</type>", "<type>spaceship</type>")),
+                       {}, &report);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  // The fixture's obstacle 363 starts on line 3920.
+  EXPECT_NE(report.warnings[0].find("type.xml:3920: <obstacle id=\"363\"> unknown obstacle type "
+                                    "'spaceship', kept as a vehicle"),
+            std::string::npos)
+      << report.warnings[0];
 }
 
 TEST_F(CommonRoadBadInputTest, DatasetSkipsBadFilesAndReadsGzip) {

@@ -164,8 +164,8 @@ TEST_F(InteractionBadInputTest, ErrorsNameFileLineAndColumn) {
   EXPECT_NE(ErrorOf(header + "1,1,100,car,1,2,3,0\n1,2,200,car,x1,2,3,0\n")
                 .find("vehicle_tracks_000.csv:3: column 'x': not a finite number 'x1'"),
             std::string::npos);
-  EXPECT_NE(ErrorOf(header + "1,1,100,tram,1,2,3,0\n").find(":2: unknown agent_type 'tram'"),
-            std::string::npos);
+  // An unknown type is a warning (interaction_signals_test.cc), not an error.
+  EXPECT_EQ(ErrorOf(header + "1,1,100,tram,1,2,3,0\n"), "no error");
   EXPECT_NE(ErrorOf(header + "1,1,100,car,1,2,3,0\n1,2,250,car,1,2,3,0\n")
                 .find(":3: timestamp 250 ms is not on the 10"),
             std::string::npos);
