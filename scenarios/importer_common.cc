@@ -239,6 +239,13 @@ bool KeepImportedScenario(const Scenario& scenario, ImportReport* report) {
                                " m outside the drivable area at the start");
     return false;
   }
+  if (scenario.ego_initial.vx < kMinStartSpeed) {
+    ++report->scenarios_filtered;
+    ++report->filtered_by_reason["ego starts backwards"];
+    report->filtered.push_back(scenario.id + ": the ego starts at " +
+                               std::to_string(scenario.ego_initial.vx) + " m/s (backwards)");
+    return false;
+  }
   for (const ScenarioProblem& p : FindScenarioProblems(scenario)) {
     const bool ego_state =
         p.involves_ego && (p.kind == ProblemKind::kOverlap || p.kind == ProblemKind::kOffRoad);

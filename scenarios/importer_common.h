@@ -79,11 +79,16 @@ int LaneForPose(const Map& map, const Pose2& pose, double max_distance = 5.0);
 // the planner does.
 constexpr double kMaxStartCornerOutside = 0.3;
 
+// Slowest usable ego start, m/s: below it the ego starts backwards (a recorded car standing with
+// position jitter, whose smoothed track creeps back; k733_2018-05-02_000_ego489_4 starts at -0.7).
+constexpr double kMinStartSpeed = -0.5;
+
 // True when the scenario's initial state is usable: every ego box corner within
-// kMaxStartCornerOutside of the drivable area, no ego overlap with an agent, the ego's centre on
-// the drivable area and a usable route at the start frame (ValidateScenario's ego and route
-// problems). Otherwise counts it in `report` with the reason ("ego box off the drivable area",
-// "ego overlaps an agent", "ego off the drivable area", "no usable route").
+// kMaxStartCornerOutside of the drivable area, a start speed of at least kMinStartSpeed, no ego
+// overlap with an agent, the ego's centre on the drivable area and a usable route at the start
+// frame (ValidateScenario's ego and route problems). Otherwise counts it in `report` with the
+// reason ("ego box off the drivable area", "ego starts backwards", "ego overlaps an agent", "ego
+// off the drivable area", "no usable route").
 bool KeepImportedScenario(const Scenario& scenario, ImportReport* report);
 
 // 1-based line number of byte `offset` in `text`.

@@ -1,11 +1,14 @@
 // Lanelet2 OSM -> Map (see interaction_importer.h for the rules).
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <map>
 #include <numeric>
 #include <pugixml.hpp>
+#include <set>
 #include <string>
+#include <utility>
 
 #include "scenarios/commonroad_importer_xml.h"
 #include "scenarios/interaction_importer.h"
@@ -20,6 +23,8 @@ constexpr double kCrossingAngle = kPi / 6;  // lanes crossing at more than this 
 constexpr double kJunctionLink = 10.0;      // m, crossing points this close join one junction
 constexpr double kMaxMapRadius = 50e3;      // m, nodes farther from the origin are rejected
 constexpr double kMaxBoundLength = 2e3;     // m, longer lanelet bounds are rejected
+constexpr double kMaxVirtualGap = 4.0;      // m, a strip this narrow between virtual lines is road
+constexpr double kMinVirtualGap = 0.3;      // m, narrower strips are left alone
 
 struct OsmFile {
   std::string path;
@@ -109,9 +114,12 @@ std::map<long, Vec2> ReadNodes(const OsmFile& file, const RecordingInfo& info) {
   return nodes;
 }
 
-std::map<long, std::vector<Vec2>> ReadWays(const OsmFile& file, const std::map<long, Vec2>& nodes) {
+// Way points by id; `virtual_ways` collects the ways tagged type=virtual (no marking on the road).
+std::map<long, std::vector<Vec2>> ReadWays(const OsmFile& file, const std::map<long, Vec2>& nodes,
+                                           std::set<long>* virtual_ways) {
   std::map<long, std::vector<Vec2>> ways;
   for (pugi::xml_node way : file.doc.child("osm").children("way")) {
+    if (Tag(way, "type") == "virtual") virtual_ways->insert(way.attribute("id").as_llong());
     std::vector<Vec2>& points = ways[way.attribute("id").as_llong()];
     for (pugi::xml_node nd : way.children("nd")) {
       const auto it = nodes.find(nd.attribute("ref").as_llong());
@@ -222,6 +230,38 @@ std::vector<Vec2> CrossingPoints(const Map& map) {
   return points;
 }
 
+// Strips of road between two road lanelets: where a virtual bound of one lanelet faces a virtual
+// bound of another (not its own) within kMaxVirtualGap at both ends and more than kMinVirtualGap
+// apart at one, nothing marks the strip between them off the road (k733's map leaves a 3 m lane
+// of its south-west approach unmapped between two virtual lines, and the recorded cars drive in
+// it): the strip (the two ways joined end to end) is drivable.
+void AddVirtualGaps(const std::vector<const RawLanelet*>& roads, const std::set<long>& virtual_ways,
+                    Map* map) {
+  std::map<long, const std::vector<Vec2>*> bounds;
+  std::set<std::pair<long, long>> own;
+  for (const RawLanelet* l : roads) {
+    if (virtual_ways.count(l->left_way)) bounds[l->left_way] = &l->left;
+    if (virtual_ways.count(l->right_way)) bounds[l->right_way] = &l->right;
+    own.insert(std::minmax(l->left_way, l->right_way));
+  }
+  for (auto a = bounds.begin(); a != bounds.end(); ++a) {
+    for (auto b = std::next(a); b != bounds.end(); ++b) {
+      if (own.count(std::minmax(a->first, b->first))) continue;
+      const std::vector<Vec2>& p = *a->second;
+      std::vector<Vec2> q = *b->second;
+      if ((p.front() - q.back()).norm() + (p.back() - q.front()).norm() <
+          (p.front() - q.front()).norm() + (p.back() - q.back()).norm()) {
+        std::reverse(q.begin(), q.end());
+      }
+      const double g0 = (p.front() - q.front()).norm(), g1 = (p.back() - q.back()).norm();
+      if (std::max(g0, g1) > kMaxVirtualGap || std::max(g0, g1) <= kMinVirtualGap) continue;
+      Polygon strip = p;
+      strip.insert(strip.end(), q.rbegin(), q.rend());
+      map->drivable_area.push_back(strip);
+    }
+  }
+}
+
 // Junctions: crossing points grouped by single linkage (kJunctionLink), each group's convex hull
 // an intersection area that is also drivable (Lanelet2 maps cover only the lanes' paths through
 // a junction, nuPlan's drivable area includes the junction box).
@@ -279,8 +319,9 @@ Map ReadLanelet2Map(const std::string& osm_path, const RecordingInfo& info) {
       Fail(file, child, "is an unknown element");
     }
   }
+  std::set<long> virtual_ways;
   const std::vector<RawLanelet> lanelets =
-      ReadLanelets(file, ReadWays(file, ReadNodes(file, info)));
+      ReadLanelets(file, ReadWays(file, ReadNodes(file, info), &virtual_ways));
   Map map;
   std::vector<const RawLanelet*> roads;
   for (const RawLanelet& l : lanelets) {
@@ -297,6 +338,7 @@ Map ReadLanelet2Map(const std::string& osm_path, const RecordingInfo& info) {
   AssignRoadblocks(&map);
   SetDrivableAreaFromLanes(&map);
   AddJunctions(&map);
+  AddVirtualGaps(roads, virtual_ways, &map);
   map.BuildIndex();
   return map;
 }

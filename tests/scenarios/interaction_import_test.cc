@@ -105,7 +105,11 @@ TEST(InteractionImportTest, TafBwScenesLineUpWithTheMap) {
   for (const Scenario& s : scenes) {
     // Junctions found where lanes cross, drivable; egos of moving windows start forwards.
     EXPECT_GE(s.map.intersections.size(), 1u) << s.id;
-    EXPECT_EQ(s.map.drivable_area.size(), s.map.lanes.size() + s.map.intersections.size()) << s.id;
+    // k733's map leaves one lane of its south-west approach unmapped between two virtual lines:
+    // one drivable strip more.
+    const size_t strips = s.id.rfind("k733", 0) == 0 ? 1 : 0;
+    EXPECT_EQ(s.map.drivable_area.size(), s.map.lanes.size() + s.map.intersections.size() + strips)
+        << s.id;
     EXPECT_GT(s.ego_initial.vx, -0.5) << s.id;
     EXPECT_TRUE(s.map.InDrivableArea(s.ego_vehicle.BoxAt(s.ego_initial.pose).center)) << s.id;
     // meta_data.csv: speedLimit_kmh 50 at both intersections.
@@ -130,6 +134,47 @@ TEST(InteractionImportTest, TafBwScenesLineUpWithTheMap) {
   }
   EXPECT_GE(on, 0.85 * total) << on << " of " << total;
   EXPECT_GE(aligned, 0.85 * samples) << aligned << " of " << samples;
+}
+
+// Two eastbound lanelets (y 0..3 and y 6..9) whose facing bounds are 3 m apart: the strip
+// between them is road when both facing lines are virtual, not when one is a road border.
+std::string TwoLaneletOsm(const std::string& facing_type) {
+  const auto node = [](int id, double x, double y) {
+    const double deg = 180.0 / kPi / 6378137.0;
+    return "<node id='" + std::to_string(id) + "' lat='" + std::to_string(y * deg) + "' lon='" +
+           std::to_string(x * deg) + "'/>\n";
+  };
+  std::string osm = "<osm>\n";
+  const double ys[] = {0.0, 3.0, 6.0, 9.0};
+  for (int i = 0; i < 4; ++i) osm += node(2 * i + 1, 0.0, ys[i]) + node(2 * i + 2, 40.0, ys[i]);
+  const std::string types[] = {"road_border", "virtual", facing_type, "road_border"};
+  for (int i = 0; i < 4; ++i) {
+    osm += "<way id='" + std::to_string(10 + i) + "'><nd ref='" + std::to_string(2 * i + 1) +
+           "'/><nd ref='" + std::to_string(2 * i + 2) + "'/><tag k='type' v='" + types[i] +
+           "'/></way>\n";
+  }
+  for (int i = 0; i < 2; ++i) {
+    osm += "<relation id='" + std::to_string(20 + i) + "'><member type='way' ref='" +
+           std::to_string(11 + 2 * i) + "' role='left'/><member type='way' ref='" +
+           std::to_string(10 + 2 * i) + "' role='right'/><tag k='type' v='lanelet'/></relation>\n";
+  }
+  return osm + "</osm>\n";
+}
+
+TEST(InteractionImportTest, StripBetweenVirtualLinesIsDrivable) {
+  const fs::path path =
+      fs::temp_directory_path() / ("g2dp_ia_strip_" + std::to_string(getpid()) + ".osm");
+  std::ofstream(path) << TwoLaneletOsm("virtual");
+  const Map open = ReadLanelet2Map(path.string(), RecordingInfo{});
+  std::ofstream(path) << TwoLaneletOsm("road_border");
+  const Map closed = ReadLanelet2Map(path.string(), RecordingInfo{});
+  fs::remove(path);
+  ASSERT_EQ(open.lanes.size(), 2u);
+  EXPECT_EQ(open.drivable_area.size(), 3u);  // two lanes and the strip
+  EXPECT_TRUE(open.InDrivableArea({20.0, 4.5}));
+  EXPECT_EQ(closed.drivable_area.size(), 2u);
+  EXPECT_FALSE(closed.InDrivableArea({20.0, 4.5}));
+  EXPECT_NEAR(closed.DistanceToDrivableArea({20.0, 4.5}), 1.5, 1e-2);  // 6-digit lat/lon
 }
 
 class InteractionBadInputTest : public ::testing::Test {
