@@ -20,14 +20,15 @@
 // - A group's state at a frame is that of its latest row at or before the frame when that row is
 //   at most kMaxPhaseHoldS old, else unknown (a repeated row replaces the earlier one).
 // - One light per connection source -> sink with a signal group. Its ingress lane is the road lane
-//   containing the point 2 m up the source lane from its first point, heading to the stop line
-//   within 45 degrees; its egress lane the road lane 2 m down the sink lane, heading away. It
-//   controls the lanes of the shortest lane-graph route from ingress to egress, the egress lane
-//   excluded, and the ingress lane only when every connection from that source has the same
-//   group (else the state depends on the movement, which the lane does not know). Stop line: the
-//   source's first point, heading to the intersection. Source or sink lanes shorter than
-//   kMinSignalLaneM are pedestrian crossings (TAF-BW draws them as 1-2 m stubs) and give no light;
-//   a connection whose lanes are not found or not linked is a warning and gives no light.
+//   containing the point 2 m (at most half its length) up the source lane from its first point,
+//   heading to the stop line within 45 degrees; its egress lane the road lane 2 m down the sink
+//   lane, heading away. It controls the lanes of the shortest lane-graph route from ingress to
+//   egress, the egress lane excluded, and the ingress lane only when every connection from that
+//   source has the same group (else the state depends on the movement, which the lane does not
+//   know). Stop line: the source's first point, heading to the intersection. Source or sink lanes
+//   shorter than kMinSignalLaneM are pedestrian crossings (TAF-BW draws them as 1-2 m stubs) and
+//   give no light; a connection whose lanes are not found or not linked is a warning and gives no
+//   light.
 #pragma once
 
 #include <map>
