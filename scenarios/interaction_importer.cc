@@ -196,6 +196,41 @@ std::vector<AgentState> StatesInWindow(const Track& track, long first_step, int 
   return states;
 }
 
+// Replayed agents' positions smoothed by a cubic Savitzky-Golay filter of `window` frames over
+// each run of valid frames at least that long, velocities its first derivative (heading kept);
+// shorter runs stay as recorded. window 0 leaves the states as recorded.
+void SmoothAgentStates(int window, double dt, std::vector<AgentState>* states) {
+  if (window == 0) return;
+  const int n = static_cast<int>(states->size());
+  for (int a = 0; a < n;) {
+    if (!(*states)[a].valid) {
+      ++a;
+      continue;
+    }
+    int b = a;
+    while (b < n && (*states)[b].valid) ++b;
+    if (b - a >= window) {
+      std::vector<double> x, y;
+      for (int k = a; k < b; ++k) {
+        x.push_back((*states)[k].x);
+        y.push_back((*states)[k].y);
+      }
+      const std::vector<double> sx = SavitzkyGolayFilter(x, window, 3, 0, dt);
+      const std::vector<double> sy = SavitzkyGolayFilter(y, window, 3, 0, dt);
+      const std::vector<double> vx = SavitzkyGolayFilter(x, window, 3, 1, dt);
+      const std::vector<double> vy = SavitzkyGolayFilter(y, window, 3, 1, dt);
+      for (int k = a; k < b; ++k) {
+        AgentState& st = (*states)[k];
+        st.x = sx[k - a];
+        st.y = sy[k - a];
+        st.vx = vx[k - a];
+        st.vy = vy[k - a];
+      }
+    }
+    a = b;
+  }
+}
+
 // The ego box is the recorded one: Pacifica proportions scaled to the recorded length.
 VehicleParameters EgoVehicle(const Track& track) {
   VehicleParameters v;
@@ -311,6 +346,7 @@ Scenario MakeScene(const std::map<int, Track>& tracks, const Track& ego, long fi
     agent.length = track.length;
     agent.width = track.width;
     agent.states = StatesInWindow(track, first_step, n);
+    SmoothAgentStates(options.agent_smooth_frames, s.dt, &agent.states);
     if (std::any_of(agent.states.begin(), agent.states.end(),
                     [](const AgentState& st) { return st.valid; })) {
       s.agents.push_back(std::move(agent));
@@ -342,6 +378,11 @@ bool InteractionImportOptions::IsValid(std::string* error) const {
     *error =
         "history_frames, min_ego_future_s, min_ego_distance_m and lane_change_cost_m must "
         "be >= 0, window_s > 0";
+    return false;
+  }
+  if (agent_smooth_frames != 0 && (agent_smooth_frames < 5 || agent_smooth_frames % 2 == 0)) {
+    *error =
+        "agent_smooth_frames must be 0 or odd and >= 5, not " + std::to_string(agent_smooth_frames);
     return false;
   }
   return true;

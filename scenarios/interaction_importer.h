@@ -66,10 +66,16 @@ struct InteractionImportOptions {
   double min_ego_future_s = 8.0;     // an ego needs at least this much track after the start, s
   double min_ego_distance_m = 10.0;  // and must drive at least this far in the window
   double lane_change_cost_m = 20.0;  // route search: cost of a lane change
+  // Replayed agents' positions smoothed by a cubic Savitzky-Golay filter over this many frames
+  // (0 or odd >= 5; 0, the default: as recorded, as nuPlan replays its logs). For experiments on
+  // the tracking jitter of recorded neighbours (docs/recorded_data.md).
+  int agent_smooth_frames = 0;
 
   template <typename V>
   void Visit(V& v) {
     v("history_frames", history_frames, "recorded frames before the start");
+    v("agent_smooth_frames", agent_smooth_frames,
+      "smooth replayed agents over this many frames (odd, >= 5; 0: as recorded)");
     v("window_s", window_s, "scene length after the start (s)");
     v("min_ego_future_s", min_ego_future_s, "shortest ego track after the start (s)");
     v("min_ego_distance_m", min_ego_distance_m, "an ego must move at least this far (m)");

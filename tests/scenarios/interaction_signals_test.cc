@@ -104,6 +104,46 @@ TEST(InteractionSignalsTest, SignalPhasesBecomeLightStatesPerFrame) {
   }
 }
 
+// Agent 2 (the Bike, x = -40 + 0.5 k at 5 m/s) with its y jittering +-0.1 m frame by frame:
+// recorded as is by default; with agent_smooth_frames the cubic Savitzky-Golay filter damps the
+// jitter and keeps the linear motion.
+TEST(InteractionSignalsTest, AgentSmoothingDampsJitterAndKeepsMotion) {
+  std::ifstream in(kRecording + "vehicle_tracks_000.csv");
+  std::string text(std::istreambuf_iterator<char>(in), {});
+  int k = 0;
+  for (size_t at = text.find(",Bike,"); at != std::string::npos; at = text.find(",Bike,", at + 1)) {
+    const size_t y = text.find(",4.5,", at);
+    text.replace(y, 5, k++ % 2 == 0 ? ",4.6," : ",4.4,");
+  }
+  const fs::path path =
+      fs::temp_directory_path() / ("g2dp_smooth_" + std::to_string(getpid()) + "_000.csv");
+  std::ofstream(path) << text;
+  const RecordingInfo info = ReadRecordingMeta(kRecording + "meta_data.csv")[0].second;
+  const Map map = ReadLanelet2Map(kFixture + "/maps/rec.osm", info);
+  InteractionImportOptions options = FixtureOptions();
+  ImportReport report;
+  const Scenario raw = ImportInteractionTracks(path.string(), map, info, "j", options, &report)[0];
+  options.agent_smooth_frames = 11;
+  const Scenario smooth =
+      ImportInteractionTracks(path.string(), map, info, "j", options, &report)[0];
+  fs::remove(path);
+  double raw_jitter = 0.0, smooth_jitter = 0.0;
+  for (int f = 5; f < 35; ++f) {  // away from the run's ends
+    const AgentState& a = AgentById(raw, 2).states[f];
+    const AgentState& b = AgentById(smooth, 2).states[f];
+    raw_jitter = std::max(raw_jitter, std::abs(a.y - 4.5));
+    smooth_jitter = std::max(smooth_jitter, std::abs(b.y - 4.5));
+    EXPECT_NEAR(b.x, -40.0 + 0.5 * f, 1e-9) << f;
+    EXPECT_NEAR(b.vx, 5.0, 1e-9) << f;
+  }
+  EXPECT_NEAR(raw_jitter, 0.1, 1e-9);
+  EXPECT_LT(smooth_jitter, 0.05);
+  options.agent_smooth_frames = 4;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_EQ(error, "agent_smooth_frames must be 0 or odd and >= 5, not 4");
+}
+
 class SignalBadInputTest : public ::testing::Test {
  protected:
   void SetUp() override {
