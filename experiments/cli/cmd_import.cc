@@ -72,13 +72,15 @@ int ImportWithSuiteName(const std::string& format, const std::string& in,
 }  // namespace
 
 int ImportScenarioFiles(const std::string& format, const std::string& in,
-                        const std::string& out_dir, std::ostream& out) {
+                        const std::string& out_dir, std::ostream& out, int agent_smooth_frames) {
+  InteractionImportOptions interaction;
+  interaction.agent_smooth_frames = agent_smooth_frames;
   return ImportWithSuiteName(format, in, out_dir, format + "_" + fs::path(in).filename().string(),
-                             InteractionImportOptions{}, out);
+                             interaction, out);
 }
 
 int ImportPresetSuite(const std::string& preset, const std::string& data_root,
-                      const std::string& out_dir, std::ostream& out) {
+                      const std::string& out_dir, std::ostream& out, int agent_smooth_frames) {
   for (const ImportPreset& p : kPresets) {
     if (preset != p.name) continue;
     const std::string root = data_root.empty() ? DefaultDataRoot() : data_root;
@@ -91,6 +93,7 @@ int ImportPresetSuite(const std::string& preset, const std::string& data_root,
     out << "importing " << p.format << " data from " << in << "\n";
     InteractionImportOptions interaction;
     interaction.min_ego_future_s = p.min_ego_future_s;
+    interaction.agent_smooth_frames = agent_smooth_frames;
     return ImportWithSuiteName(p.format, in, out_path, preset, interaction, out);
   }
   throw std::invalid_argument("unknown import preset '" + preset + "'; known: ngsim, tafbw");
@@ -106,6 +109,7 @@ void AddScenariosImportCommand(CLI::App* group) {
   auto data_root = std::make_shared<std::string>();
   auto in = std::make_shared<std::string>();
   auto out_dir = std::make_shared<std::string>();
+  auto smooth = std::make_shared<int>(0);
   CLI::Option* format_opt = cmd->add_option("--format", *format, "input format")
                                 ->check(CLI::IsMember({"commonroad", "interaction"}));
   CLI::Option* preset_opt = cmd->add_option("--preset", *preset,
@@ -119,16 +123,19 @@ void AddScenariosImportCommand(CLI::App* group) {
   cmd->add_option("--out", *out_dir,
                   "folder for the suite (<id>.json.gz + index.json); default with --preset: "
                   "data/suites/<preset>");
+  cmd->add_option("--agent-smooth-frames", *smooth,
+                  "interaction: smooth replayed agents' positions over this many frames (odd, "
+                  ">= 5; 0: as recorded)");
   preset_opt->excludes(format_opt)->excludes(in_opt);
-  cmd->callback([format, preset, data_root, in, out_dir] {
+  cmd->callback([format, preset, data_root, in, out_dir, smooth] {
     int written = 0;
     if (!preset->empty()) {
-      written = ImportPresetSuite(*preset, *data_root, *out_dir, std::cout);
+      written = ImportPresetSuite(*preset, *data_root, *out_dir, std::cout, *smooth);
     } else {
       if (format->empty() || in->empty() || out_dir->empty()) {
         throw CLI::ValidationError("import", "give --preset, or --format, DIR and --out");
       }
-      written = ImportScenarioFiles(*format, *in, *out_dir, std::cout);
+      written = ImportScenarioFiles(*format, *in, *out_dir, std::cout, *smooth);
     }
     if (written == 0) throw CLI::RuntimeError(1);
   });
