@@ -138,7 +138,10 @@ std::vector<SignalLight> LinkSignals(const std::vector<SignalConnection>& connec
                           " lane; no light");
       continue;
     }
-    const std::vector<int> route = FindRoute(map, ingress, {egress}, kNoLaneChangeCost);
+    // One lanelet from the stop line to the exit (a slip lane) is the movement's own lane.
+    const std::vector<int> route = ingress == egress
+                                       ? std::vector<int>{ingress, egress}
+                                       : FindRoute(map, ingress, {egress}, kNoLaneChangeCost);
     if (route.size() < 2) {
       warnings->push_back(what + "lanes " + std::to_string(ingress) + " and " +
                           std::to_string(egress) + " are not linked; no light");
@@ -148,6 +151,7 @@ std::vector<SignalLight> LinkSignals(const std::vector<SignalConnection>& connec
     s.signal_group = c.signal_group;
     s.light.id = static_cast<int>(lights.size() + 1);
     s.light.lane_ids.assign(route.begin() + (mixed.count(c.source) ? 1 : 0), route.end() - 1);
+    if (ingress == egress) s.light.lane_ids = {ingress};
     if (s.light.lane_ids.empty()) continue;  // ingress straight into egress, movement unknown
     s.light.stop_line_center = c.source_line.front();
     s.light.stop_line_heading = WrapAngle(Polyline(c.source_line).HeadingAt(0.0) + kPi);

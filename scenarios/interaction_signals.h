@@ -25,10 +25,10 @@
 //   lane, heading away. It controls the lanes of the shortest lane-graph route from ingress to
 //   egress, the egress lane excluded, and the ingress lane only when every connection from that
 //   source has the same group (else the state depends on the movement, which the lane does not
-//   know). Stop line: the source's first point, heading to the intersection. Source or sink lanes
-//   shorter than kMinSignalLaneM are pedestrian crossings (TAF-BW draws them as 1-2 m stubs) and
-//   give no light; a connection whose lanes are not found or not linked is a warning and gives no
-//   light.
+//   know); where ingress and egress are one lanelet (a slip lane), that lanelet. Stop line: the
+//   source's first point, heading to the intersection. Source or sink lanes shorter than
+//   kMinSignalLaneM are pedestrian crossings (TAF-BW draws them as 1-2 m stubs) and give no light;
+//   a connection whose lanes are not found or not linked is a warning and gives no light.
 #pragma once
 
 #include <map>

@@ -84,9 +84,12 @@ TEST(InteractionSignalsTest, SignalPhasesBecomeLightStatesPerFrame) {
   ASSERT_EQ(s.num_frames, 40);
   // Group 1 controls 1 -> 11: ingress lane 1 and junction lane 2 (not the egress lane 3); group
   // 2 the lanes 4 and 5 of row 2. The pedestrian stub 30 -> 31 and the off-road 40 give none.
-  ASSERT_EQ(s.map.traffic_lights.size(), 2u);
+  // 50 -> 51 starts and ends in junction lane 2: that lane alone (lane 2 keeps light 1's state,
+  // the first light that lists it).
+  ASSERT_EQ(s.map.traffic_lights.size(), 3u);
   EXPECT_EQ(s.map.traffic_lights[0].lane_ids, (std::vector<int>{1, 2}));
   EXPECT_EQ(s.map.traffic_lights[1].lane_ids, (std::vector<int>{4, 5}));
+  EXPECT_EQ(s.map.traffic_lights[2].lane_ids, (std::vector<int>{2}));
   EXPECT_NEAR(s.map.traffic_lights[0].stop_line_center.x(), 0.0, 1e-3);
   EXPECT_NEAR(s.map.traffic_lights[0].stop_line_center.y(), 1.5, 1e-3);
   EXPECT_NEAR(s.map.traffic_lights[0].stop_line_heading, 0.0, 1e-6);

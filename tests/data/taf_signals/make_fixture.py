@@ -5,7 +5,8 @@ Two eastbound lanes (row 1: y 0..3 m, row 2: y 3..6 m), each split into an ingre
 (x -50..0), a junction lanelet (x 0..20) and an egress lanelet (x 20..60); origin 49.0 N 8.4 E.
 MAP lanes (rec.kml): 1 and 2 are the ingress lanes (stop line at x = 0), 11 and 12 the egress
 lanes; 1 -> 11 is signal group 1, 2 -> 12 group 2; 30 -> 31 is a 1 m pedestrian-crossing stub
-(group 3) and 40 -> 11 starts 30 m off the road (group 4). Tracks: a car (the ego), a Bike, a
+(group 3), 40 -> 11 starts 30 m off the road (group 4) and 50 -> 51 (group 2) starts and ends
+in the junction lanelet of row 1. Tracks: a car (the ego), a Bike, a
 Pedestrian, a Tram (unknown type), a parked Truck and two INTERACTION pedestrian/bicycle tracks.
 """
 import math, os
@@ -54,7 +55,8 @@ def write_kml(path):
     lanes = [(1, [(0, 1.5), (-40, 1.5)], "11", "1"), (2, [(0, 4.5), (-40, 4.5)], "12", "2"),
              (11, [(20, 1.5), (55, 1.5)], "", ""), (12, [(20, 4.5), (55, 4.5)], "", ""),
              (30, [(5, -3), (5, -4)], "31", "3"), (31, [(5, 9), (5, 10)], "", ""),
-             (40, [(0, -30), (-40, -30)], "11", "4")]
+             (40, [(0, -30), (-40, -30)], "11", "4"),
+             (50, [(8, 1.5), (2, 1.5)], "51", "2"), (51, [(12, 1.5), (18, 1.5)], "", "")]
     with open(path, "w") as f:
         f.write('<?xml version="1.0" encoding="UTF-8"?>\n'
                 '<kml xmlns="http://www.opengis.net/kml/2.2">\n<Document>\n  <Folder>\n'
