@@ -96,7 +96,7 @@ SignalPhases ReadSignalPhases(const std::string& csv_path, double frame_rate_hz)
   std::map<int, std::map<long, TrafficLightState>> rows;
   while (csv.Next()) {
     const double group = csv.Number("signal_group_id");
-    if (group != std::floor(group)) {
+    if (group != std::floor(group) || std::abs(group) > 1e9) {
       csv.Fail(csv.line(),
                "column 'signal_group_id': not an integer '" + csv.Text("signal_group_id") + "'");
     }

@@ -42,7 +42,9 @@ std::vector<int> IdList(const KmlFile& file, const pugi::xml_node& placemark, co
     const std::string text = item.substr(a, item.find_last_not_of(" \t\r\n") - a + 1);
     char* end = nullptr;
     const long value = std::strtol(text.c_str(), &end, 10);
-    if (*end != '\0') Fail(file, placemark, std::string(name) + ": not an integer '" + text + "'");
+    if (*end != '\0' || std::abs(value) > 1000000000L) {
+      Fail(file, placemark, std::string(name) + ": not an integer '" + text + "'");
+    }
     ids.push_back(static_cast<int>(value));
   }
   return ids;

@@ -190,6 +190,9 @@ TEST_F(SignalBadInputTest, PhaseErrorsNameFileLineAndColumn) {
                 .find(":2: column 'signal_group_id': not an "
                       "integer '1.5'"),
             std::string::npos);
+  EXPECT_NE(PhasesError(header + "1e12,0,DARK\n")
+                .find(":2: column 'signal_group_id': not an integer '1e12'"),
+            std::string::npos);
   EXPECT_NE(PhasesError("signal_group_id,timestamp_ms\n1,0\n")
                 .find(":1: has no column "
                       "'movement_state'"),
