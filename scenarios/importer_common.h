@@ -21,6 +21,9 @@ struct ImportReport {
   int scenarios_filtered = 0;
   std::vector<std::string> file_errors;  // "<file>: <message>", one per skipped file
   std::vector<std::string> filtered;     // "<scenario id>: <reason>"
+  // Input that was read with a conservative choice ("<file>:<line>: unknown agent_type 'X', kept
+  // as a vehicle") or left out (a signal connection without lanes); the import goes on.
+  std::vector<std::string> warnings;
   // Filtered scenarios per reason class ("ego overlaps an agent", "ego off the drivable area",
   // "no usable route"), and candidate windows skipped before a scenario was made, per reason.
   std::map<std::string, int> filtered_by_reason;
@@ -29,9 +32,13 @@ struct ImportReport {
   int scenarios_made() const { return scenarios_kept + scenarios_filtered; }
   void Merge(const ImportReport& other);
   // "N files read, K scenarios kept, F filtered (invalid initial state: r1 n1, ...), E files
-  // failed; M windows made, S candidate windows skipped (r n, ...)".
+  // failed; M windows made, S candidate windows skipped (r n, ...)[, W warnings]".
   std::string Summary() const;
 };
+
+// Appends `warnings` to report->warnings, or prints each as "warning: <text>" on stderr when
+// `report` is null.
+void AddWarnings(const std::vector<std::string>& warnings, ImportReport* report);
 
 // A lane from its left and right bounds (same direction of travel). When their point counts
 // differ both are resampled to the larger count by arc length. Centreline c_i = (l_i + r_i) / 2
@@ -72,11 +79,16 @@ int LaneForPose(const Map& map, const Pose2& pose, double max_distance = 5.0);
 // the planner does.
 constexpr double kMaxStartCornerOutside = 0.3;
 
+// Slowest usable ego start, m/s: below it the ego starts backwards (a recorded car standing with
+// position jitter, whose smoothed track creeps back; k733_2018-05-02_000_ego489_4 starts at -0.7).
+constexpr double kMinStartSpeed = -0.5;
+
 // True when the scenario's initial state is usable: every ego box corner within
-// kMaxStartCornerOutside of the drivable area, no ego overlap with an agent, the ego's centre on
-// the drivable area and a usable route at the start frame (ValidateScenario's ego and route
-// problems). Otherwise counts it in `report` with the reason ("ego box off the drivable area",
-// "ego overlaps an agent", "ego off the drivable area", "no usable route").
+// kMaxStartCornerOutside of the drivable area, a start speed of at least kMinStartSpeed, no ego
+// overlap with an agent, the ego's centre on the drivable area and a usable route at the start
+// frame (ValidateScenario's ego and route problems). Otherwise counts it in `report` with the
+// reason ("ego box off the drivable area", "ego starts backwards", "ego overlaps an agent", "ego
+// off the drivable area", "no usable route").
 bool KeepImportedScenario(const Scenario& scenario, ImportReport* report);
 
 // 1-based line number of byte `offset` in `text`.
