@@ -111,6 +111,9 @@ Trajectory DiffusionPlanner::Plan(const PlannerInput& input, PlannerReport* repo
   SamplerHook* hook = hook_provider_ ? hook_provider_(input) : nullptr;
   if (trace_ != nullptr) trace_->entries.clear();
   sampler_.Sample(*denoiser_, request, hook, &result_, trace_);
+  if (hook != nullptr && options_.select == "lowest_energy" && options_.num_samples > 1) {
+    ScoreFinalSamples(*hook, request);
+  }
   timings_.sampling_ms = MsSince(start);
 
   start = std::chrono::steady_clock::now();
@@ -156,6 +159,22 @@ std::vector<Trajectory> DiffusionPlanner::LastCandidates(const PlannerInput& inp
   const size_t count = result_.x0.size() / per_sample;
   for (size_t s = 0; s < count; ++s) candidates.push_back(Candidate(static_cast<int>(s), input));
   return candidates;
+}
+
+void DiffusionPlanner::ScoreFinalSamples(SamplerHook& hook, const SampleRequest& request) {
+  SamplerStep step;
+  step.step = step.num_steps = options_.sampler.num_steps;
+  step.t = 0.0;
+  step.alpha = 1.0;
+  step.sigma = 0.0;
+  step.num_samples = request.num_samples;
+  step.num_poses = request.num_poses;
+  grad_scratch_.resize(result_.x0.size());
+  std::vector<double> energies(request.num_samples);
+  if (result_.finite &&
+      hook.EnergyGradient(step, result_.x0.data(), grad_scratch_.data(), energies.data())) {
+    result_.energies = std::move(energies);
+  }
 }
 
 int DiffusionPlanner::Select() const {

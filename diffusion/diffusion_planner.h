@@ -6,8 +6,9 @@
 //   Trajectory plan = planner.Plan(input, &report);
 //
 // The noise seed of each call is DeriveSeed(options.seed, scenario id, frame). With S > 1
-// samples, `select` picks one: first, lowest_energy (the hook's last energies; first when
-// unguided) or medoid (least summed squared distance to the other samples).
+// samples, `select` picks one: first, lowest_energy (the hook's energy of each final sample;
+// first when unguided; with guidance scale 0 this is selection by the energy without gradient
+// steps) or medoid (least summed squared distance to the other samples).
 #pragma once
 
 #include <functional>
@@ -117,6 +118,8 @@ class DiffusionPlanner : public Planner, public CandidateSource {
 
  private:
   int Select() const;
+  // result_.energies <- the hook's energy of each final sample (kept as is when not finite).
+  void ScoreFinalSamples(SamplerHook& hook, const SampleRequest& request);
 
   DiffusionPlannerOptions options_;
   std::unique_ptr<SceneDenoiser> denoiser_;
@@ -129,6 +132,7 @@ class DiffusionPlanner : public Planner, public CandidateSource {
   Timings timings_;
   int selected_ = 0;
   EgoCentricStates states_;
+  std::vector<double> grad_scratch_;
 };
 
 // Builds a DiffusionPlanner from its config subtree (DiffusionPlannerOptions).

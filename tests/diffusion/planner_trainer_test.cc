@@ -91,6 +91,55 @@ TEST(DiffusionPlannerTest, PlansFromTheCurrentPoseDeterministically) {
   EXPECT_EQ(a.poses.back().x, b.poses.back().x);
 }
 
+// Never corrects; the energy of a sample is minus the normalised y of its last pose.
+class PreferLeftHook : public SamplerHook {
+ public:
+  std::string_view name() const override { return "prefer_left"; }
+  bool ActiveAt(const SamplerStep&) const override { return false; }
+  double Scale(const SamplerStep&) const override { return 0.0; }
+  InjectionForm injection() const override { return InjectionForm::kX0StraightThrough; }
+  int inner_steps() const override { return 1; }
+  bool EnergyGradient(const SamplerStep& step, const double* x0, double* grad,
+                      double* energies) override {
+    const int per = step.num_poses * 4;
+    std::fill(grad, grad + step.num_samples * per, 0.0);
+    for (int s = 0; s < step.num_samples; ++s) energies[s] = -x0[s * per + per - 3];
+    return true;
+  }
+};
+
+// lowest_energy scores the final samples with the hook's energy, also when it never corrects
+// (selection by the energy instead of gradient steps), and picks the lowest.
+TEST(DiffusionPlannerTest, LowestEnergySelectsByTheFinalSamplesEnergy) {
+  const Scenario& s = Scenarios()[0];
+  DiffusionPlannerOptions options;
+  options.num_samples = 6;
+  options.select = "lowest_energy";
+  DenoiserNet net(TinyNet());
+  torch::manual_seed(3);
+  {
+    torch::NoGradGuard no_grad;
+    for (torch::Tensor& p : net->parameters()) p.normal_(0.0, 0.2);  // samples that differ
+  }
+  DiffusionPlanner planner(options, std::make_unique<NetworkDenoiser>(net));
+  PreferLeftHook hook;
+  planner.SetHookProvider([&hook](const PlannerInput&) { return &hook; });
+  planner.Reset(s);
+  PlannerInput input;
+  ExpertInputAt(s, s.start_frame() + 3, 21, &input);
+  planner.Plan(input);
+  const std::vector<double>& x0 = planner.last_result().x0;
+  const int per = 31 * 4;
+  int best = 0;
+  for (int k = 1; k < 6; ++k) {
+    if (x0[k * per + per - 3] > x0[best * per + per - 3]) best = k;
+  }
+  EXPECT_NE(best, 0) << "the seed should not make the first sample the leftmost";
+  EXPECT_EQ(planner.last_selected(), best);
+  ASSERT_EQ(planner.last_result().energies.size(), 6u);
+  EXPECT_DOUBLE_EQ(planner.last_result().energies[best], -x0[best * per + per - 3]);
+}
+
 TEST(DiffusionPlannerTest, ConfigErrorsNameTheField) {
   DiffusionPlannerOptions options;
   options.select = "best";
