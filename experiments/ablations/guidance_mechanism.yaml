@@ -2,7 +2,9 @@
 # against unguided, with the open-loop diagnostics of every call (experiments/assembly/
 # open_loop_diagnostics.h): occupancy source, the final guided correction (window through the
 # denoise-to-zero evaluation), the route term (gamma 1: occupancy only), a footprint with a
-# safety margin (inflation) and a cap on the position shift of one correction (max_shift_m). On the tuning suite (every 8th scenario of it), NR; nothing here is reported
+# safety margin (inflation), a cap on the position shift of one correction (max_shift_m), and
+# sampling instead of gradients (S candidates, the one of lowest grid energy kept; their cost is
+# the rows' planner_ms). On the tuning suite (every 8th scenario of it), NR; nothing here is reported
 # on `hard` or `interplan`.
 name: guidance_mechanism
 description: grid guidance mechanism, one factor at a time, tune NR (every 8th scenario), with open-loop diagnostics
@@ -22,3 +24,5 @@ variants:
   - {label: Grid (U-Net) cap 1 m, planner: grid, overrides: {guidance.max_shift_m: 1.0}}
   - {label: Grid (U-Net) inflation 1 m, planner: grid, overrides: {"guidance.terms": [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 1.0}}]}}
   - {label: Grid (U-Net) inflation 1 m cap 1 m, planner: grid, overrides: {guidance.max_shift_m: 1.0, "guidance.terms": [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 1.0}}]}}
+  - {label: Select S=4 by grid energy, planner: grid, overrides: {guidance.scale: 0.0, diffusion.num_samples: 4, diffusion.select: lowest_energy}}
+  - {label: Select S=16 by grid energy, planner: grid, overrides: {guidance.scale: 0.0, diffusion.num_samples: 16, diffusion.select: lowest_energy}}
