@@ -36,7 +36,39 @@ CostVolume::CostVolume(GridSpec spec, int num_slices, double slice_dt)
     throw std::invalid_argument("CostVolume: slice_dt must be > 0, got " +
                                 std::to_string(slice_dt));
   }
-  data_.assign(static_cast<size_t>(num_slices) * spec_.cells(), 0.0f);
+  data_ =
+      std::make_shared<std::vector<float>>(static_cast<size_t>(num_slices) * spec_.cells(), 0.0f);
+}
+
+CostVolume::CostVolume(const CostVolume& other)
+    : spec_(other.spec_),
+      num_slices_(other.num_slices_),
+      slice_dt_(other.slice_dt_),
+      data_(std::make_shared<std::vector<float>>(*other.data_)),
+      frame_(other.frame_),
+      tau_offset_(other.tau_offset_) {}
+
+CostVolume::CostVolume(const CostVolume& owner, ShareData)
+    : spec_(owner.spec_),
+      num_slices_(owner.num_slices_),
+      slice_dt_(owner.slice_dt_),
+      data_(owner.data_) {}
+
+CostVolume& CostVolume::operator=(const CostVolume& other) {
+  if (this != &other) *this = CostVolume(other);
+  return *this;
+}
+
+std::shared_ptr<CostVolume> CostVolume::Reframed(const Pose2& frame_in_data,
+                                                 double seconds_later) const {
+  if (!(seconds_later >= 0.0) || !std::isfinite(seconds_later)) {
+    throw std::invalid_argument("CostVolume::Reframed: seconds_later must be >= 0, got " +
+                                std::to_string(seconds_later));
+  }
+  std::shared_ptr<CostVolume> view(new CostVolume(*this, ShareData{}));
+  view->frame_ = frame_in_data;
+  view->tau_offset_ = seconds_later / slice_dt_;
+  return view;
 }
 
 // Continuous cell coordinate fx = (x - origin_x) / res - 0.5 puts cell centres at integers; the
@@ -69,6 +101,17 @@ CostSample CostVolume::Query(double tau, double x, double y) const {
     nan.value = std::numeric_limits<double>::quiet_NaN();
     return nan;
   }
+  if (!reframed()) return QueryData(tau, x, y);
+  // p_A = R(f_theta) p + f, tau_A = tau + d; grad_B = R(f_theta)^T grad_A.
+  const double c = std::cos(frame_.heading), s = std::sin(frame_.heading);
+  CostSample out = QueryData(tau + tau_offset_, frame_.x + c * x - s * y, frame_.y + s * x + c * y);
+  const double gx = out.d_dx, gy = out.d_dy;
+  out.d_dx = c * gx + s * gy;
+  out.d_dy = -s * gx + c * gy;
+  return out;
+}
+
+CostSample CostVolume::QueryData(double tau, double x, double y) const {
   if (tau <= 1.0) return QuerySlice(1, x, y);
   if (tau >= num_slices_) return QuerySlice(num_slices_, x, y);
   const int t0 = static_cast<int>(tau);

@@ -14,11 +14,25 @@
 // outside is treated as unknown and maximally costly, and no memory outside the grid is read.
 // Fractional tau interpolates linearly between slices floor(tau) and ceil(tau), clamped to [1, T].
 // Non-finite tau, x or y return a NaN value with zero gradient, so callers' finiteness checks fire.
+//
+// Reuse in a later frame (CostVolumeBuilder's refresh_calls): a volume predicted at call A, in
+// A's ego frame, serves a later call B as a view that shares A's slices and carries B's frame in
+// A's: the relative pose F = (f_x, f_y, f_theta) of B's ego in A's ego frame and the slice offset
+// d = (t_B - t_A) / slice_dt. A query (tau, p) in B's frame reads the data at
+//
+//   p_A = R(f_theta) p + (f_x, f_y),   tau_A = tau + d   (clamped to [1, T] as above: slices past
+//                                                         the horizon hold the last one),
+//
+// and its gradient is rotated back, grad_B psi = R(f_theta)^T grad_A psi (exact for the stored
+// field; the approximation is that the field predicted at A is the one of B). A volume built in
+// its own frame has F = 0 and d = 0 and answers queries as described above.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "core/geometry.h"
 
 namespace g2dp {
 
@@ -55,28 +69,55 @@ class CostVolume {
  public:
   // T slices spaced slice_dt seconds apart; slice tau is at time tau * slice_dt after the call.
   CostVolume(GridSpec spec, int num_slices, double slice_dt);
+  // Copies own their slices (deep copy); only Reframed() shares them.
+  CostVolume(const CostVolume& other);
+  CostVolume& operator=(const CostVolume& other);
+  CostVolume(CostVolume&&) = default;
+  CostVolume& operator=(CostVolume&&) = default;
 
   const GridSpec& spec() const { return spec_; }
   int num_slices() const { return num_slices_; }
   double slice_dt() const { return slice_dt_; }
   // Mutable / read-only access to slice tau (1-based).
-  float* slice(int tau) { return data_.data() + static_cast<size_t>(tau - 1) * spec_.cells(); }
+  // Slices are in the data's frame (see frame()); a view from Reframed() writes through to the
+  // shared data.
+  float* slice(int tau) { return data_->data() + static_cast<size_t>(tau - 1) * spec_.cells(); }
   const float* slice(int tau) const {
-    return data_.data() + static_cast<size_t>(tau - 1) * spec_.cells();
+    return data_->data() + static_cast<size_t>(tau - 1) * spec_.cells();
   }
   float At(int tau, int i, int j) const { return slice(tau)[j * spec_.size_x + i]; }
 
-  // Bilinear value and gradient of slice `tau` (fractional allowed, see above) at ego-frame (x, y).
+  // The query frame in the data's frame, F above (identity for a fresh volume), and the slice
+  // offset d >= 0 (0 for a fresh volume).
+  const Pose2& frame() const { return frame_; }
+  double tau_offset() const { return tau_offset_; }
+  bool reframed() const {
+    return tau_offset_ != 0.0 || frame_.x != 0.0 || frame_.y != 0.0 || frame_.heading != 0.0;
+  }
+  // A view of these slices (shared, not copied) queried from a frame whose pose in the data's
+  // frame is `frame_in_data`, `seconds_later` s after the data's call (F and d = seconds_later /
+  // slice_dt above). Throws std::invalid_argument when seconds_later is negative or non-finite.
+  std::shared_ptr<CostVolume> Reframed(const Pose2& frame_in_data, double seconds_later) const;
+  // Whether another volume (a view from Reframed) shares these slices.
+  bool SharesData() const { return data_.use_count() > 1; }
+
+  // Bilinear value and gradient of slice `tau` (fractional allowed, see above) at ego-frame (x, y)
+  // of the query frame (the data's frame moved by frame() and tau_offset(), see above).
   CostSample Query(double tau, double x, double y) const;
   // The same at time t seconds after the planning call (tau = t / slice_dt).
   CostSample QueryAtTime(double t, double x, double y) const { return Query(t / slice_dt_, x, y); }
 
  private:
+  struct ShareData {};
+  CostVolume(const CostVolume& owner, ShareData);  // shares owner's slices
   CostSample QuerySlice(int tau, double x, double y) const;
+  CostSample QueryData(double tau, double x, double y) const;  // in the data's frame
   GridSpec spec_;
   int num_slices_;
   double slice_dt_;
-  std::vector<float> data_;
+  std::shared_ptr<std::vector<float>> data_;
+  Pose2 frame_;
+  double tau_offset_ = 0.0;
 };
 
 // psi_tau = gamma O_tau + (1 - gamma) R for every slice of `volume` (its spec and slice count),

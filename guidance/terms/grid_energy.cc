@@ -269,13 +269,31 @@ bool GridEnergy::Evaluate(const Trajectory& x, double* value, TrajectoryGradient
   pose_costs_.assign(x.size(), 0.0);
   const double tau_per_pose = x.dt / cost_volume_->slice_dt();
   if (!std::isfinite(tau_per_pose)) return false;
+  // A reframed volume (cost_volume.h): poses move into the data's frame, tau by the offset, and
+  // the position gradient rotates back.
+  const CostVolume& volume = *cost_volume_;
+  const bool reframed = volume.reframed();
+  const Pose2& frame = volume.frame();
+  const double fc = std::cos(frame.heading), fs = std::sin(frame.heading);
   double total = 0.0;
   for (int k = 1; k < x.size(); ++k) {
     const Pose2& pose = x.poses[k];
     if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.heading)) {
       return false;
     }
-    pose_costs_[k] = PoseCost(k * tau_per_pose, pose, grad ? grad->row(k).data() : nullptr);
+    double* row = grad ? grad->row(k).data() : nullptr;
+    if (!reframed) {
+      pose_costs_[k] = PoseCost(k * tau_per_pose, pose, row);
+    } else {
+      const Pose2 in_data{frame.x + fc * pose.x - fs * pose.y, frame.y + fs * pose.x + fc * pose.y,
+                          pose.heading + frame.heading};
+      pose_costs_[k] = PoseCost(k * tau_per_pose + volume.tau_offset(), in_data, row);
+      if (row != nullptr) {
+        const double gx = row[0], gy = row[1];
+        row[0] = fc * gx + fs * gy;
+        row[1] = -fs * gx + fc * gy;
+      }
+    }
     total += pose_costs_[k];
   }
   *value = total;

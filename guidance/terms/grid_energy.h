@@ -17,6 +17,11 @@
 //   dc_k/d(x, y)    = (1/K) sum_{i in top-K} grad psi(p_i)
 //   dc_k/d theta_k  = (1/K) sum_{i in top-K} grad psi(p_i) . R'(theta_k) o_i.
 //
+// A reframed volume (a prediction reused by a later call, occupancy/cost_volume.h) is read at the
+// pose moved into the data's frame, (x_A, y_A) = R(f_theta) (x, y) + f, theta_A = theta +
+// f_theta, tau_A = tau + d; then dc_k/d(x, y) = R(f_theta)^T dc_k/d(x_A, y_A) and dc_k/d theta =
+// dc_k/d theta_A (the chain rule; exact for the stored field).
+//
 // The lattice: a rectangle of length L = vehicle length + 2 inflation and width W = vehicle
 // width + 2 inflation, centred rear_axle_to_center() ahead of the rear axle, split into
 // nu = max(1, round(L / s)) x nv = max(1, round(W / s)) equal cells of side ~ s (the lattice

@@ -169,5 +169,56 @@ TEST(GridEnergyTest, NonFiniteTrajectoryFails) {
   EXPECT_FALSE(energy.Evaluate(traj, &value, nullptr));
 }
 
+// A reused prediction (CostVolume::Reframed): GridEnergy reads the pose moved into the data's
+// frame and rotates the gradient back. Its value and gradient equal the plain evaluation through
+// the reframed CostVolume::Query (an independent path), its gradient matches central differences
+// on a curved field (mean aggregation: no top-K switching), and the frame matters.
+TEST(GridEnergyTest, ReframedVolumeEqualsReferenceAndFiniteDifferences) {
+  auto volume = testing::MakeVolume(30, [](int tau, double x, double y) {
+    return 0.5 + 0.3 * std::sin(0.35 * x + 0.05 * tau) * std::cos(0.3 * y) + 0.002 * x;
+  });
+  const std::shared_ptr<const CostVolume> view = volume->Reframed(Pose2{2.3, -1.1, 0.35}, 0.25);
+  for (const char* aggregation : {"topk", "mean"}) {
+    GridEnergy::Options options;
+    options.aggregation = aggregation;
+    GridEnergy energy(view, VehicleParameters{}, options);
+    GridEnergy unshifted(volume, VehicleParameters{}, options);
+    for (int trial = 0; trial < 6; ++trial) {
+      const Trajectory x = testing::RandomTrajectory(70 + trial);
+      double value = 0.0, reference = 0.0, plain = 0.0;
+      TrajectoryGradient grad, reference_grad;
+      ASSERT_TRUE(energy.Evaluate(x, &value, &grad));
+      ASSERT_TRUE(EvaluateGridEnergyReference(*view, energy.lattice(), energy.aggregation(),
+                                              energy.selected_points(), x, &reference,
+                                              &reference_grad));
+      ASSERT_TRUE(unshifted.Evaluate(x, &plain, nullptr));
+      EXPECT_NEAR(value, reference, 1e-9) << aggregation << " " << trial;
+      EXPECT_GT(std::abs(value - plain), 1e-3) << aggregation << " " << trial;
+      for (int k = 0; k < x.size(); ++k) {
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_NEAR(grad(k, c), reference_grad(k, c), 1e-8) << aggregation << " " << k;
+        }
+      }
+      if (std::string(aggregation) != "mean") continue;
+      const double h = 1e-6;
+      for (int k : {1, 10, 30}) {
+        for (int c = 0; c < 3; ++c) {
+          Trajectory plus = x, minus = x;
+          double* p =
+              c == 0 ? &plus.poses[k].x : (c == 1 ? &plus.poses[k].y : &plus.poses[k].heading);
+          double* m =
+              c == 0 ? &minus.poses[k].x : (c == 1 ? &minus.poses[k].y : &minus.poses[k].heading);
+          *p += h;
+          *m -= h;
+          double ep = 0.0, em = 0.0;
+          ASSERT_TRUE(energy.Evaluate(plus, &ep, nullptr));
+          ASSERT_TRUE(energy.Evaluate(minus, &em, nullptr));
+          EXPECT_NEAR(grad(k, c), (ep - em) / (2 * h), 2e-4) << "pose " << k << " component " << c;
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace g2dp

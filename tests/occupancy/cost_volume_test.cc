@@ -185,5 +185,128 @@ TEST(CostVolumeTest, PaperSizeVolumeIs19Point2MB) {
   EXPECT_EQ(static_cast<size_t>(v.num_slices()) * v.spec().cells() * sizeof(float), 19200000u);
 }
 
+// A field f(X, Y, t) of world position and absolute time sampled into a volume built at ego pose
+// `ego` (world) and call time `t0`: slice tau holds f at t0 + tau * 0.1 s, cells in ego frame.
+template <typename Field>
+CostVolume WorldVolume(const GridSpec& g, int slices, const Pose2& ego, double t0, Field f) {
+  CostVolume v(g, slices, 0.1);
+  for (int tau = 1; tau <= slices; ++tau) {
+    for (int j = 0; j < g.size_y; ++j) {
+      for (int i = 0; i < g.size_x; ++i) {
+        const Vec2 w = ToGlobal(ego, Vec2(g.CellCenterX(i), g.CellCenterY(j)));
+        v.slice(tau)[j * g.size_x + i] = static_cast<float>(f(w.x(), w.y(), t0 + 0.1 * tau));
+      }
+    }
+  }
+  return v;
+}
+
+GridSpec ReuseGrid() {
+  GridSpec g;
+  g.size_x = g.size_y = 120;
+  g.resolution = 0.25;
+  g.origin_x = g.origin_y = -15.0;
+  return g;
+}
+
+// The prediction of call A reframed into call B (0.2 s later, ego moved and turned) answers B's
+// queries as B's own volume does: exactly for a field affine in space and time (bilinear
+// interpolation reproduces it), with the rotated gradient; slices past A's horizon hold its last.
+TEST(CostVolumeReuseTest, ReframedVolumeEqualsTheLaterFramesVolumeForAnAffineField) {
+  const GridSpec g = ReuseGrid();
+  const Pose2 ego_a{10.0, 5.0, 0.3}, ego_b{11.6, 5.7, 0.42};
+  const auto f = [](double x, double y, double t) { return 0.2 + 0.01 * x - 0.02 * y + 0.05 * t; };
+  const CostVolume a = WorldVolume(g, 10, ego_a, 1.0, f);
+  const CostVolume b = WorldVolume(g, 10, ego_b, 1.2, f);
+  const auto view = a.Reframed(ToLocal(ego_a, ego_b), 0.2);
+  EXPECT_TRUE(view->reframed());
+  EXPECT_NEAR(view->tau_offset(), 2.0, 1e-12);
+  EXPECT_EQ(view->slice(3), a.slice(3));  // shared, not copied
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-8.0, 8.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    const double tau = 1.0 + 7.0 * (trial % 8) / 7.0;  // A's slice tau + 2 <= 10
+    const double x = u(rng), y = u(rng);
+    const CostSample got = view->Query(tau, x, y);
+    const CostSample want = b.Query(tau, x, y);
+    ASSERT_NEAR(got.value, want.value, 2e-6) << trial;
+    ASSERT_NEAR(got.d_dx, want.d_dx, 1e-4) << trial;
+    ASSERT_NEAR(got.d_dy, want.d_dy, 1e-4) << trial;
+  }
+  // Past A's horizon: B's tau 9 is A's tau 11 > 10, which holds A's slice 10 (time 2.0 s).
+  const Vec2 p_a = ToLocal(ego_a, ToGlobal(ego_b, Vec2(1.0, -2.0)));
+  EXPECT_NEAR(view->Query(9.0, 1.0, -2.0).value, a.Query(10.0, p_a.x(), p_a.y()).value, 1e-9);
+  EXPECT_NEAR(view->Query(9.0, 1.0, -2.0).value,
+              f(ToGlobal(ego_b, Vec2(1.0, -2.0)).x(), ToGlobal(ego_b, Vec2(1.0, -2.0)).y(), 2.0),
+              2e-6);
+  EXPECT_THROW(a.Reframed(Pose2{}, -0.1), std::invalid_argument);
+}
+
+// A moving agent (a smooth blob at 8 m/s) seen from a moving, turning ego: the reframed
+// prediction matches the later call's own within the bilinear interpolation error, and the same
+// slices read without the frame and time shift do not.
+TEST(CostVolumeReuseTest, ReframedVolumeTracksAMovingAgentWithinInterpolationError) {
+  const GridSpec g = ReuseGrid();
+  const Pose2 ego_a{0.0, 0.0, 0.0}, ego_b{1.5, 0.1, 0.08};
+  const auto blob = [](double x, double y, double t) {
+    const double cx = 6.0 + 8.0 * t, cy = 3.0;
+    return std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (2.0 * 1.5 * 1.5));
+  };
+  const CostVolume a = WorldVolume(g, 30, ego_a, 0.0, blob);
+  const CostVolume b = WorldVolume(g, 30, ego_b, 0.3, blob);
+  const auto view = a.Reframed(ToLocal(ego_a, ego_b), 0.3);
+  double worst = 0.0, worst_naive = 0.0;
+  for (int tau = 1; tau <= 10; ++tau) {
+    for (double x = -6.0; x <= 12.0; x += 0.37) {
+      for (double y = -4.0; y <= 8.0; y += 0.41) {
+        const double want = b.Query(tau, x, y).value;
+        worst = std::max(worst, std::abs(view->Query(tau, x, y).value - want));
+        worst_naive = std::max(worst_naive, std::abs(a.Query(tau, x, y).value - want));
+      }
+    }
+  }
+  // Bilinear error <= res^2 / 8 (|f_xx| + |f_yy|) ~ 0.007 per grid, A's and B's.
+  EXPECT_LT(worst, 0.015) << worst;
+  EXPECT_GT(worst_naive, 0.2) << worst_naive;
+}
+
+// grad_B psi = R(f_theta)^T grad_A psi: the reframed gradient matches central differences of the
+// reframed value, on a field with curvature.
+TEST(CostVolumeReuseTest, ReframedGradientMatchesFiniteDifferences) {
+  const GridSpec g = ReuseGrid();
+  const CostVolume a = WorldVolume(g, 5, Pose2{}, 0.0, [](double x, double y, double t) {
+    return 0.5 + 0.3 * std::sin(0.5 * x + 0.2 * t) * std::cos(0.4 * y);
+  });
+  const auto view = a.Reframed(Pose2{1.2, -0.7, 0.9}, 0.15);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-6.0, 6.0);
+  const double h = 1e-5;
+  for (int trial = 0; trial < 100; ++trial) {
+    const double x = u(rng), y = u(rng), tau = 1.0 + trial % 3;
+    const CostSample s = view->Query(tau, x, y);
+    const double dx =
+        (view->Query(tau, x + h, y).value - view->Query(tau, x - h, y).value) / (2 * h);
+    const double dy =
+        (view->Query(tau, x, y + h).value - view->Query(tau, x, y - h).value) / (2 * h);
+    EXPECT_NEAR(s.d_dx, dx, 2e-3) << trial;
+    EXPECT_NEAR(s.d_dy, dy, 2e-3) << trial;
+  }
+}
+
+TEST(CostVolumeReuseTest, CopiesOwnTheirSlicesAndViewsShareThem) {
+  CostVolume v = RandomVolume(2, 4);
+  EXPECT_FALSE(v.reframed());
+  EXPECT_FALSE(v.SharesData());
+  CostVolume copy = v;
+  copy.slice(1)[0] = 0.5f;
+  EXPECT_NE(v.slice(1), copy.slice(1));
+  {
+    const auto view = v.Reframed(Pose2{}, 0.0);
+    EXPECT_TRUE(v.SharesData());
+    EXPECT_FALSE(view->reframed());
+  }
+  EXPECT_FALSE(v.SharesData());
+}
+
 }  // namespace
 }  // namespace g2dp
