@@ -1,5 +1,6 @@
 #include "occupancy/cost_volume_builder.h"
 
+#include <chrono>
 #include <stdexcept>
 
 namespace g2dp {
@@ -7,6 +8,10 @@ namespace g2dp {
 bool CostVolumeOptions::IsValid(std::string* error) const {
   if (!(gamma >= 0.0 && gamma <= 1.0)) {
     if (error) *error = "gamma must be in [0, 1], got " + std::to_string(gamma);
+    return false;
+  }
+  if (refresh_calls < 1) {
+    if (error) *error = "refresh_calls must be >= 1, got " + std::to_string(refresh_calls);
     return false;
   }
   return route.IsValid(error);
@@ -18,14 +23,41 @@ CostVolumeBuilder::CostVolumeBuilder(OccupancyPredictor* predictor, CostVolumeOp
   if (!options_.IsValid(&error)) throw std::invalid_argument("CostVolumeOptions: " + error);
 }
 
+bool CostVolumeBuilder::CanReuse(const PlannerInput& input) const {
+  if (!fresh_valid_ || served_ >= options_.refresh_calls) return false;
+  if (input.map != fresh_map_ || input.route != fresh_route_) return false;
+  const double elapsed = input.time - fresh_time_;
+  const double horizon = (predictor_->num_slices() - 1) * predictor_->slice_dt();
+  return elapsed >= 0.0 && elapsed <= horizon;
+}
+
 std::shared_ptr<const CostVolume> CostVolumeBuilder::Build(const PlannerInput& input) {
+  last_reused_ = CanReuse(input);
+  if (last_reused_) {
+    ++served_;
+    return volume_->Reframed(ToLocal(fresh_pose_, input.ego.pose), input.time - fresh_time_);
+  }
+  using Ms = std::chrono::duration<double, std::milli>;
+  const auto start = std::chrono::steady_clock::now();
   predictor_->Predict(input, &occupancy_);
+  const auto predicted = std::chrono::steady_clock::now();
   route_progress_.Compute(input, &route_map_);
-  if (!volume_ || volume_.use_count() > 1) {
+  const auto routed = std::chrono::steady_clock::now();
+  if (!volume_ || volume_.use_count() > 1 || volume_->SharesData()) {
     volume_ = std::make_shared<CostVolume>(predictor_->grid(), predictor_->num_slices(),
                                            predictor_->slice_dt());
   }
   FuseCostVolumeInto(occupancy_, route_map_, options_.gamma, volume_.get());
+  fuse_ms_ = Ms(std::chrono::steady_clock::now() - routed).count();
+  predict_ms_ = Ms(predicted - start).count();
+  route_ms_ = Ms(routed - predicted).count();
+  fresh_valid_ = true;
+  served_ = 1;
+  fresh_pose_ = input.ego.pose;
+  fresh_time_ = input.time;
+  fresh_map_ = input.map;
+  fresh_route_ = input.route;
+  ++predictions_;
   return volume_;
 }
 

@@ -66,7 +66,7 @@ const EnergyContext& PlanningContext::For(const PlannerInput& input) {
   std::shared_ptr<const CostVolume> volume;
   if (needs_.cost_volume) {
     volume = builder_->Build(input);
-    ++predictions_;
+    predictions_ = builder_->predictions();
   }
   const auto built = std::chrono::steady_clock::now();
   cost_volume_ms_ = Ms(built - start).count();
@@ -83,6 +83,7 @@ const EnergyContext& PlanningContext::For(const PlannerInput& input) {
 void PlanningContext::Reset() {
   cached_ = false;
   context_ = EnergyContext();
+  if (builder_) builder_->Reset();  // a reused prediction never crosses scenarios
 }
 
 }  // namespace g2dp

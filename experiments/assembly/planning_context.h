@@ -6,7 +6,8 @@
 //
 //   occupancy: unet                                   # predictor of the cost volume, or none
 //   occupancy_options: {unet: {checkpoint: checkpoints/occupancy_unet}}
-//   cost_volume: {gamma: 0.95}                        # psi = gamma O + (1 - gamma) R
+//   cost_volume: {gamma: 0.95, refresh_calls: 5}      # psi = gamma O + (1 - gamma) R, one
+//                                                     # prediction per refresh_calls calls
 //   context: {max_neighbours: 32}                     # neighbours and map crop
 //
 // Every consumer declares what it reads (ContextNeeds, from its terms) with Require() when the
@@ -78,7 +79,8 @@ class PlanningContext {
 
   const ContextNeeds& needs() const { return needs_; }
   const PlanningContextOptions& options() const { return options_; }
-  // Contexts built and cost volumes built (= occupancy predictions) so far.
+  // Contexts built and occupancy predictions made so far (fewer than the contexts with a cost
+  // volume when cost_volume.refresh_calls > 1 reuses predictions).
   int builds() const { return builds_; }
   int predictions() const { return predictions_; }
   double last_cost_volume_ms() const { return cost_volume_ms_; }

@@ -54,15 +54,53 @@ TEST_F(PlanningContextTest, GridGuidanceAndGridRefinerPredictOncePerCall) {
   EXPECT_EQ(context->predictions(), 1) << report.summary;
   EXPECT_EQ(context->builds(), 1);
   EXPECT_NE(report.summary.find("grid="), std::string::npos) << report.summary;  // per-term
-  // The next call (a new frame) predicts once more, not twice.
+  // The next call (a new frame) predicts once more, not twice (or reuses the prediction when
+  // the shipped file's cost_volume.refresh_calls > 1).
   input.frame += 1;
   input.time += 0.1;
   planner->Plan(input, nullptr);
-  EXPECT_EQ(context->predictions(), 2);
+  EXPECT_EQ(context->predictions(), context->options().cost_volume.refresh_calls > 1 ? 1 : 2);
+  EXPECT_EQ(context->builds(), 2);
+}
+
+// cost_volume.refresh_calls = 3: calls 1 and 4 predict, 2 and 3 reuse call 1's prediction; a new
+// scenario (Reset) predicts again.
+TEST_F(PlanningContextTest, RefreshCallsPredictsEveryKthCallAndAfterReset) {
+  ConfigNode overrides = CheckpointOverrides("grid");
+  overrides.ApplyOverride("cost_volume.refresh_calls=3");
+  auto planner = MakeGuidedPlanner("grid", GuidedPlannerConfig("grid", overrides));
+  const std::shared_ptr<PlanningContext> context = planner->planning_context();
+  planner->Reset(SharedScenario());
+  PlannerInput input = SharedInput();
+  const int expected[] = {1, 1, 1, 2, 2};
+  for (int call = 0; call < 5; ++call) {
+    planner->Plan(input, nullptr);
+    EXPECT_EQ(context->predictions(), expected[call]) << call;
+    EXPECT_EQ(context->cost_volume_builder()->last_reused(), call % 3 != 0) << call;
+    input.frame += 1;
+    input.time += 0.1;
+  }
+  planner->Reset(SharedScenario());
+  planner->Plan(input, nullptr);
+  EXPECT_EQ(context->predictions(), 3);
+}
+
+TEST_F(PlanningContextTest, ABadRefreshCallsIsAnErrorNamingTheKey) {
+  ConfigNode overrides = CheckpointOverrides("grid");
+  overrides.ApplyOverride("cost_volume.refresh_calls=0");
+  try {
+    MakeGuidedPlanner("grid", GuidedPlannerConfig("grid", overrides));
+    FAIL() << "refresh_calls 0 was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("cost_volume"), std::string::npos) << what;
+    EXPECT_NE(what.find("refresh_calls must be >= 1, got 0"), std::string::npos) << what;
+  }
 }
 
 TEST_F(PlanningContextTest, TheSameCallGetsTheSameContextAndANewCallANewOne) {
-  ConfigNode node = ConfigNode::FromString("occupancy: constant_velocity");
+  ConfigNode node = ConfigNode::FromString(
+      "{occupancy: constant_velocity, cost_volume: {refresh_calls: 1}}");  // predict every call
   PlanningContext context(ReadOptions<PlanningContextOptions>(node), node);
   ContextNeeds needs;
   needs.cost_volume = needs.map = true;

@@ -163,6 +163,7 @@ TEST(CostVolumeBuilderTest, FusesPredictionAndRouteAndReusesItsVolume) {
   const PlannerInput input = LogPlannerInput(scenario, scenario.start_frame());
   ConstantVelocityPredictor predictor{ConstantVelocityOptions{}};
   CostVolumeOptions options;
+  options.refresh_calls = 1;  // every call predicts into the reused storage
   CostVolumeBuilder builder(&predictor, options);
   const CostVolume* first_address = nullptr;
   {
@@ -185,6 +186,88 @@ TEST(CostVolumeBuilderTest, FusesPredictionAndRouteAndReusesItsVolume) {
   // `again` is still held: the next build must not overwrite it.
   const auto third = builder.Build(input);
   EXPECT_NE(third.get(), again.get());
+}
+
+// Centroid and mass of psi sampled every 0.25 m over [x0, x1] x [y0, y1] of slice tau.
+Moments SampledMoments(const CostVolume& v, double tau, double x0, double x1, double y0,
+                       double y1) {
+  Moments m;
+  for (double x = x0; x <= x1; x += 0.25) {
+    for (double y = y0; y <= y1; y += 0.25) {
+      const double p = v.Query(tau, x, y).value;
+      m.mass += p * 0.0625;
+      m.x += p * x * 0.0625;
+      m.y += p * y * 0.0625;
+    }
+  }
+  m.x /= m.mass;
+  m.y /= m.mass;
+  return m;
+}
+
+// refresh_calls 3 with oracle occupancy (gamma 1): calls 2 and 3 reuse call 1's prediction,
+// reframed into their ego frames; a vehicle at 10 m/s seen by an ego at 5 m/s is where the
+// fresh prediction of the later call puts it (to the raster's half cell), and call 4 predicts.
+TEST(CostVolumeBuilderTest, ReusedPredictionFollowsAMovingAgentInTheLaterEgoFrame) {
+  Scenario scenario = occupancy_test::StraightRoadScenario(60);
+  scenario.agents.push_back(occupancy_test::ConstantVelocityAgent(scenario, 7, AgentType::kVehicle,
+                                                                  20.0, 3.5, 10.0, 0.0, 0.0));
+  OraclePredictor oracle{OraclePredictorOptions{}}, fresh_oracle{OraclePredictorOptions{}};
+  CostVolumeOptions options;
+  options.gamma = 1.0;
+  options.refresh_calls = 3;
+  CostVolumeBuilder builder(&oracle, options);
+  CostVolumeOptions every_call = options;
+  every_call.refresh_calls = 1;
+  CostVolumeBuilder fresh(&fresh_oracle, every_call);
+  const int f0 = scenario.start_frame() + 5;
+  for (int call = 0; call < 4; ++call) {
+    const PlannerInput input = LogPlannerInput(scenario, f0 + call);
+    const auto reused = builder.Build(input);
+    const auto own = fresh.Build(input);
+    EXPECT_EQ(builder.last_reused(), call == 1 || call == 2) << call;
+    EXPECT_EQ(builder.predictions(), call < 3 ? 1 : 2);
+    EXPECT_EQ(fresh.predictions(), call + 1);
+    // The agent in the frame of the ego now (time t0): x = 20 + 10 (t0 + 0.1 tau) - 5 t0.
+    const double t0 = 0.1 * (f0 + call - scenario.start_frame());
+    for (int tau : {1, 5, 10, 20}) {
+      const Moments want = SampledMoments(*own, tau, 10.0, 48.0, 0.0, 7.0);
+      const Moments got = SampledMoments(*reused, tau, 10.0, 48.0, 0.0, 7.0);
+      EXPECT_NEAR(want.x, 20.0 + 10.0 * (t0 + 0.1 * tau) - 5.0 * t0, 0.3) << call << " " << tau;
+      EXPECT_NEAR(got.x, want.x, 0.3) << call << " " << tau;
+      EXPECT_NEAR(got.y, want.y, 0.3) << call << " " << tau;
+      EXPECT_NEAR(got.mass, want.mass, 0.1 * want.mass) << call << " " << tau;
+    }
+    if (call == 2) {  // the same slices read without frame and time shift: 1 m off
+      const auto naive = reused->Reframed(Pose2{}, 0.0);
+      const Moments stale = SampledMoments(*naive, 5, 10.0, 45.0, 0.0, 7.0);
+      EXPECT_GT(std::abs(stale.x - SampledMoments(*own, 5, 10.0, 45.0, 0.0, 7.0).x), 0.7);
+    }
+  }
+  builder.Reset();
+  builder.Build(LogPlannerInput(scenario, f0 + 4));
+  EXPECT_FALSE(builder.last_reused());
+  EXPECT_EQ(builder.predictions(), 3);
+  // Time going backwards (a replay) predicts anew.
+  builder.Build(LogPlannerInput(scenario, f0 + 2));
+  EXPECT_FALSE(builder.last_reused());
+}
+
+TEST(CostVolumeBuilderTest, RefreshCallsBelowOneIsAnErrorNamingTheKey) {
+  CostVolumeOptions options;
+  options.refresh_calls = 0;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("refresh_calls must be >= 1, got 0"), std::string::npos) << error;
+  OraclePredictor oracle{OraclePredictorOptions{}};
+  EXPECT_THROW(CostVolumeBuilder(&oracle, options), std::invalid_argument);
+  try {
+    ReadOptions<CostVolumeOptions>(ConfigNode::FromString("refresh_calls: -2"));
+    FAIL() << "expected a ConfigError";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("refresh_calls must be >= 1, got -2"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,19 @@
+# The cost of the U-Net occupancy prediction in closed loop: one prediction serves
+# cost_volume.refresh_calls planning calls, reused in the later ego frames with its slices shifted
+# by the elapsed time (occupancy/cost_volume_builder.h). refresh_calls 1 predicts every call (the
+# paper); the deltas against it are the score cost of the reuse approximation, the median
+# planner ms per call of each variant its latency (docs/occupancy.md, "Costs"). A stratified
+# quarter of the tuning suite, NR.
+name: occupancy_refresh
+description: grid guidance, one U-Net prediction per 1 / 2 / 3 / 5 / 10 calls, tune (stride 4) NR
+suites: [tune]
+modes: [nr]
+stride: 4
+baseline: refresh 1
+variants:
+  - {label: None, planner: unguided}
+  - {label: refresh 1, planner: grid, overrides: {cost_volume.refresh_calls: 1}}
+  - {label: refresh 2, planner: grid, overrides: {cost_volume.refresh_calls: 2}}
+  - {label: refresh 3, planner: grid, overrides: {cost_volume.refresh_calls: 3}}
+  - {label: refresh 5, planner: grid, overrides: {cost_volume.refresh_calls: 5}}
+  - {label: refresh 10, planner: grid, overrides: {cost_volume.refresh_calls: 10}}
