@@ -6,8 +6,10 @@
 // context (what the strategy's terms need) and hook built per call as the guided planner builds
 // them: the guidance file parsed once into a GuidanceBuilder, no YAML on the planning path.
 // BM_GuidanceCostRatio runs all modes interleaved per iteration and reports median thread-CPU times
-// and their ratios. Run from the repository root (configs and data/suites/val are read relative to
-// it; G2DP_BENCH_SCENARIO names another scenario file).
+// and their ratios. BM_GridEndToEnd times the grid-guided call with its cost volume built per call
+// as in closed loop (U-Net prediction, route map, fusion; cost_volume.refresh_calls the Arg) over
+// consecutive logged frames. Run from the repository root (configs and data/suites/val are read
+// relative to it; G2DP_BENCH_SCENARIO names another scenario file).
 #include <benchmark/benchmark.h>
 #include <time.h>
 #include <torch/torch.h>
@@ -20,6 +22,7 @@
 
 #include "diffusion/diffusion_planner.h"
 #include "diffusion/network_denoiser.h"
+#include "experiments/assembly/planning_context.h"
 #include "guidance/energy_registry.h"
 #include "guidance/guidance_strategy.h"
 #include "occupancy/cost_volume_builder.h"
@@ -155,6 +158,61 @@ void BM_GuidanceCostRatio(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_GuidanceCostRatio)->Iterations(40)->Unit(benchmark::kMillisecond);
+
+// The grid planner's call end to end: a PlanningContext with the shipped U-Net
+// (checkpoints/occupancy_unet, one thread) builds the cost volume of each call, predicting every
+// `refresh_calls` (the Arg) calls and reusing the prediction in between; the calls walk 30
+// consecutive logged frames (0.1 s apart) of the fixture's scenario, each frame planned by the
+// unguided planner and the grid planner in turn. Counters: mean and median thread-CPU ms per call
+// of both and their ratios (the mean counts the predicting calls in proportion).
+void BM_GridEndToEnd(benchmark::State& state) {
+  PlanFixture& f = SharedPlan();
+  PlanningContextOptions options;
+  options.occupancy = "unet";
+  options.occupancy_options["checkpoint"] = "checkpoints/occupancy_unet";
+  options.cost_volume.refresh_calls = static_cast<int>(state.range(0));
+  PlanningContext context(options, ConfigNode());
+  const GuidanceBuilder& builder = *f.guidance[1];  // grid
+  context.Require(builder.needs(), "grid guidance");
+  DiffusionPlanner grid(DiffusionPlannerOptions{}, std::make_unique<NetworkDenoiser>(f.net));
+  std::unique_ptr<SamplerHook> hook;
+  grid.SetHookProvider([&](const PlannerInput& in) {
+    hook.reset();
+    hook = builder.Build(context.For(in));
+    return hook.get();
+  });
+  ModePlanner unguided(f, 0);
+  std::vector<PlannerInput> inputs;
+  for (int k = 0; k < 30; ++k) inputs.push_back(LogPlannerInput(f.scenario, f.input.frame + k));
+  std::vector<double> ms[2];
+  for (auto _ : state) {
+    grid.Reset(f.scenario);
+    context.Reset();
+    for (const PlannerInput& input : inputs) {
+      double start = ThreadCpuMs();
+      benchmark::DoNotOptimize(unguided.Plan(input));
+      ms[0].push_back(ThreadCpuMs() - start);
+      start = ThreadCpuMs();
+      benchmark::DoNotOptimize(grid.Plan(input));
+      hook.reset();
+      ms[1].push_back(ThreadCpuMs() - start);
+    }
+  }
+  const char* const names[] = {"unguided", "grid"};
+  double mean[2], median[2];
+  for (int m = 0; m < 2; ++m) {
+    mean[m] = 0.0;
+    for (double v : ms[m]) mean[m] += v / ms[m].size();
+    std::nth_element(ms[m].begin(), ms[m].begin() + ms[m].size() / 2, ms[m].end());
+    median[m] = ms[m][ms[m].size() / 2];
+    state.counters[std::string(names[m]) + "_mean_ms"] = mean[m];
+    state.counters[std::string(names[m]) + "_median_ms"] = median[m];
+  }
+  state.counters["mean_ratio"] = mean[1] / mean[0];
+  state.counters["median_ratio"] = median[1] / median[0];
+  state.counters["predictions"] = context.predictions();
+}
+BENCHMARK(BM_GridEndToEnd)->Arg(1)->Arg(3)->Arg(5)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace g2dp
