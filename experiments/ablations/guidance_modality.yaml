@@ -1,11 +1,13 @@
 # The paper's guidance-modality table (Test14-hard NR: None / Sparse / Grid, every metric), with
 # the shipped planner files. Reported on `hard`; nothing is chosen here.
 name: guidance_modality
-description: None / Sparse (Oracle) / Grid on hard NR, shipped defaults
+description: None / Sparse (Oracle) / Grid on hard NR, shipped defaults of 0f548f4 (a fresh occupancy prediction every call)
 suites: [hard]
 modes: [nr]
 baseline: None
 variants:
   - {label: None, planner: unguided}
   - {label: Sparse (Oracle), planner: sparse_oracle}
-  - {label: Grid, planner: grid}
+  # Measured before the cost volume's refresh_calls default became 5 (predictions reused for 4
+  # calls, docs/occupancy.md; -0.01 [-0.02, +0.01] on tune): pinned to what was run.
+  - {label: Grid, planner: grid, overrides: {cost_volume.refresh_calls: 1}}
