@@ -54,7 +54,7 @@ class LineAppender {
 
 ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const std::string& type,
                         const std::string& error) {
-  ExperimentRow row{job.variant, job.suite, job.seed, {}};
+  ExperimentRow row{job.variant, job.suite, job.seed, {}, {}};
   row.row.scenario_id = id;
   row.row.scenario_type = type;
   row.row.mode = job.mode;
@@ -116,7 +116,7 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
     }
     const SimulationResult result =
         simulator.RunAndEvaluate(scenario, *planner, StringToSimulationMode(job.mode));
-    ExperimentRow row{job.variant, job.suite, job.seed, {}};
+    ExperimentRow row{job.variant, job.suite, job.seed, {}, {}};
     row.row.scenario_id = scenario.id;
     row.row.scenario_type = scenario.type;
     row.row.mode = job.mode;
@@ -137,7 +137,7 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
 // resume, and its row is not appended twice.
 std::string JobKey(const ExperimentJob& job) {
   const std::string stem = fs::path(job.scenario).filename().string();
-  ExperimentRow row{job.variant, job.suite, job.seed, {}};
+  ExperimentRow row{job.variant, job.suite, job.seed, {}, {}};
   row.row.mode = job.mode;
   row.row.scenario_id = stem.substr(0, stem.find('.'));
   return row.Key();
