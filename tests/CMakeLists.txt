@@ -28,8 +28,24 @@ function(g2dp_tests folder)
                        PROPERTIES ${G2DP_TEST_PROPERTIES})
 endfunction()
 
+# The hand-made TAF-BW-layout fixture of the importer tests, written at build time from its script
+# (its files are named like a recording's, so they are generated, not committed).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(G2DP_TAF_FIXTURE ${CMAKE_CURRENT_BINARY_DIR}/fixtures/taf_signals)
+set(G2DP_TAF_FIXTURE_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/data/taf_signals/make_fixture.py)
+add_custom_command(
+  OUTPUT ${G2DP_TAF_FIXTURE}/recorded_trackfiles/rec/vehicle_tracks_000.csv
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${G2DP_TAF_FIXTURE}
+  COMMAND Python3::Interpreter ${G2DP_TAF_FIXTURE_SCRIPT} ${G2DP_TAF_FIXTURE}
+  DEPENDS ${G2DP_TAF_FIXTURE_SCRIPT}
+  COMMENT "TAF-BW-layout test fixture")
+add_custom_target(taf_signals_fixture
+                  DEPENDS ${G2DP_TAF_FIXTURE}/recorded_trackfiles/rec/vehicle_tracks_000.csv)
+
 g2dp_tests(core g2dp_core)
 g2dp_tests(scenarios g2dp_scenarios g2dp_evaluation)
+add_dependencies(g2dp_scenarios_tests taf_signals_fixture)
+target_compile_definitions(g2dp_scenarios_tests PRIVATE G2DP_TAF_FIXTURE="${G2DP_TAF_FIXTURE}")
 g2dp_tests(evaluation g2dp_evaluation g2dp_scenarios)
 g2dp_tests(occupancy g2dp_occupancy g2dp_scenarios)
 g2dp_tests(guidance g2dp_guidance g2dp_scenarios)

@@ -1,4 +1,4 @@
-// TAF-BW layout on the hand-made fixture tests/data/taf_signals (make_fixture.py there): agent
+// TAF-BW layout on the hand-made fixture of tests/data/taf_signals/make_fixture.py: agent
 // types (Bike, Pedestrian, Truck, INTERACTION's pedestrian/bicycle, an unknown Tram kept as a
 // vehicle with a warning naming file, line and type), signal phases + MAP .kml -> per-frame light
 // states of the lanes they control, and bad signal input naming file, line and field.
@@ -19,7 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kFixture = std::string(G2DP_SOURCE_DIR) + "/tests/data/taf_signals";
+const std::string kFixture = G2DP_TAF_FIXTURE;  // written by tests/data/taf_signals/make_fixture.py
 const std::string kRecording = kFixture + "/recorded_trackfiles/rec/";
 
 InteractionImportOptions FixtureOptions() {

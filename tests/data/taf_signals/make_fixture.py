@@ -1,5 +1,8 @@
 #!/usr/bin/env python3
-"""Writes the hand-made TAF-BW-layout fixture of this folder (run from here; output committed).
+"""Writes the hand-made TAF-BW-layout fixture into the folder given as the first argument.
+
+The build runs it (tests/CMakeLists.txt) into <build>/tests/fixtures/taf_signals; nothing it writes
+is committed, since the files have the names and layout of a TAF-BW recording.
 
 Two eastbound lanes (row 1: y 0..3 m, row 2: y 3..6 m), each split into an ingress lanelet
 (x -50..0), a junction lanelet (x 0..20) and an egress lanelet (x 20..60); origin 49.0 N 8.4 E.
@@ -9,7 +12,7 @@ lanes; 1 -> 11 is signal group 1, 2 -> 12 group 2; 30 -> 31 is a 1 m pedestrian-
 in the junction lanelet of row 1. Tracks: a car (the ego), a Bike, a
 Pedestrian, a Tram (unknown type), a parked Truck and two INTERACTION pedestrian/bicycle tracks.
 """
-import math, os
+import math, os, sys
 
 LAT0, LON0, R = 49.0, 8.4, 6378137.0
 S = math.cos(math.radians(LAT0))
@@ -101,6 +104,8 @@ def write_phases(path):
         f.writelines(f"{g},{100 * k},{state}\n" for g, k, state in rows)
 
 
+os.makedirs(sys.argv[1] if len(sys.argv) > 1 else ".", exist_ok=True)
+os.chdir(sys.argv[1] if len(sys.argv) > 1 else ".")
 os.makedirs("maps", exist_ok=True)
 os.makedirs("recorded_trackfiles/rec", exist_ok=True)
 write_osm("maps/rec.osm")
