@@ -105,17 +105,16 @@ void OpenLoopDiagnostics::Add(const std::string& name, double value, bool is_max
 }
 
 void OpenLoopDiagnostics::RecordOverlaps(const std::string& prefix, OccupancyPredictor& predictor,
-                                         const PlannerInput& input, const Trajectory& before,
-                                         const Trajectory& after) {
+                                         const PlannerInput& input, const Trajectory& local_before,
+                                         const Trajectory& local_after) {
   predictor.Predict(input, &occupancy_);
   const GridSpec& grid = predictor.grid();
-  const Trajectory local_before = before.InFrame(input.ego.pose);
-  const Trajectory local_after = after.InFrame(input.ego.pose);
   const VehicleParameters vehicle = input.vehicle ? *input.vehicle : VehicleParameters{};
   for (double t : options_.overlap_times) {
     const int tau = static_cast<int>(std::lround(t / predictor.slice_dt()));
-    const int k = static_cast<int>(std::lround(t / after.dt));
-    if (tau < 1 || tau > predictor.num_slices() || k >= after.size() || k >= before.size()) {
+    const int k = static_cast<int>(std::lround(t / local_after.dt));
+    if (tau < 1 || tau > predictor.num_slices() || k >= local_after.size() ||
+        k >= local_before.size()) {
       continue;
     }
     const float* slice = occupancy_.data() + static_cast<size_t>(tau - 1) * grid.cells();
@@ -129,12 +128,12 @@ void OpenLoopDiagnostics::Record(const PlannerInput& input, const Trajectory& be
                                  const Trajectory& after, const EnergyTerm* energy,
                                  const SamplerTrace& trace, int guidance_failures) {
   ++calls_;
+  const Trajectory local_before = before.InFrame(input.ego.pose);  // the energy's, the grids' frame
+  const Trajectory local_after = after.InFrame(input.ego.pose);
   if (energy != nullptr) {
     double e_before = 0.0, e_after = 0.0;
-    if (energy->Evaluate(before.InFrame(input.ego.pose), &e_before, nullptr)) {
-      Add("energy_before", e_before);
-    }
-    if (energy->Evaluate(after.InFrame(input.ego.pose), &e_after, nullptr)) {
+    if (energy->Evaluate(local_before, &e_before, nullptr)) Add("energy_before", e_before);
+    if (energy->Evaluate(local_after, &e_after, nullptr)) {
       Add("energy_after", e_after);
     }
   }
@@ -147,8 +146,10 @@ void OpenLoopDiagnostics::Record(const PlannerInput& input, const Trajectory& be
     Add("zero_gradient", zero == guided ? 1.0 : 0.0);
     Add("nonfinite_gradient", guidance_failures > 0 ? 1.0 : 0.0);
   }
-  if (input.scenario != nullptr) RecordOverlaps("oracle", *oracle_, input, before, after);
-  if (predicted_) RecordOverlaps("predicted", *predicted_, input, before, after);
+  if (input.scenario != nullptr) {
+    RecordOverlaps("oracle", *oracle_, input, local_before, local_after);
+  }
+  if (predicted_) RecordOverlaps("predicted", *predicted_, input, local_before, local_after);
 }
 
 std::map<std::string, double> OpenLoopDiagnostics::Scenario() const {

@@ -8,11 +8,6 @@
 namespace g2dp {
 namespace {
 
-bool EndsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 std::string Fixed(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%.4f", value);

@@ -78,8 +78,7 @@ std::vector<std::filesystem::path> DiagnosticsFiles(const std::string& dir) {
     for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
       const std::string name = entry.path().filename().string();
       if (name.rfind("diagnostics", 0) == 0 &&
-          (name.size() > 4 && (name.substr(name.size() - 4) == ".csv" ||
-                               (name.size() > 7 && name.substr(name.size() - 7) == ".csv.gz")))) {
+          (EndsWith(name, ".csv") || EndsWith(name, ".csv.gz"))) {
         files.push_back(entry.path());
       }
     }
@@ -113,19 +112,7 @@ size_t MergeDiagnosticsFiles(const std::string& dir, const std::string& out) {
     }
   }
   if (lines == 0) return 0;
-  const std::string temporary = out + ".tmp";
-  const bool gz = out.size() > 3 && out.substr(out.size() - 3) == ".gz";
-  if (gz) {
-    gzFile file = gzopen(temporary.c_str(), "wb9");
-    if (file == nullptr) throw std::runtime_error("cannot write " + temporary);
-    const int wrote = gzwrite(file, text.data(), static_cast<unsigned>(text.size()));
-    if (gzclose(file) != Z_OK || wrote != static_cast<int>(text.size())) {
-      throw std::runtime_error("cannot write " + temporary);
-    }
-  } else {
-    std::ofstream(temporary, std::ios::binary) << text;
-  }
-  std::filesystem::rename(temporary, out);
+  WriteMaybeGzipped(out, text);
   return lines;
 }
 

@@ -11,16 +11,12 @@
 #include <stdexcept>
 
 namespace g2dp {
-namespace {
-
 namespace fs = std::filesystem;
 
 bool EndsWith(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
-
-}  // namespace
 
 std::string ReadMaybeGzipped(const std::string& path) {
   if (!fs::exists(path)) return "";
@@ -118,6 +114,10 @@ void WriteExperimentRows(const std::string& path, std::vector<ExperimentRow> row
   rows = Deduplicated(std::move(rows));
   std::string text = ExperimentCsvHeader() + "\n";
   for (const ExperimentRow& row : rows) text += ExperimentCsvRow(row) + "\n";
+  WriteMaybeGzipped(path, text);
+}
+
+void WriteMaybeGzipped(const std::string& path, const std::string& text) {
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
   const std::string temporary = path + ".tmp";

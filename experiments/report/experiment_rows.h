@@ -32,6 +32,10 @@ struct ExperimentRow {
 
 // The whole file as text (.gz decompressed); empty when it does not exist.
 std::string ReadMaybeGzipped(const std::string& path);
+// Writes `text` to `path` (.gz: compressed), creating its folder, through a temporary file
+// renamed over it, so a reader never sees half a file. Throws std::runtime_error naming the file.
+void WriteMaybeGzipped(const std::string& path, const std::string& text);
+bool EndsWith(const std::string& text, const std::string& suffix);
 
 std::string ExperimentCsvHeader();
 std::string ExperimentCsvRow(const ExperimentRow& row);

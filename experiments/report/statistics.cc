@@ -80,22 +80,33 @@ std::string FormatInterval(const Interval& interval, double scale, bool signed_v
   return text;
 }
 
-double Quantile(std::vector<double> values, double q) {
-  if (values.empty()) throw std::invalid_argument("Quantile: no values");
-  if (!(q >= 0.0 && q <= 1.0)) throw std::invalid_argument("Quantile: q must be in [0, 1]");
-  std::sort(values.begin(), values.end());
+namespace {
+
+// The q-quantile of non-empty, sorted `values` (see Quantile).
+double SortedQuantile(const std::vector<double>& values, double q) {
   const double h = q * static_cast<double>(values.size() - 1);
   const size_t lo = static_cast<size_t>(std::floor(h));
   const size_t hi = std::min(lo + 1, values.size() - 1);
   return values[lo] + (h - static_cast<double>(lo)) * (values[hi] - values[lo]);
 }
 
+}  // namespace
+
+double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) throw std::invalid_argument("Quantile: no values");
+  if (!(q >= 0.0 && q <= 1.0)) throw std::invalid_argument("Quantile: q must be in [0, 1]");
+  std::sort(values.begin(), values.end());
+  return SortedQuantile(values, q);
+}
+
 std::string PlannerLatencyLine(const std::vector<double>& call_ms, int workers) {
   if (call_ms.empty()) return "planner ms per call: no calls";
+  std::vector<double> sorted = call_ms;
+  std::sort(sorted.begin(), sorted.end());
   char buffer[160];
   std::snprintf(buffer, sizeof(buffer),
                 "planner ms per call: median %.2f, p90 %.2f, max %.2f over %zu calls, %d workers",
-                Quantile(call_ms, 0.5), Quantile(call_ms, 0.9), Quantile(call_ms, 1.0),
+                SortedQuantile(sorted, 0.5), SortedQuantile(sorted, 0.9), sorted.back(),
                 call_ms.size(), workers);
   return buffer;
 }
