@@ -49,6 +49,37 @@ void HoldInsteadOfReversing(EgoCentricStates* states) {
   }
 }
 
+std::vector<double> WarmStartPrior(const Trajectory& previous, const Pose2& origin, double time,
+                                   int num_poses, double dt) {
+  std::vector<double> prior;
+  const double end = previous.start_time + previous.duration();
+  if (previous.size() < 2 || time < previous.start_time || time > end) return prior;
+  const Pose2& last = previous.poses.back();
+  const Pose2& before_last = previous.poses[previous.size() - 2];
+  prior.reserve(static_cast<size_t>(num_poses) * 4);
+  for (int k = 0; k < num_poses; ++k) {
+    const double t = time + k * dt;
+    Pose2 pose = previous.PoseAtTime(t);
+    if (t > end) {
+      const double u = (t - end) / previous.dt;
+      pose = {last.x + u * (last.x - before_last.x), last.y + u * (last.y - before_last.y),
+              last.heading};
+    }
+    const Pose2 local = ToLocal(origin, pose);
+    const double state[4] = {local.x, local.y, std::cos(local.heading), std::sin(local.heading)};
+    for (int c = 0; c < 4; ++c) {
+      prior.push_back((state[c] - NormalisedState::kMean[c]) / NormalisedState::kStd[c]);
+    }
+  }
+  return prior;
+}
+
+bool WarmStartOptions::IsValid(std::string* error) const {
+  if (t >= 0.0 && t <= 1.0 && num_steps >= 0) return true;
+  if (error) *error = "warm_start needs 0 <= t <= 1 and num_steps >= 0";
+  return false;
+}
+
 bool PathHeadingOptions::IsValid(std::string* error) const {
   if (stencil >= 1 && min_speed >= 0 && full_speed > min_speed) return true;
   if (error) *error = "path_heading needs stencil >= 1 and 0 <= min_speed < full_speed";
@@ -68,10 +99,17 @@ bool DiffusionPlannerOptions::IsValid(std::string* error) const {
     return fail("name either checkpoint or torchscript, not both");
   }
   if (threads < 0) return fail("threads must be >= 0");
+  if (noise != "per_call" && noise != "per_scenario") {
+    return fail("noise must be per_call or per_scenario, got '" + noise + "'");
+  }
+  if (warm_start.t > 0.0 && !(warm_start.t > sampler.t_end)) {
+    return fail("warm_start.t must be above sampler.t_end");
+  }
   if (heading != "model" && heading != "path") {
     return fail("heading must be model or path, got '" + heading + "'");
   }
-  return path_heading.IsValid(error) && sampler.IsValid(error) && features.IsValid(error);
+  return warm_start.IsValid(error) && path_heading.IsValid(error) && sampler.IsValid(error) &&
+         features.IsValid(error);
 }
 
 DiffusionPlanner::DiffusionPlanner(const DiffusionPlannerOptions& options,
@@ -83,6 +121,28 @@ DiffusionPlanner::DiffusionPlanner(const DiffusionPlannerOptions& options,
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument("DiffusionPlannerOptions: " + error);
   if (options_.threads > 0) torch::set_num_threads(options_.threads);
+  if (options_.warm_start.t > 0.0) {
+    DpmSolverOptions warm = options_.sampler;
+    warm.t_start = options_.warm_start.t;
+    if (options_.warm_start.num_steps > 0) warm.num_steps = options_.warm_start.num_steps;
+    warm_sampler_ = std::make_unique<DpmSolverSampler>(warm);
+  }
+}
+
+void DiffusionPlanner::PrepareRequest(const PlannerInput& input, SampleRequest* request) {
+  request->num_samples = options_.num_samples;
+  request->num_poses = features_.options().num_poses();
+  const int noise_frame = options_.noise == "per_scenario" ? 0 : input.frame;
+  request->seed = DeriveSeed(static_cast<std::uint64_t>(options_.seed), scenario_id_, noise_frame);
+  request->prior = nullptr;
+  if (warm_sampler_ == nullptr || previous_plan_.empty()) return;
+  const std::vector<double> one =
+      WarmStartPrior(previous_plan_, input.ego.pose, input.time, request->num_poses, 0.1);
+  if (one.empty()) return;
+  prior_.clear();
+  for (int s = 0; s < request->num_samples; ++s)
+    prior_.insert(prior_.end(), one.begin(), one.end());
+  request->prior = &prior_;
 }
 
 std::unique_ptr<DiffusionPlanner> DiffusionPlanner::FromOptions(
@@ -105,14 +165,13 @@ Trajectory DiffusionPlanner::Plan(const PlannerInput& input, PlannerReport* repo
 
   start = std::chrono::steady_clock::now();
   SampleRequest request;
-  request.num_samples = options_.num_samples;
-  request.num_poses = features_.options().num_poses();
-  request.seed = DeriveSeed(static_cast<std::uint64_t>(options_.seed), scenario_id_, input.frame);
+  PrepareRequest(input, &request);
   SamplerHook* hook = hook_provider_ ? hook_provider_(input) : nullptr;
   if (trace_ != nullptr) trace_->entries.clear();
-  sampler_.Sample(*denoiser_, request, hook, &result_, trace_);
+  DpmSolverSampler& sampler = request.prior != nullptr ? *warm_sampler_ : sampler_;
+  sampler.Sample(*denoiser_, request, hook, &result_, trace_);
   if (hook != nullptr && options_.select == "lowest_energy" && options_.num_samples > 1) {
-    ScoreFinalSamples(*hook, request);
+    ScoreFinalSamples(*hook, request, sampler.options().num_steps);
   }
   timings_.sampling_ms = MsSince(start);
 
@@ -129,6 +188,7 @@ Trajectory DiffusionPlanner::Plan(const PlannerInput& input, PlannerReport* repo
     plan.poses.assign(request.num_poses, input.ego.pose);
   }
   timings_.conversion_ms = MsSince(start);
+  previous_plan_ = result_.finite ? plan : Trajectory{};
   if (report != nullptr) {
     std::ostringstream summary;
     summary << "diffusion: " << result_.summary << ", sample " << selected_ << "/"
@@ -161,9 +221,10 @@ std::vector<Trajectory> DiffusionPlanner::LastCandidates(const PlannerInput& inp
   return candidates;
 }
 
-void DiffusionPlanner::ScoreFinalSamples(SamplerHook& hook, const SampleRequest& request) {
+void DiffusionPlanner::ScoreFinalSamples(SamplerHook& hook, const SampleRequest& request,
+                                         int num_steps) {
   SamplerStep step;
-  step.step = step.num_steps = options_.sampler.num_steps;
+  step.step = step.num_steps = num_steps;
   step.t = 0.0;
   step.alpha = 1.0;
   step.sigma = 0.0;

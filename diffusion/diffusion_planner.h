@@ -5,7 +5,12 @@
 //   planner.Reset(scenario);
 //   Trajectory plan = planner.Plan(input, &report);
 //
-// The noise seed of each call is DeriveSeed(options.seed, scenario id, frame). With S > 1
+// The noise seed of each call is DeriveSeed(options.seed, scenario id, frame) (noise: per_call),
+// or DeriveSeed(options.seed, scenario id, 0) for every call of a scenario (noise: per_scenario):
+// the sampler is an ODE solver, so with shared noise the plan moves only as the scene does.
+// warm_start.t > 0 starts each call after the first of a scenario from the previous call's plan,
+// advanced to the current time and moved into the current ego frame (WarmStartPrior), noised to
+// diffusion time t (dpm_solver.h), and solved from there. With S > 1
 // samples, `select` picks one: first, lowest_energy (the hook's energy of each final sample;
 // first when unguided; with guidance scale 0 this is selection by the energy without gradient
 // steps) or medoid (least summed squared distance to the other samples).
@@ -14,10 +19,13 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/config.h"
 #include "core/planner.h"
 #include "core/registry.h"
+#include "core/trajectory.h"
 #include "diffusion/denoiser.h"
 #include "diffusion/dpm_solver.h"
 #include "diffusion/features.h"
@@ -38,6 +46,18 @@ struct PathHeadingOptions {
   bool IsValid(std::string* error) const;
 };
 
+struct WarmStartOptions {
+  double t = 0.0;     // diffusion time the previous plan is noised to (0: off, 1: pure noise)
+  int num_steps = 0;  // solver steps from t (0: the sampler's num_steps)
+
+  template <typename V>
+  void Visit(V& v) {
+    v("t", t, "diffusion time the previous plan is noised to (0 = off)");
+    v("num_steps", num_steps, "solver steps from t (0 = sampler.num_steps)");
+  }
+  bool IsValid(std::string* error) const;
+};
+
 struct DiffusionPlannerOptions {
   std::string checkpoint;   // directory with model.pt + model.yaml (built-in network)
   std::string torchscript;  // or an external TorchScript denoiser (docs/denoiser_contract.md)
@@ -45,6 +65,8 @@ struct DiffusionPlannerOptions {
   DpmSolverOptions sampler;
   int num_samples = 1;
   int seed = 0;
+  std::string noise = "per_call";  // per_call | per_scenario
+  WarmStartOptions warm_start;
   std::string select = "first";
   int threads = 1;  // LibTorch intra-op threads set on construction (0 = leave as is)
   // Headings of the output poses: "path" (blended towards the direction of travel of the sampled
@@ -64,6 +86,8 @@ struct DiffusionPlannerOptions {
     v("sampler", sampler, "DPM-Solver++ settings");
     v("num_samples", num_samples, "candidates S sampled per call");
     v("seed", seed, "base seed; per call DeriveSeed(seed, scenario id, frame)");
+    v("noise", noise, "initial noise: per_call (new every call) | per_scenario (shared)");
+    v("warm_start", warm_start, "start from the previous plan noised to t");
     v("select", select, "candidate choice: first | lowest_energy | medoid");
     v("threads", threads, "LibTorch intra-op threads (0 = unchanged)");
     v("heading", heading, "output headings: model (sampled cos / sin) | path (from positions)");
@@ -88,6 +112,12 @@ void HeadingsAlongPath(EgoCentricStates* states, const PathHeadingOptions& optio
 // tracks as a steady reverse at -0.2 m/s into the queue behind (val stationary_in_traffic).
 void HoldInsteadOfReversing(EgoCentricStates* states);
 
+// The previous plan as a warm-start prior: its poses at times `time` + k dt (k = 0 .. P - 1;
+// past its end extrapolated at its last step's velocity), as normalised (x, y, cos, sin) rows in
+// the frame `origin`, row-major. Empty when `time` is before the plan's start or past its end.
+std::vector<double> WarmStartPrior(const Trajectory& previous, const Pose2& origin, double time,
+                                   int num_poses, double dt);
+
 // Returns the hook for one planning call (owned by the caller; nullptr = unguided).
 using HookProvider = std::function<SamplerHook*(const PlannerInput& input)>;
 
@@ -98,7 +128,10 @@ class DiffusionPlanner : public Planner, public CandidateSource {
   static std::unique_ptr<DiffusionPlanner> FromOptions(const DiffusionPlannerOptions& options);
 
   std::string_view name() const override { return "diffusion"; }
-  void Reset(const Scenario& scenario) override { scenario_id_ = scenario.id; }
+  void Reset(const Scenario& scenario) override {
+    scenario_id_ = scenario.id;
+    previous_plan_ = Trajectory{};
+  }
   Trajectory Plan(const PlannerInput& input, PlannerReport* report = nullptr) override;
 
   void SetHookProvider(HookProvider provider) { hook_provider_ = std::move(provider); }
@@ -110,6 +143,10 @@ class DiffusionPlanner : public Planner, public CandidateSource {
   };
   const Timings& last_timings() const { return timings_; }
   const SampleResult& last_result() const { return result_; }
+  // The plan the next call warm-starts from (this scenario's last plan; empty: none), to plan a
+  // probe call (e.g. the same call unguided) without moving the warm start.
+  const Trajectory& warm_start_plan() const { return previous_plan_; }
+  void set_warm_start_plan(Trajectory plan) { previous_plan_ = std::move(plan); }
   int last_selected() const { return selected_; }
   // Sample s of the last call as a trajectory in the global frame.
   Trajectory Candidate(int s, const PlannerInput& input) const;
@@ -118,13 +155,18 @@ class DiffusionPlanner : public Planner, public CandidateSource {
 
  private:
   int Select() const;
+  // The seed and warm-start prior of this call (request->prior points into prior_).
+  void PrepareRequest(const PlannerInput& input, SampleRequest* request);
   // result_.energies <- the hook's energy of each final sample (kept as is when not finite).
-  void ScoreFinalSamples(SamplerHook& hook, const SampleRequest& request);
+  void ScoreFinalSamples(SamplerHook& hook, const SampleRequest& request, int num_steps);
 
   DiffusionPlannerOptions options_;
   std::unique_ptr<SceneDenoiser> denoiser_;
   FeatureBuilder features_;
   DpmSolverSampler sampler_;
+  std::unique_ptr<DpmSolverSampler> warm_sampler_;  // from warm_start.t (null: off)
+  Trajectory previous_plan_;                        // this scenario's last plan (warm start)
+  std::vector<double> prior_;
   HookProvider hook_provider_;
   SamplerTrace* trace_ = nullptr;
   std::string scenario_id_;

@@ -70,10 +70,15 @@ DpmSolverSampler::DpmSolverSampler(const DpmSolverOptions& options)
 void DpmSolverSampler::InitialNoise(std::uint64_t seed) {
   NormalDraws normal(seed);
   const int s_count = request_.num_samples, p_count = request_.num_poses;
+  const std::vector<double>* prior = request_.prior;
+  const double alpha = prior != nullptr ? schedule_.Alpha(times_.front()) : 0.0;
+  const double sigma = prior != nullptr ? schedule_.Sigma(times_.front()) : 1.0;
   for (int s = 0; s < s_count; ++s) {
     for (int p = 1; p < p_count; ++p) {
       for (int c = 0; c < 4; ++c) {
-        x_[(s * p_count + p) * 4 + c] = options_.initial_noise_scale * normal.Next();
+        const size_t i = (s * p_count + p) * 4 + c;
+        const double mean = prior != nullptr ? alpha * (*prior)[i] : 0.0;
+        x_[i] = mean + options_.initial_noise_scale * sigma * normal.Next();
       }
     }
   }
@@ -198,6 +203,11 @@ void DpmSolverSampler::Sample(ConditionedDenoiser& denoiser, const SampleRequest
   }
   request_ = request;
   const size_t n = static_cast<size_t>(request.num_samples) * request.num_poses * 4;
+  if (request.prior != nullptr && request.prior->size() != n) {
+    throw std::invalid_argument("DpmSolverSampler: prior has " +
+                                std::to_string(request.prior->size()) + " values, need " +
+                                std::to_string(n) + " (S x P x 4)");
+  }
   x_.assign(n, 0.0);
   m_prev_.assign(n, 0.0);
   m_cur_.assign(n, 0.0);

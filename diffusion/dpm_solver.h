@@ -7,7 +7,9 @@
 //   first order:  x <- (sigma_{k+1} / sigma_k) x - alpha_{k+1} expm1(-h) m_k
 //   second order: x <- (sigma_{k+1} / sigma_k) x - alpha_{k+1} expm1(-h) (m_k + D / 2),
 //                 D = (m_k - m_{k-1}) h / (lambda_k - lambda_{k-1}).
-// The future poses start as initial_noise_scale * N(0, I) and after every update (and after the
+// The future poses start as initial_noise_scale * N(0, I), or, given a prior x0 (a warm start),
+// as alpha_{t_start} x0_prior + initial_noise_scale sigma_{t_start} N(0, I): the forward process
+// at t_start from the prior, at the sampler's temperature. After every update (and after the
 // denoise-to-zero) a corrector pins pose 0 of every sample to the current state.
 //
 // Guidance enters through a SamplerHook (guidance/sampler_hook.h), consulted at every network
@@ -56,6 +58,8 @@ struct SampleRequest {
   int num_poses = 31;
   std::array<double, 4> current_state = {-0.5, 0.0, 1.0, 0.0};  // (0, 0, 1, 0) normalised
   std::uint64_t seed = 0;  // from DeriveSeed(seed, scenario id, step)
+  // Warm start: S x P x 4 normalised states to noise to t_start (null: start from noise alone).
+  const std::vector<double>* prior = nullptr;
 };
 
 struct SampleResult {

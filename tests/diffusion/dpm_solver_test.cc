@@ -304,5 +304,63 @@ TEST(DpmSolverTest, RejectsBadOptions) {
   EXPECT_THROW(DpmSolverSampler{options}, std::invalid_argument);
 }
 
+// A warm start is the forward process at t_start from the prior: x = alpha x_prior + sigma (the
+// cold start's noise), pose 0 pinned; from a small t_start the sample stays near the prior.
+TEST(DpmSolverTest, WarmStartNoisesThePriorToTStart) {
+  GaussianData data;
+  DpmSolverOptions options;
+  options.t_start = 0.3;
+  DpmSolverSampler sampler(options);
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  std::vector<double> prior(2 * kPoses * 4);
+  for (size_t i = 0; i < prior.size(); ++i) prior[i] = data.mean[i % (kPoses * 4)] + 0.1;
+  SampleRequest warm = Request(2);
+  warm.prior = &prior;
+  SamplerTrace cold_trace, warm_trace;
+  sampler.Sample(denoiser, Request(2), nullptr, &cold_trace);
+  sampler.Sample(denoiser, warm, nullptr, &warm_trace);
+  const double alpha = sampler.schedule().Alpha(0.3), sigma = sampler.schedule().Sigma(0.3);
+  const std::vector<double>& cold_x = cold_trace.entries[0].x_t;
+  const std::vector<double>& warm_x = warm_trace.entries[0].x_t;
+  for (size_t i = 0; i < prior.size(); ++i) {
+    if (i % (kPoses * 4) < 4) {
+      EXPECT_EQ(warm_x[i], cold_x[i]);  // pose 0: the current state
+    } else {
+      EXPECT_NEAR(warm_x[i], alpha * prior[i] + sigma * cold_x[i], 1e-12);
+    }
+  }
+
+  // From t_start = 0.02 the sample is the prior plus noise of std 0.5 sigma_t (~0.04), where a
+  // cold sample is as far from it as the data's spread.
+  options.t_start = 0.02;
+  DpmSolverSampler near(options);
+  auto farthest_from_prior = [&](const SampleResult& result) {
+    double worst = 0.0;
+    for (size_t i = 4; i < kPoses * 4; ++i) {
+      worst = std::max(worst, std::abs(result.x0[i] - prior[i]));
+    }
+    return worst;
+  };
+  const double noise_std = 0.5 * near.schedule().Sigma(0.02);
+  EXPECT_LT(farthest_from_prior(near.Sample(denoiser, warm)), 4.0 * noise_std + 0.01);
+  EXPECT_GT(farthest_from_prior(sampler.Sample(denoiser, Request(2))), 0.3);
+}
+
+TEST(DpmSolverTest, APriorOfTheWrongSizeIsRejected) {
+  GaussianData data;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  std::vector<double> prior(kPoses * 4);
+  SampleRequest request = Request(2);
+  request.prior = &prior;
+  try {
+    sampler.Sample(denoiser, request);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("prior has 124 values, need 248"), std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace g2dp

@@ -150,6 +150,91 @@ TEST(DiffusionPlannerTest, ConfigErrorsNameTheField) {
   EXPECT_THROW(MakeDiffusionPlanner(ConfigNode::FromString("num_samples: 2")), std::runtime_error);
 }
 
+// A planner with random weights, so that samples depend on the noise.
+std::unique_ptr<DiffusionPlanner> RandomPlanner(const DiffusionPlannerOptions& options) {
+  DenoiserNet net(TinyNet());
+  torch::manual_seed(3);
+  {
+    torch::NoGradGuard no_grad;
+    for (torch::Tensor& p : net->parameters()) p.normal_(0.0, 0.2);
+  }
+  return std::make_unique<DiffusionPlanner>(options, std::make_unique<NetworkDenoiser>(net));
+}
+
+// per_scenario: one noise draw for every call of a scenario, so the same input at another frame
+// gives the same plan; per_call draws anew.
+TEST(DiffusionPlannerTest, SharedNoiseRepeatsThePlanAcrossFrames) {
+  const Scenario& s = Scenarios()[0];
+  PlannerInput input;
+  ExpertInputAt(s, s.start_frame() + 3, 21, &input);
+  auto plan_at_frames = [&](const std::string& noise) {
+    DiffusionPlannerOptions options;
+    options.noise = noise;
+    auto planner = RandomPlanner(options);
+    planner->Reset(s);
+    const Trajectory a = planner->Plan(input);
+    input.frame += 1;
+    const Trajectory b = planner->Plan(input);
+    input.frame -= 1;
+    return std::make_pair(a.poses.back(), b.poses.back());
+  };
+  const auto [shared_a, shared_b] = plan_at_frames("per_scenario");
+  EXPECT_EQ(shared_a.x, shared_b.x);
+  EXPECT_EQ(shared_a.y, shared_b.y);
+  const auto [fresh_a, fresh_b] = plan_at_frames("per_call");
+  EXPECT_GT(std::hypot(fresh_a.x - fresh_b.x, fresh_a.y - fresh_b.y), 1e-3);
+}
+
+// warm_start: the first call of a scenario solves from noise (11 evaluations), the next ones from
+// the previous plan at t with warm_start.num_steps steps; Reset forgets the plan.
+TEST(DiffusionPlannerTest, WarmStartSolvesFromThePreviousPlanAfterTheFirstCall) {
+  const Scenario& s = Scenarios()[0];
+  DiffusionPlannerOptions options;
+  options.warm_start.t = 0.4;
+  options.warm_start.num_steps = 4;
+  auto planner = RandomPlanner(options);
+  planner->Reset(s);
+  PlannerInput input;
+  ExpertInputAt(s, s.start_frame() + 3, 21, &input);
+  planner->Plan(input);
+  EXPECT_EQ(planner->last_result().network_evaluations, 11);
+  ExpertInputAt(s, s.start_frame() + 4, 21, &input);
+  planner->Plan(input);
+  EXPECT_EQ(planner->last_result().network_evaluations, 5);
+  planner->Reset(s);
+  planner->Plan(input);
+  EXPECT_EQ(planner->last_result().network_evaluations, 11);
+
+  options.warm_start.t = 1.5;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("warm_start"), std::string::npos) << error;
+  options.warm_start.t = 0.0;
+  options.noise = "shared";
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("noise must be per_call or per_scenario, got 'shared'"), std::string::npos);
+}
+
+// The prior holds the previous plan's poses at the new call's times in the new ego frame,
+// normalised, extrapolated at the last step's velocity past the plan's end.
+TEST(WarmStartPriorTest, ShiftsThePreviousPlanIntoTheCurrentFrame) {
+  Trajectory previous;  // 10 m/s along +y from (5, 0), heading +y, poses 0 .. 30 from t = 2 s
+  previous.start_time = 2.0;
+  for (int k = 0; k <= 30; ++k) previous.poses.push_back({5.0, 1.0 * k, M_PI / 2});
+  const Pose2 origin{5.0, 1.0, M_PI / 2};  // the ego 0.1 s later, on the plan
+  const std::vector<double> prior = WarmStartPrior(previous, origin, 2.1, 31, 0.1);
+  ASSERT_EQ(prior.size(), 31u * 4);
+  for (int k = 0; k < 31; ++k) {  // local x = 1 m per pose ahead, including the extrapolated one
+    const double expected[4] = {1.0 * k, 0.0, 1.0, 0.0};
+    for (int c = 0; c < 4; ++c) {
+      const double state = prior[k * 4 + c] * NormalisedState::kStd[c] + NormalisedState::kMean[c];
+      EXPECT_NEAR(state, expected[c], 1e-9) << "pose " << k << " channel " << c;
+    }
+  }
+  EXPECT_TRUE(WarmStartPrior(previous, origin, 1.9, 31, 0.1).empty());
+  EXPECT_TRUE(WarmStartPrior(previous, origin, 5.1, 31, 0.1).empty());
+}
+
 DenoiserTrainerOptions TinyTraining(const std::string& dir) {
   DenoiserTrainerOptions options;
   options.model = TinyNet();
