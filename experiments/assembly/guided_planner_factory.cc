@@ -43,6 +43,8 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
     RegisterBuiltinStrategies(strategies);
     const ConfigNode guidance(options_.guidance, config.source(), config.PathOf("guidance"));
     guidance_ = ReadGuidance(guidance, strategies, energies);
+    unguided_ = !guidance.Has("strategy") ||
+                config_internal::ReadScalar<std::string>(guidance, "strategy") == "none";
     options_.guidance.reset();
     context_ = std::make_shared<PlanningContext>(options_.context, config);
     context_->Require(guidance_->needs(), config.Where("guidance.terms"));
@@ -81,13 +83,13 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
   Trajectory Plan(const PlannerInput& input, PlannerReport* report) override {
     SamplerTrace trace;
     Trajectory before;
-    if (diagnostics_) {
-      before = PlanUnguided(input);
-      planner_->set_trace(&trace);
-    }
+    const bool second_call = diagnostics_ && !unguided_;  // unguided: before = the plan itself
+    if (second_call) before = PlanUnguided(input);
+    if (diagnostics_) planner_->set_trace(&trace);
     Trajectory plan = planner_->Plan(input, report);
     if (diagnostics_) {
       planner_->set_trace(nullptr);
+      if (!second_call) before = plan;
       const auto* guidance = dynamic_cast<const EnergyGuidance*>(hook_.get());
       diagnostics_->Record(input, before, plan, guidance ? &guidance->energy() : nullptr, trace,
                            planner_->last_result().guidance_failures);
@@ -102,11 +104,14 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
     return plan;
   }
 
-  // The call with the hook off (the call's seed, so the plan before guidance).
+  // The call with the hook off (the call's seed and warm start, so the plan before guidance);
+  // the next call still warm-starts from the guided plan.
   Trajectory PlanUnguided(const PlannerInput& input) {
+    const Trajectory warm_start = planner_->warm_start_plan();
     planner_->SetHookProvider(nullptr);
     Trajectory plan = planner_->Plan(input, nullptr);
     planner_->SetHookProvider([this](const PlannerInput& in) { return Hook(in); });
+    planner_->set_warm_start_plan(warm_start);
     return plan;
   }
 
@@ -149,6 +154,7 @@ class GuidedDiffusionPlanner : public GuidedPlanner {
   std::unique_ptr<DiffusionPlanner> planner_;
   std::unique_ptr<SamplerHook> hook_;
   std::unique_ptr<OpenLoopDiagnostics> diagnostics_;
+  bool unguided_ = false;  // strategy none: the hook never corrects
   double context_ms_ = 0.0;
 };
 

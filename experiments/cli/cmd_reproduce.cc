@@ -110,7 +110,7 @@ int UpdateDocs(const std::vector<Experiment>& experiments, const std::string& re
       const std::string table =
           ExperimentReport(rows, e.Labels(), e.baseline) +
           DiagnosticsReport(rows, ReadDiagnostics(results + "/" + e.name + ".diagnostics.csv.gz"),
-                            e.Labels());
+                            e.Labels(), {}, e.baseline);
       text = WithExperimentBlock(text, e.name, table, doc);
       ++updated;
     }

@@ -14,46 +14,60 @@ std::string Fixed(double value) {
   return buffer;
 }
 
-// The diagnostics of one variant's rows of a suite and mode.
-std::vector<const std::map<std::string, double>*> VariantDiagnostics(
-    const std::vector<ExperimentRow>& rows, const DiagnosticsByKey& diagnostics,
-    const std::string& variant, const std::string& suite, const std::string& mode) {
-  std::vector<const std::map<std::string, double>*> out;
+// The diagnostics of one variant's rows of a suite and mode, by scenario id.
+using UnitDiagnostics = std::map<std::string, const std::map<std::string, double>*>;
+UnitDiagnostics VariantDiagnostics(const std::vector<ExperimentRow>& rows,
+                                   const DiagnosticsByKey& diagnostics, const std::string& variant,
+                                   const std::string& suite, const std::string& mode) {
+  UnitDiagnostics out;
   for (const ExperimentRow& row : rows) {
     if (row.variant != variant || row.suite != suite || row.row.mode != mode) continue;
     const auto it = diagnostics.find(row.Key());
-    if (it != diagnostics.end()) out.push_back(&it->second);
+    if (it != diagnostics.end()) out[row.row.scenario_id] = &it->second;
   }
   return out;
 }
 
-// The cell of `name` for one variant: its mean, and for *_after the paired change from *_before.
-std::string Cell(const std::vector<const std::map<std::string, double>*>& units,
+std::string DeltaText(const Interval& delta) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof(buffer), " (%+.4f [%+.4f, %+.4f]%s)", delta.estimate, delta.low,
+                delta.high, delta.ExcludesZero() ? " *" : "");
+  return buffer;
+}
+
+// Paired values of `a_name` in `a` and `b_name` in `b` over the scenarios that have both.
+void Paired(const UnitDiagnostics& a, const std::string& a_name, const UnitDiagnostics& b,
+            const std::string& b_name, std::vector<double>* from, std::vector<double>* to) {
+  for (const auto& [scenario, unit] : b) {
+    const auto other = a.find(scenario);
+    if (other == a.end()) continue;
+    const auto x = other->second->find(a_name), y = unit->find(b_name);
+    if (x == other->second->end() || y == unit->end()) continue;
+    from->push_back(x->second);
+    to->push_back(y->second);
+  }
+}
+
+// The cell of `name` for one variant: its mean; for *_after the paired change from *_before, for
+// other diagnostics the paired change from the baseline variant (`baseline` null: none).
+std::string Cell(const UnitDiagnostics& units, const UnitDiagnostics* baseline,
                  const std::string& name, const BootstrapOptions& bootstrap) {
-  std::vector<double> values, before, after;
-  const bool is_after = EndsWith(name, "_after");
-  const std::string before_name = is_after ? name.substr(0, name.size() - 6) + "_before" : "";
-  for (const auto* unit : units) {
+  std::vector<double> values;
+  for (const auto& [scenario, unit] : units) {
     const auto it = unit->find(name);
-    if (it == unit->end()) continue;
-    values.push_back(it->second);
-    const auto b = is_after ? unit->find(before_name) : unit->end();
-    if (b != unit->end()) {
-      before.push_back(b->second);
-      after.push_back(it->second);
-    }
+    if (it != unit->end()) values.push_back(it->second);
   }
   if (values.empty()) return "-";
   double sum = 0.0;
   for (double v : values) sum += v;
   std::string cell = Fixed(sum / values.size());
-  if (!before.empty()) {
-    const Interval delta = PairedBootstrapDelta(before, after, bootstrap);
-    char buffer[96];
-    std::snprintf(buffer, sizeof(buffer), " (%+.4f [%+.4f, %+.4f]%s)", delta.estimate, delta.low,
-                  delta.high, delta.ExcludesZero() ? " *" : "");
-    cell += buffer;
+  std::vector<double> from, to;
+  if (EndsWith(name, "_after")) {
+    Paired(units, name.substr(0, name.size() - 6) + "_before", units, name, &from, &to);
+  } else if (baseline != nullptr && !EndsWith(name, "_before")) {
+    Paired(*baseline, name, units, name, &from, &to);
   }
+  if (!from.empty()) cell += DeltaText(PairedBootstrapDelta(from, to, bootstrap));
   return cell;
 }
 
@@ -62,7 +76,7 @@ std::string Cell(const std::vector<const std::map<std::string, double>*>& units,
 std::string DiagnosticsReport(const std::vector<ExperimentRow>& rows,
                               const DiagnosticsByKey& diagnostics,
                               const std::vector<std::string>& order,
-                              const BootstrapOptions& bootstrap) {
+                              const BootstrapOptions& bootstrap, const std::string& baseline) {
   std::set<std::pair<std::string, std::string>> suite_modes;
   std::set<std::string> names;
   for (const ExperimentRow& row : rows) {
@@ -73,8 +87,11 @@ std::string DiagnosticsReport(const std::vector<ExperimentRow>& rows,
   }
   std::ostringstream out;
   for (const auto& [suite, mode] : suite_modes) {
+    const UnitDiagnostics base = VariantDiagnostics(rows, diagnostics, baseline, suite, mode);
     out << "#### " << suite << " " << (mode == "nr" ? "NR" : "R")
-        << ": open-loop diagnostics (mean per scenario; *_after: paired change from *_before)\n\n"
+        << (base.empty() ? ": open-loop diagnostics" : ": diagnostics")
+        << " (mean per scenario; *_after: paired change from *_before"
+        << (base.empty() ? "" : "; others: paired change from " + baseline) << ")\n\n"
         << "| diagnostic |";
     for (const std::string& v : order) out << " " << v << " |";
     out << "\n|---|";
@@ -83,7 +100,10 @@ std::string DiagnosticsReport(const std::vector<ExperimentRow>& rows,
     for (const std::string& name : names) {
       out << "| " << name << " |";
       for (const std::string& v : order) {
-        out << " " << Cell(VariantDiagnostics(rows, diagnostics, v, suite, mode), name, bootstrap)
+        const bool paired = v != baseline && !base.empty();
+        out << " "
+            << Cell(VariantDiagnostics(rows, diagnostics, v, suite, mode), paired ? &base : nullptr,
+                    name, bootstrap)
             << " |";
       }
       out << "\n";

@@ -7,7 +7,9 @@
 //   | oracle_overlap_3s_after | 0.0150 (-0.0060 [-0.0090, -0.0030] *) | ...
 //
 // An *_after row also shows the paired change against its *_before row over the scenarios that
-// have both (bootstrap interval, statistics.h; " *" when it excludes 0). Values are not scaled.
+// have both (bootstrap interval, statistics.h; " *" when it excludes 0); any other row (but
+// *_before), given a baseline variant, the paired change from the baseline's value over the
+// scenarios both have. Values are not scaled.
 #pragma once
 
 #include <string>
@@ -22,6 +24,7 @@ namespace g2dp {
 std::string DiagnosticsReport(const std::vector<ExperimentRow>& rows,
                               const DiagnosticsByKey& diagnostics,
                               const std::vector<std::string>& order,
-                              const BootstrapOptions& bootstrap = {});
+                              const BootstrapOptions& bootstrap = {},
+                              const std::string& baseline = "");
 
 }  // namespace g2dp

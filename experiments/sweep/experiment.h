@@ -10,9 +10,11 @@
 //   limit: 0                    # only the first N scenarios of each suite (0: all)
 //   stride: 1                   # every k-th scenario (5: a stratified fifth of a suite)
 //   simulator: {}               # SimulatorOptions overrides
-//   diagnostics: false          # true: open-loop diagnostics of every guided-planner variant,
-//                               # written to diagnostics.csv beside the rows
-//                               # (experiments/assembly/open_loop_diagnostics.h)
+//   diagnostics: false          # true: open-loop diagnostics of every guided-planner variant
+//                               # (experiments/assembly/open_loop_diagnostics.h) and the
+//                               # plan-to-plan change of every variant
+//                               # (evaluation/plan_consistency.h), written to diagnostics.csv
+//                               # beside the rows
 //   variants:
 //     - {label: None, planner: unguided}
 //     - {label: Sparse (Oracle), planner: sparse_oracle}

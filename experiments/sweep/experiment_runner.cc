@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "core/provenance.h"
+#include "evaluation/plan_consistency.h"
 #include "evaluation/simulator.h"
 #include "experiments/assembly/guided_planner_factory.h"
 #include "experiments/assembly/planner_registry.h"
@@ -63,6 +64,15 @@ ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const s
   row.row.error = error;
   row.row.scores.score = 0.0;
   return row;
+}
+
+// The closed-loop diagnostics every variant gets with `diagnostics: true`: the plan-to-plan change
+// 1 s ahead (evaluation/plan_consistency.h), median and p90 over the scenario's calls.
+void AddClosedLoopDiagnostics(const SimulationLog& log, std::map<std::string, double>* out) {
+  const PlanChange change = MeasurePlanChange(log, 1.0);
+  if (change.pairs == 0) return;
+  (*out)["plan_change_1s_m"] = change.median_m;
+  (*out)["plan_change_1s_p90_m"] = change.p90_m;
 }
 
 // True when `planner` names a guided planner file (the planners that record diagnostics).
@@ -124,6 +134,7 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
     row.row.scores = result.scores;
     row.row.planner_ms = 1e3 * result.log.MeanPlannerSeconds();
     row.diagnostics = DiagnosticsOf(*planner);
+    if (experiment.diagnostics) AddClosedLoopDiagnostics(result.log, &row.diagnostics);
     row.row.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return row;

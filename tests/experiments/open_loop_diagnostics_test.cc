@@ -125,6 +125,29 @@ TEST_F(DiagnosticsPlannerTest, SamePlanAndTheDiagnosticsOfEveryCall) {
   EXPECT_TRUE(source.ScenarioDiagnostics().empty());
 }
 
+// With a warm start the probe call (hook off) must not move the plan the next call starts from.
+TEST_F(DiagnosticsPlannerTest, TheProbeCallKeepsTheWarmStart) {
+  ConfigNode plain = CheckpointOverrides("grid");
+  plain.ApplyOverrides({"occupancy=oracle", "guidance.scale=50", "diffusion.warm_start.t=0.5"});
+  ConfigNode with = CheckpointOverrides("grid");
+  with.ApplyOverrides({"occupancy=oracle", "guidance.scale=50", "diffusion.warm_start.t=0.5",
+                       "diagnostics.enabled=true", "diagnostics.predictor=constant_velocity"});
+  const PlannerRegistry registry = BuiltinPlannerRegistry();
+  std::unique_ptr<Planner> a = registry.Create("grid", plain);
+  std::unique_ptr<Planner> b = registry.Create("grid", with);
+  a->Reset(SharedScenario());
+  b->Reset(SharedScenario());
+  const PlannerInput input = SharedInput();
+  for (int call = 0; call < 3; ++call) {
+    const Trajectory pa = a->Plan(input), pb = b->Plan(input);
+    ASSERT_EQ(pa.size(), pb.size());
+    for (int k = 0; k < pa.size(); ++k) {
+      EXPECT_EQ(pa.poses[k].x, pb.poses[k].x) << "call " << call << " pose " << k;
+      EXPECT_EQ(pa.poses[k].y, pb.poses[k].y) << "call " << call << " pose " << k;
+    }
+  }
+}
+
 TEST_F(DiagnosticsPlannerTest, BadOptionsNameTheField) {
   ConfigNode bad = CheckpointOverrides("grid");
   bad.ApplyOverrides({"diagnostics.enabled=true", "diagnostics.overlap_times=[1.0, -2.0]"});
@@ -204,6 +227,27 @@ TEST(DiagnosticsReportTest, AfterRowsShowThePairedChange) {
       << table;
   EXPECT_NE(table.find("| x_before | - | 0.1950 |"), std::string::npos) << table;
   EXPECT_TRUE(DiagnosticsReport(rows, {}, {"None", "Grid"}).empty());
+}
+
+// With a baseline, a diagnostic both variants have shows the paired change from the baseline over
+// their common scenarios; the baseline's own column and *_before rows show the mean alone.
+TEST(DiagnosticsReportTest, OtherRowsShowThePairedChangeFromTheBaseline) {
+  std::vector<ExperimentRow> rows;
+  DiagnosticsByKey diagnostics;
+  for (int s = 0; s < 20; ++s) {
+    const std::string id = "s" + std::to_string(s);
+    rows.push_back(Row("None", id, {}));
+    diagnostics[rows.back().Key()] = {{"plan_change_1s_m", 1.0 + 0.1 * s}};
+    if (s == 19) continue;  // the baseline's last scenario has no Warm row
+    rows.push_back(Row("Warm", id, {}));
+    diagnostics[rows.back().Key()] = {{"plan_change_1s_m", 0.2 + 0.1 * s}, {"x_before", 1.0}};
+  }
+  const std::string table = DiagnosticsReport(rows, diagnostics, {"None", "Warm"}, {}, "None");
+  EXPECT_NE(table.find("paired change from None"), std::string::npos) << table;
+  EXPECT_NE(table.find("| plan_change_1s_m | 1.9500 | 1.1000 (-0.8000 [-0.8000, -0.8000] *) |"),
+            std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| x_before | - | 1.0000 |"), std::string::npos) << table;
 }
 
 }  // namespace
