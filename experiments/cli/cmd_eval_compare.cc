@@ -2,8 +2,8 @@
 // result_compare.h from the results.csv of several `g2dp simulate` output folders, the first
 // being the baseline, e.g.
 //
-//   g2dp eval compare runs/hard_unguided runs/hard_sparse_oracle runs/hard_grid \
-//       --labels None,"Sparse (Oracle)",Grid --mode nr
+//   g2dp eval compare runs/hard_unguided runs/hard_sparse_oracle runs/hard_grid
+//       --labels None,"Sparse (Oracle)",Grid --mode nr        (one command line)
 #include <iostream>
 #include <memory>
 #include <stdexcept>

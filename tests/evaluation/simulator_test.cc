@@ -221,7 +221,7 @@ TEST(SimulationLogTest, JsonAndGzipRoundTrip) {
   const Scenario s = testing::StraightScenario(10.0, 30.0, 10.0, 21);
   LogReplayPlanner planner;
   const SimulationLog log = Simulator().Run(s, planner, SimulationMode::kReactive);
-  for (const std::string path : {std::string(::testing::TempDir()) + "/log.json",
+  for (const std::string& path : {std::string(::testing::TempDir()) + "/log.json",
                                  std::string(::testing::TempDir()) + "/log.json.gz"}) {
     WriteSimulationLog(log, path);
     const SimulationLog back = ReadSimulationLog(path);
