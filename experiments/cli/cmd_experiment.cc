@@ -3,6 +3,7 @@
 //
 //   g2dp experiment run experiments/ablations/guidance_modality.yaml [--threads 2] [--shard 1/4]
 //   g2dp experiment merge runs/experiments/guidance_modality            # shards -> one file
+//                                                    (and their diagnostics -> one file beside it)
 //   g2dp experiment report experiments/ablations/guidance_modality.yaml [--failed exclude]
 //   g2dp experiment report FILE.yaml --update README.md   # rewrite the table block in a doc
 //   g2dp experiment report FILE.yaml --check README.md    # exit 1 when the block differs
@@ -68,6 +69,10 @@ void Merge(const MergeArgs& args) {
       args.out.empty() ? (fs::path(args.dir) / "merged.csv.gz").string() : args.out;
   WriteExperimentRows(out, rows);
   std::cout << "merged " << rows.size() << " rows into " << out << "\n";
+  const std::string diagnostics = DiagnosticsBeside(out);
+  const size_t lines = MergeDiagnosticsFiles(args.dir, diagnostics);
+  if (lines > 0)
+    std::cout << "merged " << lines << " diagnostics lines into " << diagnostics << "\n";
 }
 
 struct ReportArgs {

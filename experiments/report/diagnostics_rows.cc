@@ -116,4 +116,14 @@ size_t MergeDiagnosticsFiles(const std::string& dir, const std::string& out) {
   return lines;
 }
 
+std::string DiagnosticsBeside(const std::string& rows_path) {
+  for (const char* ending : {".csv.gz", ".csv"}) {
+    if (EndsWith(rows_path, ending)) {
+      const std::string stem = rows_path.substr(0, rows_path.size() - std::string(ending).size());
+      return stem + ".diagnostics" + ending;
+    }
+  }
+  return rows_path + ".diagnostics.csv.gz";
+}
+
 }  // namespace g2dp

@@ -31,5 +31,9 @@ DiagnosticsByKey ReadDiagnosticsDir(const std::string& dir);
 // compressed), through a temporary file renamed over it. Returns the number of lines written
 // (0: no diagnostics in `dir`, and nothing is written).
 size_t MergeDiagnosticsFiles(const std::string& dir, const std::string& out);
+// The diagnostics file beside a rows file: <stem>.diagnostics.csv[.gz] for <stem>.csv[.gz]
+// (experiments/results/<name>.csv.gz -> <name>.diagnostics.csv.gz); other names get
+// ".diagnostics.csv.gz" appended.
+std::string DiagnosticsBeside(const std::string& rows_path);
 
 }  // namespace g2dp

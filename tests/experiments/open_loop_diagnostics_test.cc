@@ -211,6 +211,13 @@ TEST(DiagnosticsRowsTest, ShardFilesMergeIntoOneCompressedFile) {
   EXPECT_FALSE(std::filesystem::exists(merged + "2"));
 }
 
+TEST(DiagnosticsRowsTest, TheDiagnosticsFileSitsBesideTheRowsFile) {
+  EXPECT_EQ(DiagnosticsBeside("experiments/results/a.csv.gz"),
+            "experiments/results/a.diagnostics.csv.gz");
+  EXPECT_EQ(DiagnosticsBeside("runs/x/merged.csv"), "runs/x/merged.diagnostics.csv");
+  EXPECT_EQ(DiagnosticsBeside("rows"), "rows.diagnostics.csv.gz");
+}
+
 TEST(DiagnosticsReportTest, AfterRowsShowThePairedChange) {
   std::vector<ExperimentRow> rows;
   DiagnosticsByKey diagnostics;
