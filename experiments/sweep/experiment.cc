@@ -102,8 +102,17 @@ Experiment ParseExperiment(const ConfigNode& node) {
   if (node.Has("stride")) e.stride = config_internal::ReadScalar<int>(node, "stride");
   if (e.stride < 1) throw ConfigError(node.Where("stride") + " must be >= 1");
   e.simulator_overrides = ReadOverrides(node, "simulator");
-  if (node.Has("diagnostics"))
-    e.diagnostics = config_internal::ReadScalar<bool>(node, "diagnostics");
+  if (node.Has("diagnostics")) {
+    const std::string level = config_internal::ReadScalar<std::string>(node, "diagnostics");
+    if (level == "true") {
+      e.diagnostics = Experiment::Diagnostics::kAll;
+    } else if (level == "closed_loop") {
+      e.diagnostics = Experiment::Diagnostics::kClosedLoop;
+    } else if (level != "false") {
+      throw ConfigError(node.Where("diagnostics") + " must be true, false or closed_loop, got '" +
+                        level + "'");
+    }
+  }
   const YAML::Node variants = node.yaml()["variants"];
   if (!variants.IsSequence() || variants.size() == 0) {
     throw ConfigError(node.Where("variants") + " must be a non-empty list");

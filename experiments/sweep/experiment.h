@@ -10,11 +10,11 @@
 //   limit: 0                    # only the first N scenarios of each suite (0: all)
 //   stride: 1                   # every k-th scenario (5: a stratified fifth of a suite)
 //   simulator: {}               # SimulatorOptions overrides
-//   diagnostics: false          # true: open-loop diagnostics of every guided-planner variant
-//                               # (experiments/assembly/open_loop_diagnostics.h) and the
-//                               # plan-to-plan change of every variant
-//                               # (evaluation/plan_consistency.h), written to diagnostics.csv
-//                               # beside the rows
+//   diagnostics: false          # closed_loop: the plan-to-plan change of every variant
+//                               # (evaluation/plan_consistency.h); true: that and the open-loop
+//                               # diagnostics of every guided-planner variant (experiments/
+//                               # assembly/open_loop_diagnostics.h: a second, unguided sampling
+//                               # and an occupancy prediction per call); to diagnostics.csv
 //   variants:
 //     - {label: None, planner: unguided}
 //     - {label: Sparse (Oracle), planner: sparse_oracle}
@@ -55,7 +55,11 @@ struct Experiment {
   int limit = 0;
   int stride = 1;
   std::vector<std::string> simulator_overrides;
-  bool diagnostics = false;  // open-loop diagnostics of every guided-planner variant
+  // What diagnostics.csv records: nothing, the plan-to-plan change, or that and the open-loop
+  // diagnostics of the guided-planner variants.
+  enum class Diagnostics { kNone, kClosedLoop, kAll };
+  Diagnostics diagnostics = Diagnostics::kNone;
+  bool records_diagnostics() const { return diagnostics != Diagnostics::kNone; }
 
   const ExperimentVariant& Variant(const std::string& label) const;  // throws naming the label
   std::vector<std::string> Labels() const;                           // the variants', in order

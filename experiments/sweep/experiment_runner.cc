@@ -66,8 +66,9 @@ ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const s
   return row;
 }
 
-// The closed-loop diagnostics every variant gets with `diagnostics: true`: the plan-to-plan change
-// 1 s ahead (evaluation/plan_consistency.h), median and p90 over the scenario's calls.
+// The closed-loop diagnostics every variant gets with `diagnostics: true | closed_loop`: the
+// plan-to-plan change 1 s ahead (evaluation/plan_consistency.h), median and p90 over the scenario's
+// calls.
 void AddClosedLoopDiagnostics(const SimulationLog& log, std::map<std::string, double>* out) {
   const PlanChange change = MeasurePlanChange(log, 1.0);
   if (change.pairs == 0) return;
@@ -96,7 +97,7 @@ std::unique_ptr<Planner> MakeJobPlanner(const Experiment& experiment, const Expe
   ConfigNode planner = ConfigNode::FromString(
       "{}", experiment.source + ": variant '" + variant.label + "' overrides");
   std::vector<std::string> overrides = JobPlannerOverrides(variant, job.seed);
-  if (experiment.diagnostics && IsGuidedPlanner(variant.planner)) {
+  if (experiment.diagnostics == Experiment::Diagnostics::kAll && IsGuidedPlanner(variant.planner)) {
     overrides.push_back("diagnostics.enabled=true");
   }
   planner.ApplyOverrides(overrides);
@@ -134,7 +135,7 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
     row.row.scores = result.scores;
     row.row.planner_ms = 1e3 * result.log.MeanPlannerSeconds();
     row.diagnostics = DiagnosticsOf(*planner);
-    if (experiment.diagnostics) AddClosedLoopDiagnostics(result.log, &row.diagnostics);
+    if (experiment.records_diagnostics()) AddClosedLoopDiagnostics(result.log, &row.diagnostics);
     row.row.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return row;
@@ -218,7 +219,7 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
   }
   LineAppender rows(summary.rows_path);
   std::unique_ptr<LineAppender> diagnostics;
-  if (experiment.diagnostics) {
+  if (experiment.records_diagnostics()) {
     const std::string path = DiagnosticsPath(options.out_dir, options.shard);
     RepairTornLastLine(path);
     if (!fs::exists(path) || fs::file_size(path) == 0) {

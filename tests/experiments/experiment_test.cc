@@ -14,6 +14,7 @@
 #include <fstream>
 #include <thread>
 
+#include "experiments/report/diagnostics_rows.h"
 #include "experiments/report/experiment_report.h"
 #include "experiments/sweep/experiment_runner.h"
 #include "scenarios/scenario_io.h"
@@ -92,6 +93,9 @@ TEST_F(ExperimentTest, FileErrorsNameTheField) {
             std::string::npos);
   EXPECT_NE(error("name: x\nsuites: [val]\nvariants: [{planer: idm}]\n").find("planer"),
             std::string::npos);
+  EXPECT_NE(error(base + "diagnostics: open_loop\n")
+                .find("'diagnostics' must be true, false or closed_loop, got 'open_loop'"),
+            std::string::npos);
   EXPECT_EQ(error(base), "");
   const Experiment e = ParseExperiment(ConfigNode::FromString(
       "name: x\nsuites: [val]\nvariants: [{planner: grid, refiner: pdm, overrides: "
@@ -101,6 +105,26 @@ TEST_F(ExperimentTest, FileErrorsNameTheField) {
   ASSERT_EQ(e.variants[0].overrides.size(), 2u);
   EXPECT_EQ(e.variants[0].overrides[0], "guidance.scale=2.0");
   EXPECT_EQ(e.variants[0].overrides[1], "guidance.window=[6, 9]");
+}
+
+// diagnostics: closed_loop records the plan-to-plan change of every row, and nothing else.
+TEST_F(ExperimentTest, ClosedLoopDiagnosticsRecordThePlanChangeOfEveryRow) {
+  Experiment e = Tiny();
+  e.diagnostics = Experiment::Diagnostics::kClosedLoop;
+  RunOptions options;
+  options.out_dir = (dir_ / "closed_loop").string();
+  options.interactive = 0;
+  const RunSummary s = RunExperiment(e, options);
+  const auto rows = ReadExperimentRows(s.rows_path);
+  const DiagnosticsByKey diagnostics = ReadDiagnosticsDir(options.out_dir);
+  ASSERT_EQ(rows.size(), 18u);
+  for (const ExperimentRow& row : rows) {
+    const auto it = diagnostics.find(row.Key());
+    ASSERT_NE(it, diagnostics.end()) << row.Key();
+    EXPECT_EQ(it->second.size(), 2u);
+    EXPECT_GE(it->second.at("plan_change_1s_p90_m"), it->second.at("plan_change_1s_m"));
+    EXPECT_LT(it->second.at("plan_change_1s_m"), 0.5) << row.Key();  // IDM and CV keep their plan
+  }
 }
 
 TEST_F(ExperimentTest, ShardsPartitionTheJobs) {
