@@ -5,6 +5,7 @@
 //   g2dp experiment merge runs/experiments/guidance_modality            # shards -> one file
 //                                                    (and their diagnostics -> one file beside it)
 //   g2dp experiment report experiments/ablations/guidance_modality.yaml [--failed exclude]
+//   g2dp experiment report FILE.yaml --baseline "G2DP unguided"   # deltas against another variant
 //   g2dp experiment report FILE.yaml --update README.md   # rewrite the table block in a doc
 //   g2dp experiment report FILE.yaml --check README.md    # exit 1 when the block differs
 //   g2dp experiment slurm FILE.yaml --shards 8            # sbatch array + dependent merge job
@@ -13,6 +14,7 @@
 // committed rows of an experiment are experiments/results/<name>.csv.gz (merge --out), which
 // `report` reads by default when present. A doc embeds a report between the lines
 // `<!-- experiment: <name> -->` and `<!-- /experiment: <name> -->`.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -76,7 +78,7 @@ void Merge(const MergeArgs& args) {
 }
 
 struct ReportArgs {
-  std::string file, rows, failed = "zero", update, check;
+  std::string file, rows, failed = "zero", update, check, baseline;
 };
 
 std::string Report(const ReportArgs& args, const Experiment& e) {
@@ -109,7 +111,22 @@ std::string ReadText(const std::string& path) {
 }
 
 int ReportCommand(const ReportArgs& args) {
-  const Experiment e = ReadExperiment(args.file);
+  Experiment e = ReadExperiment(args.file);
+  if (!args.baseline.empty()) {
+    if (!args.update.empty() || !args.check.empty()) {
+      throw std::invalid_argument(
+          "--baseline cannot be combined with --update or --check: doc blocks use the file's "
+          "baseline");
+    }
+    const std::vector<std::string> labels = e.Labels();
+    if (std::find(labels.begin(), labels.end(), args.baseline) == labels.end()) {
+      std::string known;
+      for (const std::string& label : labels) known += (known.empty() ? "'" : ", '") + label + "'";
+      throw std::invalid_argument("--baseline: experiment " + e.name + " has no variant '" +
+                                  args.baseline + "' (variants: " + known + ")");
+    }
+    e.baseline = args.baseline;
+  }
   const std::string report = Report(args, e);
   if (!args.check.empty()) {
     const std::string text = ReadText(args.check);
@@ -199,6 +216,8 @@ void AddExperimentCommands(CLI::App& app) {
       ->check(CLI::IsMember({"zero", "exclude"}));
   cmd->add_option("--update", report->update, "rewrite the experiment's block in this doc");
   cmd->add_option("--check", report->check, "exit 1 when the doc's block differs");
+  cmd->add_option("--baseline", report->baseline,
+                  "take the deltas against this variant instead of the file's baseline");
   cmd->callback([report] {
     const int code = ReportCommand(*report);
     if (code != 0) throw CLI::RuntimeError(code);
