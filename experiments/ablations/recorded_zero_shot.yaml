@@ -1,0 +1,21 @@
+# Zero-shot on recorded traffic (issue 21; docs/recorded_data.md): the baselines and the learned
+# planner, trained on the procedural suites only, on the TAF-BW and NGSIM suites that
+# `g2dp scenarios import --preset tafbw|ngsim` builds, NR and R, against IDM with paired
+# intervals. "shared noise" is temporally consistent sampling (diffusion.noise: per_scenario),
+# chosen on `tune` by temporal_consistency.yaml (the largest cut of the plan-to-plan change, no
+# score difference there); these suites only report it. The diagnostics add the plan-to-plan
+# change 1 s ahead of every variant (evaluation/plan_consistency.h).
+name: recorded_zero_shot
+description: baselines and G2DP (per-call and shared noise, unguided and grid) on tafbw and ngsim
+suites: [tafbw, ngsim]
+modes: [nr, r]
+diagnostics: closed_loop
+baseline: IDM
+variants:
+  - {label: IDM, planner: idm}
+  - {label: Log replay, planner: log_replay}
+  - {label: Constant velocity, planner: constant_velocity}
+  - {label: G2DP unguided, planner: unguided}
+  - {label: G2DP unguided shared noise, planner: unguided, overrides: {diffusion.noise: per_scenario}}
+  - {label: G2DP grid, planner: grid}
+  - {label: G2DP grid shared noise, planner: grid, overrides: {diffusion.noise: per_scenario}}
