@@ -19,8 +19,8 @@ guidance:
   # lambda: 5, not the paper's 0.5. In g2dp's normalised state space (positions / 20 m) with psi
   # in [0, 1], lambda sigma_t^2 / alpha_t grad E moves the sample by centimetres at 0.5. With the
   # shipped denoiser (epoch 4) and U-Net cost volume on the full `hard` suite (NR) no lambda of
-  # 5, 10 and 20 improved on unguided, and 5 was the least harmful (the runs and their scores:
-  # docs/guidance.md, "Results and the choice of lambda").
+  # 5, 10 and 20 improved on unguided, and 5 was the least harmful (docs/guidance.md, "The
+  # choice of lambda"; the shipped planner against unguided on `hard`: "... the report").
   # The dagger model's lambda is unmeasured; it follows grid.yaml.
   scale: 5.0
   window: [7, 8]
