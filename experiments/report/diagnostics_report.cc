@@ -49,7 +49,8 @@ void Paired(const UnitDiagnostics& a, const std::string& a_name, const UnitDiagn
 }
 
 // The cell of `name` for one variant: its mean; for *_after the paired change from *_before, for
-// other diagnostics the paired change from the baseline variant (`baseline` null: none).
+// other diagnostics but the call count the paired change from the baseline variant (`baseline`
+// null: none).
 std::string Cell(const UnitDiagnostics& units, const UnitDiagnostics* baseline,
                  const std::string& name, const BootstrapOptions& bootstrap) {
   std::vector<double> values;
@@ -64,7 +65,7 @@ std::string Cell(const UnitDiagnostics& units, const UnitDiagnostics* baseline,
   std::vector<double> from, to;
   if (EndsWith(name, "_after")) {
     Paired(units, name.substr(0, name.size() - 6) + "_before", units, name, &from, &to);
-  } else if (baseline != nullptr && !EndsWith(name, "_before")) {
+  } else if (baseline != nullptr && !EndsWith(name, "_before") && name != "calls") {
     Paired(*baseline, name, units, name, &from, &to);
   }
   if (!from.empty()) cell += DeltaText(PairedBootstrapDelta(from, to, bootstrap));

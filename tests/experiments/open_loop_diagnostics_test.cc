@@ -237,17 +237,19 @@ TEST(DiagnosticsReportTest, AfterRowsShowThePairedChange) {
 }
 
 // With a baseline, a diagnostic both variants have shows the paired change from the baseline over
-// their common scenarios; the baseline's own column and *_before rows show the mean alone.
+// their common scenarios; the baseline's own column, *_before rows and the call count show the
+// mean alone.
 TEST(DiagnosticsReportTest, OtherRowsShowThePairedChangeFromTheBaseline) {
   std::vector<ExperimentRow> rows;
   DiagnosticsByKey diagnostics;
   for (int s = 0; s < 20; ++s) {
     const std::string id = "s" + std::to_string(s);
     rows.push_back(Row("None", id, {}));
-    diagnostics[rows.back().Key()] = {{"plan_change_1s_m", 1.0 + 0.1 * s}};
+    diagnostics[rows.back().Key()] = {{"plan_change_1s_m", 1.0 + 0.1 * s}, {"calls", 150.0}};
     if (s == 19) continue;  // the baseline's last scenario has no Warm row
     rows.push_back(Row("Warm", id, {}));
-    diagnostics[rows.back().Key()] = {{"plan_change_1s_m", 0.2 + 0.1 * s}, {"x_before", 1.0}};
+    diagnostics[rows.back().Key()] = {
+        {"plan_change_1s_m", 0.2 + 0.1 * s}, {"x_before", 1.0}, {"calls", 150.0}};
   }
   const std::string table = DiagnosticsReport(rows, diagnostics, {"None", "Warm"}, {}, "None");
   EXPECT_NE(table.find("paired change from None"), std::string::npos) << table;
@@ -255,6 +257,7 @@ TEST(DiagnosticsReportTest, OtherRowsShowThePairedChangeFromTheBaseline) {
             std::string::npos)
       << table;
   EXPECT_NE(table.find("| x_before | - | 1.0000 |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| calls | 150.0000 | 150.0000 |"), std::string::npos) << table;
 }
 
 }  // namespace
