@@ -1,0 +1,17 @@
+# The two shipped denoisers side by side, unguided and grid-guided, on `tune` (every fourth
+# scene), NR and R: G2DP (2 s neighbour histories, checkpoints/denoiser_g2dp) against G2DP-dagger
+# (current neighbour states only, checkpoints/denoiser_dagger), the paper's two models. The
+# checkpoints' READMEs name their training runs; they differ in schedule as well as in inputs
+# until both are trained by the same config.
+name: denoiser_models
+description: G2DP against G2DP-dagger, unguided and grid, tune NR and R
+suites: [tune]
+modes: [nr, r]
+stride: 4
+diagnostics: closed_loop
+baseline: G2DP unguided
+variants:
+  - {label: G2DP unguided, planner: unguided}
+  - {label: G2DP-dagger unguided, planner: unguided, overrides: {model: dagger}}
+  - {label: G2DP grid, planner: grid}
+  - {label: G2DP-dagger grid, planner: grid_dagger}
