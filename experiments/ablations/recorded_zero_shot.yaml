@@ -4,9 +4,11 @@
 # intervals. "shared noise" is temporally consistent sampling (diffusion.noise: per_scenario),
 # chosen on `tune` by temporal_consistency.yaml (the largest cut of the plan-to-plan change, no
 # score difference there); these suites only report it. The diagnostics add the plan-to-plan
-# change 1 s ahead of every variant (evaluation/plan_consistency.h).
+# change 1 s ahead of every variant (evaluation/plan_consistency.h). G2DP-dagger (current
+# neighbour states only, checkpoints/denoiser_dagger) tests whether the recorded neighbours'
+# histories are what the G2DP model fails on.
 name: recorded_zero_shot
-description: baselines and G2DP (per-call and shared noise, unguided and grid) on tafbw and ngsim
+description: baselines, G2DP and G2DP-dagger (per-call and shared noise, unguided and grid) on tafbw and ngsim
 suites: [tafbw, ngsim]
 modes: [nr, r]
 diagnostics: closed_loop
@@ -19,3 +21,6 @@ variants:
   - {label: G2DP unguided shared noise, planner: unguided, overrides: {diffusion.noise: per_scenario}}
   - {label: G2DP grid, planner: grid}
   - {label: G2DP grid shared noise, planner: grid, overrides: {diffusion.noise: per_scenario}}
+  - {label: G2DP-dagger unguided, planner: unguided, overrides: {model: dagger}}
+  - {label: G2DP-dagger unguided shared noise, planner: unguided, overrides: {model: dagger, diffusion.noise: per_scenario}}
+  - {label: G2DP-dagger grid, planner: grid_dagger}
