@@ -91,6 +91,17 @@ TEST(DiffusionPlannerTest, PlansFromTheCurrentPoseDeterministically) {
   EXPECT_EQ(a.poses.back().x, b.poses.back().x);
 }
 
+// A planner with random weights, so that samples depend on the noise.
+std::unique_ptr<DiffusionPlanner> RandomPlanner(const DiffusionPlannerOptions& options) {
+  DenoiserNet net(TinyNet());
+  torch::manual_seed(3);
+  {
+    torch::NoGradGuard no_grad;
+    for (torch::Tensor& p : net->parameters()) p.normal_(0.0, 0.2);
+  }
+  return std::make_unique<DiffusionPlanner>(options, std::make_unique<NetworkDenoiser>(net));
+}
+
 // Never corrects; the energy of a sample is minus the normalised y of its last pose.
 class PreferLeftHook : public SamplerHook {
  public:
@@ -115,13 +126,8 @@ TEST(DiffusionPlannerTest, LowestEnergySelectsByTheFinalSamplesEnergy) {
   DiffusionPlannerOptions options;
   options.num_samples = 6;
   options.select = "lowest_energy";
-  DenoiserNet net(TinyNet());
-  torch::manual_seed(3);
-  {
-    torch::NoGradGuard no_grad;
-    for (torch::Tensor& p : net->parameters()) p.normal_(0.0, 0.2);  // samples that differ
-  }
-  DiffusionPlanner planner(options, std::make_unique<NetworkDenoiser>(net));
+  std::unique_ptr<DiffusionPlanner> random = RandomPlanner(options);  // samples that differ
+  DiffusionPlanner& planner = *random;
   PreferLeftHook hook;
   planner.SetHookProvider([&hook](const PlannerInput&) { return &hook; });
   planner.Reset(s);
@@ -148,17 +154,6 @@ TEST(DiffusionPlannerTest, ConfigErrorsNameTheField) {
   EXPECT_NE(error.find("select"), std::string::npos);
   EXPECT_THROW(MakeDiffusionPlanner(ConfigNode::FromString("num_sample: 2")), ConfigError);
   EXPECT_THROW(MakeDiffusionPlanner(ConfigNode::FromString("num_samples: 2")), std::runtime_error);
-}
-
-// A planner with random weights, so that samples depend on the noise.
-std::unique_ptr<DiffusionPlanner> RandomPlanner(const DiffusionPlannerOptions& options) {
-  DenoiserNet net(TinyNet());
-  torch::manual_seed(3);
-  {
-    torch::NoGradGuard no_grad;
-    for (torch::Tensor& p : net->parameters()) p.normal_(0.0, 0.2);
-  }
-  return std::make_unique<DiffusionPlanner>(options, std::make_unique<NetworkDenoiser>(net));
 }
 
 // per_scenario: one noise draw for every call of a scenario, so the same input at another frame

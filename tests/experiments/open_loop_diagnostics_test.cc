@@ -87,27 +87,35 @@ class DiagnosticsPlannerTest : public ::testing::Test {
   void SetUp() override { guided_testing::UseSourceGuidanceConfigs(); }
 };
 
-// Diagnostics sample each call a second time with the hook off; the plan itself must not change.
-TEST_F(DiagnosticsPlannerTest, SamePlanAndTheDiagnosticsOfEveryCall) {
-  ConfigNode plain = CheckpointOverrides("grid");
-  plain.ApplyOverrides({"occupancy=oracle", "guidance.scale=50"});
-  ConfigNode with = CheckpointOverrides("grid");  // a copy of `plain` would share its YAML
-  with.ApplyOverrides({"occupancy=oracle", "guidance.scale=50", "diagnostics.enabled=true",
-                       "diagnostics.predictor=constant_velocity"});
-  const PlannerRegistry registry = BuiltinPlannerRegistry();
-  std::unique_ptr<Planner> a = registry.Create("grid", plain);
-  std::unique_ptr<Planner> b = registry.Create("grid", with);
-  a->Reset(SharedScenario());
-  b->Reset(SharedScenario());
+// The grid planner with oracle occupancy, lambda 50 and `overrides`, reset on the shared scene.
+std::unique_ptr<Planner> OracleGrid(const std::vector<std::string>& overrides) {
+  ConfigNode config = CheckpointOverrides("grid");  // a fresh node: copies would share YAML
+  config.ApplyOverrides({"occupancy=oracle", "guidance.scale=50"});
+  config.ApplyOverrides(overrides);
+  std::unique_ptr<Planner> planner = BuiltinPlannerRegistry().Create("grid", config);
+  planner->Reset(SharedScenario());
+  return planner;
+}
+
+// Plans `calls` times with both planners on the shared input; the positions must be identical.
+void ExpectSamePlans(Planner& a, Planner& b, int calls) {
   const PlannerInput input = SharedInput();
-  for (int call = 0; call < 2; ++call) {
-    const Trajectory pa = a->Plan(input), pb = b->Plan(input);
+  for (int call = 0; call < calls; ++call) {
+    const Trajectory pa = a.Plan(input), pb = b.Plan(input);
     ASSERT_EQ(pa.size(), pb.size());
     for (int k = 0; k < pa.size(); ++k) {
-      EXPECT_EQ(pa.poses[k].x, pb.poses[k].x);
-      EXPECT_EQ(pa.poses[k].y, pb.poses[k].y);
+      EXPECT_EQ(pa.poses[k].x, pb.poses[k].x) << "call " << call << " pose " << k;
+      EXPECT_EQ(pa.poses[k].y, pb.poses[k].y) << "call " << call << " pose " << k;
     }
   }
+}
+
+// Diagnostics sample each call a second time with the hook off; the plan itself must not change.
+TEST_F(DiagnosticsPlannerTest, SamePlanAndTheDiagnosticsOfEveryCall) {
+  std::unique_ptr<Planner> a = OracleGrid({});
+  std::unique_ptr<Planner> b =
+      OracleGrid({"diagnostics.enabled=true", "diagnostics.predictor=constant_velocity"});
+  ExpectSamePlans(*a, *b, 2);
   const auto& source = dynamic_cast<const DiagnosticsSource&>(*b);
   const std::map<std::string, double> d = source.ScenarioDiagnostics();
   EXPECT_EQ(d.at("calls"), 2.0);
@@ -127,25 +135,10 @@ TEST_F(DiagnosticsPlannerTest, SamePlanAndTheDiagnosticsOfEveryCall) {
 
 // With a warm start the probe call (hook off) must not move the plan the next call starts from.
 TEST_F(DiagnosticsPlannerTest, TheProbeCallKeepsTheWarmStart) {
-  ConfigNode plain = CheckpointOverrides("grid");
-  plain.ApplyOverrides({"occupancy=oracle", "guidance.scale=50", "diffusion.warm_start.t=0.5"});
-  ConfigNode with = CheckpointOverrides("grid");
-  with.ApplyOverrides({"occupancy=oracle", "guidance.scale=50", "diffusion.warm_start.t=0.5",
-                       "diagnostics.enabled=true", "diagnostics.predictor=constant_velocity"});
-  const PlannerRegistry registry = BuiltinPlannerRegistry();
-  std::unique_ptr<Planner> a = registry.Create("grid", plain);
-  std::unique_ptr<Planner> b = registry.Create("grid", with);
-  a->Reset(SharedScenario());
-  b->Reset(SharedScenario());
-  const PlannerInput input = SharedInput();
-  for (int call = 0; call < 3; ++call) {
-    const Trajectory pa = a->Plan(input), pb = b->Plan(input);
-    ASSERT_EQ(pa.size(), pb.size());
-    for (int k = 0; k < pa.size(); ++k) {
-      EXPECT_EQ(pa.poses[k].x, pb.poses[k].x) << "call " << call << " pose " << k;
-      EXPECT_EQ(pa.poses[k].y, pb.poses[k].y) << "call " << call << " pose " << k;
-    }
-  }
+  std::unique_ptr<Planner> a = OracleGrid({"diffusion.warm_start.t=0.5"});
+  std::unique_ptr<Planner> b = OracleGrid({"diffusion.warm_start.t=0.5", "diagnostics.enabled=true",
+                                           "diagnostics.predictor=constant_velocity"});
+  ExpectSamePlans(*a, *b, 3);
 }
 
 TEST_F(DiagnosticsPlannerTest, BadOptionsNameTheField) {
