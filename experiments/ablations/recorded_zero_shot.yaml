@@ -6,12 +6,14 @@
 # score difference there); these suites only report it. The diagnostics add the plan-to-plan
 # change 1 s ahead of every variant (evaluation/plan_consistency.h). G2DP-dagger (current
 # neighbour states only, checkpoints/denoiser_dagger) tests whether the recorded neighbours'
-# histories are what the G2DP model fails on.
+# histories are what the G2DP model fails on. The failure counts (scenes below 1 on each metric)
+# are what docs/recorded_data.md's failure analysis reads.
 name: recorded_zero_shot
 description: baselines, G2DP and G2DP-dagger (per-call and shared noise, unguided and grid) on tafbw and ngsim
 suites: [tafbw, ngsim]
 modes: [nr, r]
 diagnostics: closed_loop
+failure_counts: true
 baseline: IDM
 variants:
   - {label: IDM, planner: idm}

@@ -9,7 +9,8 @@
 // and their ratios. BM_GridEndToEnd times the grid-guided call with its cost volume built per call
 // as in closed loop (U-Net prediction, route map, fusion; cost_volume.refresh_calls the Arg) over
 // consecutive logged frames. Run from the repository root (configs and data/suites/val are read
-// relative to it; G2DP_BENCH_SCENARIO names another scenario file).
+// relative to it; G2DP_BENCH_SCENARIO names another scenario file, G2DP_BENCH_MODEL another
+// denoiser config, e.g. experiments/configs/denoiser_dp_size.yaml).
 #include <benchmark/benchmark.h>
 #include <time.h>
 #include <torch/torch.h>
@@ -49,8 +50,10 @@ struct PlanFixture {
     scenario = ReadScenario(
         file != nullptr ? file : "data/suites/val/val_near_multiple_vehicles_0000.json.gz");
     input = LogPlannerInput(scenario, scenario.start_frame() + 20);
+    const char* model = std::getenv("G2DP_BENCH_MODEL");
     net = DenoiserNet(ReadOptions<DenoiserNetOptions>(
-        ConfigNode::FromFile("experiments/configs/denoiser.yaml").Child("model")));
+        ConfigNode::FromFile(model != nullptr ? model : "experiments/configs/denoiser.yaml")
+            .Child("model")));
     torch::manual_seed(1);
     torch::NoGradGuard no_grad;
     for (torch::Tensor& p : net->parameters()) p.normal_(0.0, 0.05);  // trained-like, non-zero

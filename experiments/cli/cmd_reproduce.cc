@@ -92,6 +92,13 @@ std::string ReadText(const std::string& path) {
   return text.str();
 }
 
+// The report options a doc block of `e` uses (those of `g2dp experiment report` by default).
+ReportOptions ReportOptionsOf(const Experiment& e) {
+  ReportOptions options;
+  options.failure_counts = e.failure_counts;
+  return options;
+}
+
 // Rewrites every `<!-- experiment: name -->` block of the docs whose experiment has rows in
 // `results`; returns the blocks rewritten.
 int UpdateDocs(const std::vector<Experiment>& experiments, const std::string& results) {
@@ -108,7 +115,7 @@ int UpdateDocs(const std::vector<Experiment>& experiments, const std::string& re
       const std::vector<ExperimentRow> rows =
           ReadExperimentRows(results + "/" + e.name + ".csv.gz");
       const std::string table =
-          ExperimentReport(rows, e.Labels(), e.baseline) +
+          ExperimentReport(rows, e.Labels(), e.baseline, ReportOptionsOf(e)) +
           DiagnosticsReport(rows, ReadDiagnostics(results + "/" + e.name + ".diagnostics.csv.gz"),
                             e.Labels(), {}, e.baseline);
       text = WithExperimentBlock(text, e.name, table, doc);
@@ -144,7 +151,7 @@ void Reproduce(const ReproduceArgs& args) {
                     fs::copy_options::overwrite_existing);
     }
     std::cout << "## " << e.name << " (" << e.description << ")\n\n"
-              << ExperimentReport(rows, e.Labels(), e.baseline);
+              << ExperimentReport(rows, e.Labels(), e.baseline, ReportOptionsOf(e));
     timing << "| " << e.name << " | " << s.jobs << " | " << s.ran << " | " << s.failed << " | "
            << Progress::Clock(s.wall_s) << " |\n";
     done.push_back(e);

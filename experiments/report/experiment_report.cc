@@ -123,6 +123,35 @@ void MetricTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
   }
 }
 
+// Units of each variant on which each metric is below 1, and those that score 0 (failed runs
+// count as 0 under kCountAsZero).
+void FailureCountTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
+                       const std::vector<std::string>& order, const std::string& suite,
+                       const std::string& mode, const ReportOptions& options) {
+  out << "Scenes below 1 on each metric:\n\n| Variant | N |";
+  for (const MetricField& m : kMetricFields) out << " " << m.name << " |";
+  out << " score 0 |\n|---|---:|";
+  for (size_t k = 0; k <= kMetricFields.size(); ++k) out << "---:|";
+  out << "\n";
+  auto below = [](const UnitValues& v, double bound) {
+    return std::count_if(v.values.begin(), v.values.end(), [&](double x) { return x < bound; });
+  };
+  for (const std::string& variant : order) {
+    const UnitValues score = ValuesOf(rows, variant, suite, mode, "score", options.failures);
+    out << "| " << variant << " | " << score.values.size() << " |";
+    if (score.values.empty()) {
+      for (size_t k = 0; k <= kMetricFields.size(); ++k) out << " - |";
+      out << "\n";
+      continue;
+    }
+    for (const MetricField& m : kMetricFields) {
+      out << " " << below(ValuesOf(rows, variant, suite, mode, m.name, options.failures), 1.0)
+          << " |";
+    }
+    out << " " << below(score, 1e-12) << " |\n";
+  }
+}
+
 }  // namespace
 
 const char* FailurePolicyToString(FailurePolicy policy) {
@@ -176,6 +205,10 @@ std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
     out << "\n";
     MetricTable(out, rows, order, baseline, suite, mode, options);
     out << "\n";
+    if (options.failure_counts) {
+      FailureCountTable(out, rows, order, suite, mode, options);
+      out << "\n";
+    }
   }
   return out.str();
 }

@@ -4,6 +4,9 @@
 //   score table:  | Variant | N | failed | score [95 % CI] | delta to the baseline [paired 95 % CI]
 //   | metric table: | Variant | <metric> ... |  cells "value [CI]", and for the other variants also
 //                 "delta [paired CI]"; " *" marks a delta whose interval excludes 0.
+//   failure counts (ReportOptions::failure_counts): | Variant | N | <metric> ... | score 0 |, the
+//                 units on which each metric of kMetricFields is below 1 (a multiplier or a
+//                 weighted metric not fully met) and the units that score 0.
 //
 // Units: a (scenario, seed) pair. Every statistic is x 100 (the nuPlan score convention). A
 // variant is compared with the baseline on the units both have, so a delta is a paired difference
@@ -31,6 +34,7 @@ struct ReportOptions {
   std::vector<std::string> metrics = {"no_at_fault_collisions", "drivable_area_compliance",
                                       "ttc_within_bound",       "progress_along_route",
                                       "making_progress",        "comfort"};
+  bool failure_counts = false;  // add the failure-count table of each (suite, mode)
 };
 
 // One variant's value of `column` (score or a metric) on each unit, and the units' keys.

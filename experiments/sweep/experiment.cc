@@ -81,7 +81,7 @@ std::vector<std::string> Experiment::Labels() const {
 
 Experiment ParseExperiment(const ConfigNode& node) {
   RequireKnownKeys(node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit",
-                          "stride", "simulator", "diagnostics", "variants"});
+                          "stride", "simulator", "diagnostics", "failure_counts", "variants"});
   Experiment e;
   e.source = node.source();
   if (!node.Has("name")) throw ConfigError(node.Where("name") + " is missing");
@@ -112,6 +112,9 @@ Experiment ParseExperiment(const ConfigNode& node) {
       throw ConfigError(node.Where("diagnostics") + " must be true, false or closed_loop, got '" +
                         level + "'");
     }
+  }
+  if (node.Has("failure_counts")) {
+    e.failure_counts = config_internal::ReadScalar<bool>(node, "failure_counts");
   }
   const YAML::Node variants = node.yaml()["variants"];
   if (!variants.IsSequence() || variants.size() == 0) {

@@ -15,6 +15,7 @@
 //                               # diagnostics of every guided-planner variant (experiments/
 //                               # assembly/open_loop_diagnostics.h: a second, unguided sampling
 //                               # and an occupancy prediction per call); to diagnostics.csv
+//   failure_counts: false       # the report adds the scenes below 1 on each metric per variant
 //   variants:
 //     - {label: None, planner: unguided}
 //     - {label: Sparse (Oracle), planner: sparse_oracle}
@@ -60,6 +61,7 @@ struct Experiment {
   enum class Diagnostics { kNone, kClosedLoop, kAll };
   Diagnostics diagnostics = Diagnostics::kNone;
   bool records_diagnostics() const { return diagnostics != Diagnostics::kNone; }
+  bool failure_counts = false;  // the report's failure-count tables (experiment_report.h)
 
   const ExperimentVariant& Variant(const std::string& label) const;  // throws naming the label
   std::vector<std::string> Labels() const;                           // the variants', in order

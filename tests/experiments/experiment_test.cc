@@ -96,7 +96,10 @@ TEST_F(ExperimentTest, FileErrorsNameTheField) {
   EXPECT_NE(error(base + "diagnostics: open_loop\n")
                 .find("'diagnostics' must be true, false or closed_loop, got 'open_loop'"),
             std::string::npos);
+  EXPECT_NE(error(base + "failure_counts: some\n").find("'failure_counts'"), std::string::npos);
   EXPECT_EQ(error(base), "");
+  EXPECT_TRUE(
+      ParseExperiment(ConfigNode::FromString(base + "failure_counts: true\n")).failure_counts);
   const Experiment e = ParseExperiment(ConfigNode::FromString(
       "name: x\nsuites: [val]\nvariants: [{planner: grid, refiner: pdm, overrides: "
       "{guidance.scale: 2.0, guidance.window: [6, 9]}}]\n"));

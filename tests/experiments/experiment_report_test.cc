@@ -1,0 +1,65 @@
+// The failure-count table of an experiment report: a known answer on hand-made rows (a metric
+// below 1 counts, a failed run counts on every metric under the default policy and on none when
+// excluded, a missing variant is listed), and the table appears only when asked for.
+#include "experiments/report/experiment_report.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+namespace g2dp {
+namespace {
+
+ExperimentRow Row(const std::string& variant, const std::string& scenario) {
+  ExperimentRow r;
+  r.variant = variant;
+  r.suite = "s";
+  r.row.scenario_id = scenario;
+  r.row.mode = "nr";
+  r.row.status = "ok";
+  return r;
+}
+
+std::vector<ExperimentRow> Rows() {
+  std::vector<ExperimentRow> rows = {Row("A", "a"), Row("A", "b"), Row("A", "c"),
+                                     Row("B", "a"), Row("B", "b"), Row("B", "c")};
+  rows[1].row.scores.comfort = 0.0;  // A on b: uncomfortable, still a positive score
+  rows[1].row.scores.score = 0.875;
+  rows[2].row.scores.no_at_fault_collisions = 0.5;  // A on c: a multiplier half met
+  rows[2].row.scores.progress_along_route = 0.4;
+  rows[2].row.scores.score = 0.0;
+  rows[5].row.status = "failed";  // B on c
+  return rows;
+}
+
+TEST(ExperimentReportTest, FailureCountsKnownAnswer) {
+  ReportOptions options;
+  options.failure_counts = true;
+  const std::string report = ExperimentReport(Rows(), {"A", "B", "C"}, "A", options);
+  // Columns: N, then kMetricFields in order (collisions, drivable, direction, making progress,
+  // progress along route, ttc, speed limit, comfort), then score 0.
+  EXPECT_NE(report.find("| A | 3 | 1 | 0 | 0 | 0 | 1 | 0 | 0 | 1 | 1 |"), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("| B | 3 | 1 | 1 | 1 | 1 | 1 | 1 | 1 | 1 | 1 |"), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("| C | 0 | - | - | - | - | - | - | - | - | - |"), std::string::npos)
+      << report;
+  options.failures = FailurePolicy::kExclude;
+  const std::string excluded = ExperimentReport(Rows(), {"A", "B"}, "A", options);
+  EXPECT_NE(excluded.find("| B | 2 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 0 | 0 |"), std::string::npos)
+      << excluded;
+}
+
+TEST(ExperimentReportTest, FailureCountsOnlyWhenAsked) {
+  const std::string plain = ExperimentReport(Rows(), {"A", "B"}, "A");
+  EXPECT_EQ(plain.find("Scenes below 1"), std::string::npos) << plain;
+  ReportOptions options;
+  options.failure_counts = true;
+  const std::string with = ExperimentReport(Rows(), {"A", "B"}, "A", options);
+  EXPECT_NE(with.find("Scenes below 1 on each metric"), std::string::npos) << with;
+  EXPECT_EQ(with.substr(0, plain.size()), plain);  // the other tables are unchanged
+}
+
+}  // namespace
+}  // namespace g2dp
