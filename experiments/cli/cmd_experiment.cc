@@ -93,6 +93,7 @@ std::string Report(const ReportArgs& args, const Experiment& e) {
   ReportOptions options;
   options.failures = StringToFailurePolicy(args.failed);
   options.failure_counts = e.failure_counts;
+  options.by_type = e.by_type;
   const std::vector<ExperimentRow> rows = ReadExperimentRows(rows_path);
   // Diagnostics beside the rows: the committed <name>.diagnostics.csv.gz, or the run folder's.
   const DiagnosticsByKey diagnostics =

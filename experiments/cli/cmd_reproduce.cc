@@ -96,6 +96,7 @@ std::string ReadText(const std::string& path) {
 ReportOptions ReportOptionsOf(const Experiment& e) {
   ReportOptions options;
   options.failure_counts = e.failure_counts;
+  options.by_type = e.by_type;
   return options;
 }
 

@@ -152,6 +152,42 @@ void FailureCountTable(std::ostream& out, const std::vector<ExperimentRow>& rows
   }
 }
 
+// The score of each variant on the units of each scenario type, types in sorted order.
+void ByTypeTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
+                 const std::vector<std::string>& order, const std::string& baseline,
+                 const std::string& suite, const std::string& mode, const ReportOptions& options) {
+  std::map<std::string, std::vector<ExperimentRow>> by_type;
+  for (const ExperimentRow& r : rows) {
+    if (r.suite == suite && r.row.mode == mode) by_type[r.row.scenario_type].push_back(r);
+  }
+  out << "Score by scenario type:\n\n| Variant |";
+  for (const auto& [type, typed] : by_type) {
+    std::set<std::string> units;
+    for (const ExperimentRow& r : typed) units.insert(Unit(r));
+    out << " " << type << " (" << units.size() << ") |";
+  }
+  out << "\n|---|";
+  for (size_t k = 0; k < by_type.size(); ++k) out << "---:|";
+  out << "\n";
+  for (const std::string& variant : order) {
+    out << "| " << variant << " |";
+    for (const auto& [type, typed] : by_type) {
+      const UnitValues v = ValuesOf(typed, variant, suite, mode, "score", options.failures);
+      if (v.values.empty()) {
+        out << " missing |";
+        continue;
+      }
+      out << " " << Cell(Scaled(BootstrapMean(v.values, options.bootstrap), 100.0), false);
+      const UnitValues base = ValuesOf(typed, baseline, suite, mode, "score", options.failures);
+      if (variant != baseline && !base.values.empty()) {
+        out << ", " << Cell(PairedDelta(base, v, options.bootstrap), true);
+      }
+      out << " |";
+    }
+    out << "\n";
+  }
+}
+
 }  // namespace
 
 const char* FailurePolicyToString(FailurePolicy policy) {
@@ -207,6 +243,10 @@ std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
     out << "\n";
     if (options.failure_counts) {
       FailureCountTable(out, rows, order, suite, mode, options);
+      out << "\n";
+    }
+    if (options.by_type) {
+      ByTypeTable(out, rows, order, baseline, suite, mode, options);
       out << "\n";
     }
   }

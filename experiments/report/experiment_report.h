@@ -7,6 +7,9 @@
 //   failure counts (ReportOptions::failure_counts): | Variant | N | <metric> ... | score 0 |, the
 //                 units on which each metric of kMetricFields is below 1 (a multiplier or a
 //                 weighted metric not fully met) and the units that score 0.
+//   by type (ReportOptions::by_type): | Variant | <scenario type> ... |, each cell the score of the
+//                 variant's units of that type "value [CI]", and for the other variants also the
+//                 paired delta on them.
 //
 // Units: a (scenario, seed) pair. Every statistic is x 100 (the nuPlan score convention). A
 // variant is compared with the baseline on the units both have, so a delta is a paired difference
@@ -35,6 +38,7 @@ struct ReportOptions {
                                       "ttc_within_bound",       "progress_along_route",
                                       "making_progress",        "comfort"};
   bool failure_counts = false;  // add the failure-count table of each (suite, mode)
+  bool by_type = false;         // add the score table by scenario type of each (suite, mode)
 };
 
 // One variant's value of `column` (score or a metric) on each unit, and the units' keys.

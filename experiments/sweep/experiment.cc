@@ -80,8 +80,9 @@ std::vector<std::string> Experiment::Labels() const {
 }
 
 Experiment ParseExperiment(const ConfigNode& node) {
-  RequireKnownKeys(node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit",
-                          "stride", "simulator", "diagnostics", "failure_counts", "variants"});
+  RequireKnownKeys(
+      node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit", "stride",
+             "simulator", "diagnostics", "failure_counts", "by_type", "variants"});
   Experiment e;
   e.source = node.source();
   if (!node.Has("name")) throw ConfigError(node.Where("name") + " is missing");
@@ -116,6 +117,7 @@ Experiment ParseExperiment(const ConfigNode& node) {
   if (node.Has("failure_counts")) {
     e.failure_counts = config_internal::ReadScalar<bool>(node, "failure_counts");
   }
+  if (node.Has("by_type")) e.by_type = config_internal::ReadScalar<bool>(node, "by_type");
   const YAML::Node variants = node.yaml()["variants"];
   if (!variants.IsSequence() || variants.size() == 0) {
     throw ConfigError(node.Where("variants") + " must be a non-empty list");

@@ -16,6 +16,7 @@
 //                               # assembly/open_loop_diagnostics.h: a second, unguided sampling
 //                               # and an occupancy prediction per call); to diagnostics.csv
 //   failure_counts: false       # the report adds the scenes below 1 on each metric per variant
+//   by_type: false              # the report adds the score of each variant by scenario type
 //   variants:
 //     - {label: None, planner: unguided}
 //     - {label: Sparse (Oracle), planner: sparse_oracle}
@@ -62,6 +63,7 @@ struct Experiment {
   Diagnostics diagnostics = Diagnostics::kNone;
   bool records_diagnostics() const { return diagnostics != Diagnostics::kNone; }
   bool failure_counts = false;  // the report's failure-count tables (experiment_report.h)
+  bool by_type = false;         // the report's score-by-type tables
 
   const ExperimentVariant& Variant(const std::string& label) const;  // throws naming the label
   std::vector<std::string> Labels() const;                           // the variants', in order

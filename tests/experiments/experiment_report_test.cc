@@ -1,6 +1,7 @@
-// The failure-count table of an experiment report: a known answer on hand-made rows (a metric
-// below 1 counts, a failed run counts on every metric under the default policy and on none when
-// excluded, a missing variant is listed), and the table appears only when asked for.
+// The optional tables of an experiment report on hand-made rows. Failure counts: a metric below 1
+// counts, a failed run counts on every metric under the default policy and on none when excluded,
+// a missing variant is listed. Scores by scenario type: the means and paired deltas per type.
+// Neither table appears unless asked for, and asking changes no other table.
 #include "experiments/report/experiment_report.h"
 
 #include <gtest/gtest.h>
@@ -51,9 +52,24 @@ TEST(ExperimentReportTest, FailureCountsKnownAnswer) {
       << excluded;
 }
 
+TEST(ExperimentReportTest, ByTypeKnownAnswer) {
+  std::vector<ExperimentRow> rows = Rows();
+  for (ExperimentRow& r : rows) r.row.scenario_type = r.row.scenario_id == "a" ? "left" : "right";
+  ReportOptions options;
+  options.by_type = true;
+  const std::string report = ExperimentReport(rows, {"A", "B"}, "A", options);
+  // left: a only (A 100, B 100); right: b and c (A (87.5 + 0) / 2, B (100 + 0 failed) / 2).
+  EXPECT_NE(report.find("| Variant | left (1) | right (2) |"), std::string::npos) << report;
+  EXPECT_NE(report.find("| A | 100.00 [100.00, 100.00] | 43.75 ["), std::string::npos) << report;
+  EXPECT_NE(report.find("| B | 100.00 [100.00, 100.00], +0.00 [+0.00, +0.00] | 50.00 ["),
+            std::string::npos)
+      << report;
+}
+
 TEST(ExperimentReportTest, FailureCountsOnlyWhenAsked) {
   const std::string plain = ExperimentReport(Rows(), {"A", "B"}, "A");
   EXPECT_EQ(plain.find("Scenes below 1"), std::string::npos) << plain;
+  EXPECT_EQ(plain.find("Score by scenario type"), std::string::npos) << plain;
   ReportOptions options;
   options.failure_counts = true;
   const std::string with = ExperimentReport(Rows(), {"A", "B"}, "A", options);

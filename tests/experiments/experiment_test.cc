@@ -97,6 +97,7 @@ TEST_F(ExperimentTest, FileErrorsNameTheField) {
                 .find("'diagnostics' must be true, false or closed_loop, got 'open_loop'"),
             std::string::npos);
   EXPECT_NE(error(base + "failure_counts: some\n").find("'failure_counts'"), std::string::npos);
+  EXPECT_NE(error(base + "by_type: 2\n").find("'by_type'"), std::string::npos);
   EXPECT_EQ(error(base), "");
   EXPECT_TRUE(
       ParseExperiment(ConfigNode::FromString(base + "failure_counts: true\n")).failure_counts);
