@@ -40,9 +40,9 @@ bool DenoiserNetOptions::IsValid(std::string* error) const {
 }
 
 AttentionImpl::AttentionImpl(int dim, int heads) : heads_(heads) {
-  q_ = register_module("q", torch::nn::Linear(dim, dim));
-  kv_ = register_module("kv", torch::nn::Linear(dim, 2 * dim));
-  out_ = register_module("out", torch::nn::Linear(dim, dim));
+  q_ = register_module("q", PackedLinear(dim, dim));
+  kv_ = register_module("kv", PackedLinear(dim, 2 * dim));
+  out_ = register_module("out", PackedLinear(dim, dim));
 }
 
 torch::Tensor AttentionImpl::SplitHeads(const torch::Tensor& x) const {
@@ -75,9 +75,8 @@ torch::Tensor AttentionImpl::forward(const torch::Tensor& x, const torch::Tensor
 }
 
 torch::nn::Sequential DenoiserNetImpl::Mlp(const std::string& name, int in, int hidden, int out) {
-  return register_module(name,
-                         torch::nn::Sequential(torch::nn::Linear(in, hidden), torch::nn::GELU(),
-                                               torch::nn::Linear(hidden, out)));
+  return register_module(name, torch::nn::Sequential(PackedLinear(in, hidden), torch::nn::GELU(),
+                                                     PackedLinear(hidden, out)));
 }
 
 DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetOptions& options) : options_(options) {
@@ -119,14 +118,14 @@ DenoiserNetImpl::DenoiserNetImpl(const DenoiserNetOptions& options) : options_(o
     block.self_attn = register_module(p + "self_attn", Attention(d, options_.heads()));
     block.cross_attn = register_module(p + "cross_attn", Attention(d, options_.heads()));
     block.mlp = Mlp(p + "mlp", d, mlp, d);
-    block.modulation = register_module(p + "modulation", torch::nn::Linear(d, 9 * d));
+    block.modulation = register_module(p + "modulation", PackedLinear(d, 9 * d));
     torch::nn::init::zeros_(block.modulation->weight);  // adaLN-Zero
     torch::nn::init::zeros_(block.modulation->bias);
     blocks_.push_back(block);
   }
   final_norm_ = register_module("final_norm", norm(false));
-  final_modulation_ = register_module("final_modulation", torch::nn::Linear(d, 2 * d));
-  final_out_ = register_module("final_out", torch::nn::Linear(d, options_.poses_per_token() * 4));
+  final_modulation_ = register_module("final_modulation", PackedLinear(d, 2 * d));
+  final_out_ = register_module("final_out", PackedLinear(d, options_.poses_per_token() * 4));
   torch::nn::init::zeros_(final_modulation_->weight);
   torch::nn::init::zeros_(final_modulation_->bias);
   torch::nn::init::zeros_(final_out_->weight);

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "diffusion/features.h"
+#include "diffusion/packed_linear.h"
 
 namespace g2dp {
 
@@ -70,7 +71,7 @@ class AttentionImpl : public torch::nn::Module {
  private:
   torch::Tensor SplitHeads(const torch::Tensor& x) const;
   int heads_;
-  torch::nn::Linear q_{nullptr}, kv_{nullptr}, out_{nullptr};
+  PackedLinear q_{nullptr}, kv_{nullptr}, out_{nullptr};
 };
 TORCH_MODULE(Attention);
 
@@ -99,7 +100,7 @@ class DenoiserNetImpl : public torch::nn::Module {
     torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr}, norm3{nullptr};
     Attention self_attn{nullptr}, cross_attn{nullptr};
     torch::nn::Sequential mlp{nullptr};
-    torch::nn::Linear modulation{nullptr};
+    PackedLinear modulation{nullptr};
   };
   struct EncoderLayer {
     torch::nn::LayerNorm norm1{nullptr}, norm2{nullptr};
@@ -118,7 +119,7 @@ class DenoiserNetImpl : public torch::nn::Module {
   torch::nn::LayerNorm encoder_norm_{nullptr};
   std::vector<Block> blocks_;
   torch::nn::LayerNorm final_norm_{nullptr};
-  torch::nn::Linear final_modulation_{nullptr}, final_out_{nullptr};
+  PackedLinear final_modulation_{nullptr}, final_out_{nullptr};
 };
 TORCH_MODULE(DenoiserNet);
 

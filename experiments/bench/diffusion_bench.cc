@@ -147,8 +147,10 @@ double PlanFlops(const DenoiserNetOptions& o, const Slots& slots, int samples, i
 }
 
 // One unguided plan (S = 1, 11 network evaluations) from half-filled model inputs, as the peer
-// benchmark times Diffusion Planner: features given, no conversion.
+// benchmark times Diffusion Planner: features given, no conversion. Arg 1: the linear layers on
+// the packed kernel (diffusion/packed_linear.h, the default); 0: on LibTorch's linear.
 void BM_PlanFromPeerInputs(benchmark::State& state) {
+  PackedLinearImpl::SetEnabled(state.range(0) != 0);
   Fixture& f = Shared();
   const Slots slots;
   const SceneFeatures features = PeerLikeFeatures(f.net->options().features(), slots);
@@ -166,8 +168,9 @@ void BM_PlanFromPeerInputs(benchmark::State& state) {
   state.counters["gflop_per_s"] =
       benchmark::Counter(flops * 1e-9 * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["parameters_m"] = f.net->NumParameters() * 1e-6;
+  PackedLinearImpl::SetEnabled(true);
 }
-BENCHMARK(BM_PlanFromPeerInputs)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+BENCHMARK(BM_PlanFromPeerInputs)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 // OpenBLAS single-thread SGEMM rate at n x n x n (through LibTorch's mm): the ceiling.
 void BM_SgemmRate(benchmark::State& state) {
