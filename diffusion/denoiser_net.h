@@ -15,7 +15,8 @@
 //
 // Diffusion Planner's decoder has no residual around its cross-attention (a quirk); ours has
 // one. The encoder runs once per planning call (Encode), the decoder once per network
-// evaluation (Decode).
+// evaluation (Decode). Every linear layer is a PackedLinear (diffusion/packed_linear.h): without
+// autograd, calls of at most 32 rows (batch-1 planning) run on weights packed once.
 #pragma once
 
 #include <torch/torch.h>
