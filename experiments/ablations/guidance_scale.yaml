@@ -1,0 +1,16 @@
+# Lambda (guidance.scale) of the shipped grid planner re-chosen on `tune` for the retrained
+# denoiser: None against lambda 1, 2.5, 5 (the default) and 10 at the default window [7, 8], every
+# fourth scene (42), NR and R. The choice rule: keep the default unless another lambda's paired
+# delta to it excludes 0 (scale_window.yaml is the full scale x window grid).
+name: guidance_scale
+description: grid guidance lambda on tune, NR and R, retrained denoiser
+suites: [tune]
+modes: [nr, r]
+stride: 4
+baseline: None
+variants:
+  - {label: None, planner: unguided}
+  - {label: lambda 1, planner: grid, overrides: {guidance.scale: 1.0}}
+  - {label: lambda 2.5, planner: grid, overrides: {guidance.scale: 2.5}}
+  - {label: lambda 5, planner: grid}
+  - {label: lambda 10, planner: grid, overrides: {guidance.scale: 10.0}}
