@@ -90,10 +90,8 @@ std::string Report(const ReportArgs& args, const Experiment& e) {
     throw std::runtime_error("experiment " + e.name + ": no rows at " + rows_path +
                              " (run `g2dp experiment run " + e.source + "` first)");
   }
-  ReportOptions options;
+  ReportOptions options = ReportOptionsOf(e);
   options.failures = StringToFailurePolicy(args.failed);
-  options.failure_counts = e.failure_counts;
-  options.by_type = e.by_type;
   const std::vector<ExperimentRow> rows = ReadExperimentRows(rows_path);
   // Diagnostics beside the rows: the committed <name>.diagnostics.csv.gz, or the run folder's.
   const DiagnosticsByKey diagnostics =

@@ -92,14 +92,6 @@ std::string ReadText(const std::string& path) {
   return text.str();
 }
 
-// The report options a doc block of `e` uses (those of `g2dp experiment report` by default).
-ReportOptions ReportOptionsOf(const Experiment& e) {
-  ReportOptions options;
-  options.failure_counts = e.failure_counts;
-  options.by_type = e.by_type;
-  return options;
-}
-
 // Rewrites every `<!-- experiment: name -->` block of the docs whose experiment has rows in
 // `results`; returns the blocks rewritten.
 int UpdateDocs(const std::vector<Experiment>& experiments, const std::string& results) {

@@ -169,18 +169,23 @@ void ByTypeTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
   out << "\n|---|";
   for (size_t k = 0; k < by_type.size(); ++k) out << "---:|";
   out << "\n";
+  std::vector<UnitValues> base;  // the baseline's scores of each type, read once
+  for (const auto& [type, typed] : by_type) {
+    base.push_back(ValuesOf(typed, baseline, suite, mode, "score", options.failures));
+  }
   for (const std::string& variant : order) {
     out << "| " << variant << " |";
+    size_t t = 0;
     for (const auto& [type, typed] : by_type) {
+      const UnitValues& b = base[t++];
       const UnitValues v = ValuesOf(typed, variant, suite, mode, "score", options.failures);
       if (v.values.empty()) {
         out << " missing |";
         continue;
       }
       out << " " << Cell(Scaled(BootstrapMean(v.values, options.bootstrap), 100.0), false);
-      const UnitValues base = ValuesOf(typed, baseline, suite, mode, "score", options.failures);
-      if (variant != baseline && !base.values.empty()) {
-        out << ", " << Cell(PairedDelta(base, v, options.bootstrap), true);
+      if (variant != baseline && !b.values.empty()) {
+        out << ", " << Cell(PairedDelta(b, v, options.bootstrap), true);
       }
       out << " |";
     }

@@ -79,6 +79,13 @@ std::vector<std::string> Experiment::Labels() const {
   return labels;
 }
 
+ReportOptions ReportOptionsOf(const Experiment& e) {
+  ReportOptions options;
+  options.failure_counts = e.failure_counts;
+  options.by_type = e.by_type;
+  return options;
+}
+
 Experiment ParseExperiment(const ConfigNode& node) {
   RequireKnownKeys(
       node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit", "stride",

@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "core/config.h"
+#include "experiments/report/experiment_report.h"
 
 namespace g2dp {
 
@@ -68,6 +69,9 @@ struct Experiment {
   const ExperimentVariant& Variant(const std::string& label) const;  // throws naming the label
   std::vector<std::string> Labels() const;                           // the variants', in order
 };
+
+// The report options the experiment's file asks for (failure counts, by type); the rest default.
+ReportOptions ReportOptionsOf(const Experiment& e);
 
 // Throws ConfigError naming the file and field on unknown keys, missing or duplicate labels,
 // unknown modes, an unknown baseline or an empty list.
