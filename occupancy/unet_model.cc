@@ -1,5 +1,6 @@
 #include "occupancy/unet_model.h"
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -9,6 +10,8 @@ namespace g2dp {
 namespace {
 
 namespace F = torch::nn::functional;
+
+std::atomic<bool> fused_tail_enabled{true};
 
 torch::nn::Conv2d Conv(int in, int out, int kernel, int stride = 1) {
   return torch::nn::Conv2d(
@@ -73,7 +76,7 @@ UNetImpl::UNetImpl(int in_channels, int out_channels, const UNetOptions& options
   }
 }
 
-torch::Tensor UNetImpl::forward(const torch::Tensor& x) {
+torch::Tensor UNetImpl::HalfResolutionLogits(const torch::Tensor& x) {
   std::vector<torch::Tensor> skips;
   torch::Tensor h = torch::relu(stem_->forward(x));
   for (auto& enc : encoders_) {
@@ -85,14 +88,54 @@ torch::Tensor UNetImpl::forward(const torch::Tensor& x) {
     skips.pop_back();
     h = torch::relu(dec->forward(torch::cat({ResizeTo(h, skip), skip}, 1)));
   }
-  h = head_out_->forward(torch::relu(head_conv_->forward(h)));
-  h = ResizeTo(h, x);
+  return head_out_->forward(torch::relu(head_conv_->forward(h)));
+}
+
+torch::Tensor UNetImpl::forward(const torch::Tensor& x) {
+  torch::Tensor h = ResizeTo(HalfResolutionLogits(x), x);
   if (skip_) h = h + skip_->forward(x);
   if (cv_prior_) {
     const torch::Tensor p_cv = x.narrow(1, x.size(1) - out_channels_, out_channels_);
     h = h + torch::logit(p_cv, kCvPriorEps);
   }
   return h;
+}
+
+void UNetImpl::SetFusedTail(bool enabled) { fused_tail_enabled = enabled; }
+
+UNetTail& UNetImpl::Tail() {
+  const void* data = skip_ ? skip_->weight.data_ptr() : nullptr;
+  const int64_t version = skip_ ? skip_->weight._version() + skip_->bias._version() : 0;
+  if (!tail_ || data != tail_weight_data_ || version != tail_weight_version_) {
+    std::vector<float> weight, bias;
+    if (skip_) {
+      const torch::Tensor w = skip_->weight.detach().reshape({out_channels_, -1}).contiguous();
+      const torch::Tensor b = skip_->bias.detach().contiguous();
+      weight.assign(w.data_ptr<float>(), w.data_ptr<float>() + w.numel());
+      bias.assign(b.data_ptr<float>(), b.data_ptr<float>() + b.numel());
+    }
+    const int in_channels = static_cast<int>(stem_->weight.size(1));
+    tail_ = std::make_unique<UNetTail>(out_channels_, in_channels, weight, bias,
+                                       cv_prior_ ? in_channels - out_channels_ : -1,
+                                       static_cast<float>(kCvPriorEps));
+    tail_weight_data_ = data;
+    tail_weight_version_ = version;
+  }
+  return *tail_;
+}
+
+void UNetImpl::Probabilities(const torch::Tensor& x, float* out) {
+  torch::InferenceMode guard;
+  if (!fused_tail_enabled || !UNetTail::Supported(static_cast<int>(x.size(1))) || x.size(0) != 1) {
+    const torch::Tensor o = torch::sigmoid(forward(x)).contiguous();
+    std::memcpy(out, o.data_ptr<float>(), o.numel() * sizeof(float));
+    return;
+  }
+  const torch::Tensor input = x.contiguous();
+  const torch::Tensor head = HalfResolutionLogits(input).contiguous();
+  Tail().Run(head.data_ptr<float>(), static_cast<int>(head.size(2)), static_cast<int>(head.size(3)),
+             input.data_ptr<float>(), static_cast<int>(input.size(2)),
+             static_cast<int>(input.size(3)), out);
 }
 
 void RastersToInput(const BevRasters& rasters, float* out) {

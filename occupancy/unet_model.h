@@ -23,11 +23,13 @@
 
 #include <torch/torch.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "occupancy/bev_rasterizer.h"
 #include "occupancy/unet_options.h"
+#include "occupancy/unet_tail.h"
 
 namespace g2dp {
 
@@ -39,12 +41,27 @@ class UNetImpl : public torch::nn::Module {
   UNetImpl(int in_channels, int out_channels, const UNetOptions& options);
   // [B, C_in, H, W] -> logits [B, T_occ, H, W].
   torch::Tensor forward(const torch::Tensor& x);
+  // Inference of one frame: x [1, C_in, H, W] -> out = sigmoid(forward(x)), T_occ H W floats.
+  // The full-resolution stage runs fused (occupancy/unet_tail.h) where the CPU supports it and
+  // SetFusedTail(true) (the default); otherwise LibTorch's operators. Equal within 1e-5.
+  void Probabilities(const torch::Tensor& x, float* out);
+  // Process-wide switch of the fused stage, for benchmarks and tests.
+  static void SetFusedTail(bool enabled);
 
  private:
+  // The head's logits at the stem's resolution: [B, T_occ, H / 2, W / 2] (rounded up).
+  torch::Tensor HalfResolutionLogits(const torch::Tensor& x);
+  // The fused stage for the current skip weights (rebuilt when they change, e.g. after a load:
+  // keyed by the weight's storage and the weight's and bias's version counters).
+  UNetTail& Tail();
+
   torch::nn::Conv2d stem_{nullptr}, head_conv_{nullptr}, head_out_{nullptr}, skip_{nullptr};
   std::vector<torch::nn::Conv2d> encoders_, decoders_;
   int out_channels_ = 0;
   bool cv_prior_ = false;
+  std::unique_ptr<UNetTail> tail_;
+  const void* tail_weight_data_ = nullptr;
+  int64_t tail_weight_version_ = -1;
 };
 TORCH_MODULE(UNet);
 

@@ -1,7 +1,6 @@
 #include "occupancy/unet_predictor.h"
 
 #include <algorithm>
-#include <cstring>
 #include <filesystem>
 #include <stdexcept>
 
@@ -75,9 +74,8 @@ class UNetPredictor : public OccupancyPredictor {
     }
     torch::InferenceMode guard;
     const torch::Tensor x = torch::from_blob(input_.data(), {1, planes_, g.size_y, g.size_x});
-    const torch::Tensor o = torch::sigmoid(net_->forward(x)).contiguous();
     occupancy->resize(static_cast<size_t>(grid_.num_slices) * g.cells());
-    std::memcpy(occupancy->data(), o.data_ptr<float>(), occupancy->size() * sizeof(float));
+    net_->Probabilities(x, occupancy->data());
   }
 
  private:

@@ -194,9 +194,11 @@ BENCHMARK(BM_UNetForward)
 
 // The cv_prior `unet` predictor per frame at the default grid, batch 1, ONE intra-op thread:
 // rasterize + constant_velocity slices + U-Net forward + sigmoid (what UNetPredictor::Predict
-// does, random weights). Arg: input skip.
+// does, random weights). Args: input skip, fused full-resolution stage (occupancy/unet_tail.h;
+// 0: LibTorch's operators).
 void BM_UNetCvPriorPredict(benchmark::State& state) {
   torch::set_num_threads(1);
+  UNetImpl::SetFusedTail(state.range(1) != 0);
   BevRasterOptions raster;
   BevRasterizer rasterizer(raster);
   BevRasters rasters;
@@ -209,20 +211,27 @@ void BM_UNetCvPriorPredict(benchmark::State& state) {
   UNet net(planes, 30, options);
   net->eval();
   const GridSpec& g = raster.grid;
-  std::vector<float> input(static_cast<size_t>(planes) * g.cells()), slices;
+  std::vector<float> input(static_cast<size_t>(planes) * g.cells()), slices,
+      occupancy(static_cast<size_t>(30) * g.cells());
   for (auto _ : state) {
     rasterizer.Rasterize(BenchScene().input, &rasters);
     RastersToInput(rasters, input.data());
     cv.Predict(BenchScene().input, &slices);
     std::copy(slices.begin(), slices.end(),
               input.begin() + static_cast<size_t>(UNetInputChannels(raster)) * g.cells());
-    torch::InferenceMode guard;
-    const torch::Tensor o = torch::sigmoid(
-        net->forward(torch::from_blob(input.data(), {1, planes, g.size_y, g.size_x})));
-    benchmark::DoNotOptimize(o.data_ptr<float>());
+    net->Probabilities(torch::from_blob(input.data(), {1, planes, g.size_y, g.size_x}),
+                       occupancy.data());
+    benchmark::DoNotOptimize(occupancy.data());
   }
+  UNetImpl::SetFusedTail(true);
 }
-BENCHMARK(BM_UNetCvPriorPredict)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->MinTime(1.0);
+BENCHMARK(BM_UNetCvPriorPredict)
+    ->Args({1, 1})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(1.0);
 
 }  // namespace
 }  // namespace g2dp
