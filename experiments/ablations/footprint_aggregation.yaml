@@ -1,10 +1,13 @@
 # The paper's footprint-aggregation table: mean, max and top-K (K = 5, 10, 15, 20) of the sampled
-# footprint costs, grid guidance, on the tuning suite (the default K is chosen here).
+# footprint costs, grid guidance at the shipped lambda 5 and window [7, 8], on the whole tuning
+# suite, NR and R (the default aggregation is chosen here). The choice rule, fixed before the run:
+# keep the default top-15 unless another aggregation's paired delta to it excludes 0 in one mode
+# without a delta of the opposite sign excluding 0 in the other; deltas are against the default.
 name: footprint_aggregation
-description: grid guidance, footprint aggregation, tune NR
+description: grid guidance, footprint aggregation, tune NR and R
 suites: [tune]
-modes: [nr]
-baseline: None
+modes: [nr, r]
+baseline: top-15
 variants:
   - {label: None, planner: unguided}
   - {label: mean, planner: grid, overrides: {guidance.terms: [{name: grid, options: {aggregation: mean}}]}}

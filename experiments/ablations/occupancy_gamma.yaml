@@ -1,10 +1,13 @@
 # The paper's occupancy-weight curve: psi = gamma O + (1 - gamma) R for gamma in {0, ..., 1}, grid
-# guidance, on the tuning suite (the default gamma is chosen here).
+# guidance at the shipped lambda 5 and window [7, 8], on the whole tuning suite, NR and R (the
+# default gamma is chosen here). The choice rule, fixed before the run: keep the default 0.95
+# unless another gamma's paired delta to it excludes 0 in one mode without a delta of the
+# opposite sign excluding 0 in the other; deltas are shown against the default.
 name: occupancy_gamma
-description: grid guidance, gamma 0 .. 1, tune NR
+description: grid guidance, gamma 0 .. 1, tune NR and R
 suites: [tune]
-modes: [nr]
-baseline: None
+modes: [nr, r]
+baseline: gamma 0.95
 variants:
   - {label: None, planner: unguided}
   - {label: gamma 0, planner: grid, overrides: {cost_volume.gamma: 0.0}}

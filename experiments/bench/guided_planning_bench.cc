@@ -8,9 +8,9 @@
 // BM_GuidanceCostRatio runs all modes interleaved per iteration and reports median thread-CPU times
 // and their ratios. BM_GridEndToEnd times the grid-guided call with its cost volume built per call
 // as in closed loop (U-Net prediction, route map, fusion; cost_volume.refresh_calls the Arg) over
-// consecutive logged frames. Run from the repository root (configs and data/suites/val are read
-// relative to it; G2DP_BENCH_SCENARIO names another scenario file, G2DP_BENCH_MODEL another
-// denoiser config, e.g. experiments/configs/denoiser_dp_size.yaml).
+// consecutive logged frames, with the U-Net's fused stage on and off. Run from the repository root
+// (configs and data/suites/val are read relative to it; G2DP_BENCH_SCENARIO names another scenario
+// file, G2DP_BENCH_MODEL another denoiser config, e.g. experiments/configs/denoiser_dp_size.yaml).
 #include <benchmark/benchmark.h>
 #include <time.h>
 #include <torch/torch.h>
@@ -29,6 +29,7 @@
 #include "occupancy/cost_volume_builder.h"
 #include "occupancy/log_input.h"
 #include "occupancy/oracle_predictor.h"
+#include "occupancy/unet_model.h"
 #include "scenarios/scenario_io.h"
 
 namespace g2dp {
@@ -167,9 +168,11 @@ BENCHMARK(BM_GuidanceCostRatio)->Iterations(40)->Unit(benchmark::kMillisecond);
 // `refresh_calls` (the Arg) calls and reusing the prediction in between; the calls walk 30
 // consecutive logged frames (0.1 s apart) of the fixture's scenario, each frame planned by the
 // unguided planner and the grid planner in turn. Counters: mean and median thread-CPU ms per call
-// of both and their ratios (the mean counts the predicting calls in proportion).
+// of both and their ratios (the mean counts the predicting calls in proportion). Second Arg: the
+// U-Net's fused full-resolution stage (occupancy/unet_tail.h; 0: LibTorch's operators).
 void BM_GridEndToEnd(benchmark::State& state) {
   PlanFixture& f = SharedPlan();
+  UNetImpl::SetFusedTail(state.range(1) != 0);
   PlanningContextOptions options;
   options.occupancy = "unet";
   options.occupancy_options["checkpoint"] = "checkpoints/occupancy_unet";
@@ -214,8 +217,12 @@ void BM_GridEndToEnd(benchmark::State& state) {
   state.counters["mean_ratio"] = mean[1] / mean[0];
   state.counters["median_ratio"] = median[1] / median[0];
   state.counters["predictions"] = context.predictions();
+  UNetImpl::SetFusedTail(true);
 }
-BENCHMARK(BM_GridEndToEnd)->Arg(1)->Arg(3)->Arg(5)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_GridEndToEnd)
+    ->ArgsProduct({{1, 3, 5}, {1, 0}})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace g2dp
