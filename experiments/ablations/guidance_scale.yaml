@@ -1,12 +1,13 @@
 # Lambda (guidance.scale) of the shipped grid planner re-chosen on `tune` for the retrained
-# denoiser: None against lambda 1, 2.5, 5 (the default) and 10 at the default window [7, 8], every
-# fourth scene (42), NR and R. The choice rule: keep the default unless another lambda's paired
-# delta to it excludes 0 (scale_window.yaml is the full scale x window grid).
+# denoiser: None against lambda 1, 2.5, 5 (the default) and 10 at the default window [7, 8], on
+# the whole suite (168), NR and R. The choice rule: keep the default unless another lambda's paired
+# delta to it excludes 0 (scale_window.yaml is the full scale x window grid). First run on every
+# fourth scene (42) on 2026-12-18; that run pointed below 5 without an interval excluding 0, so it
+# was repeated on the whole suite.
 name: guidance_scale
-description: grid guidance lambda on tune, NR and R, retrained denoiser
+description: grid guidance lambda on the whole tune suite, NR and R, retrained denoiser
 suites: [tune]
 modes: [nr, r]
-stride: 4
 baseline: None
 variants:
   - {label: None, planner: unguided}

@@ -1,9 +1,9 @@
 # Beyond the paper: where the guidance gradient enters - at the x0 prediction with a
 # straight-through Jacobian (Diffusion Planner's) or back-propagated through the denoiser.
 name: injection
-description: grid guidance, x0_straight_through vs backprop, tune NR
+description: grid guidance, x0_straight_through vs backprop, tune NR and R
 suites: [tune]
-modes: [nr]
+modes: [nr, r]
 baseline: None
 variants:
   - {label: None, planner: unguided}

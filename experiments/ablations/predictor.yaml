@@ -1,9 +1,9 @@
 # Beyond the paper: the occupancy predictor behind the cost volume - the logged futures (oracle,
 # privileged), constant velocity, the shipped U-Net - with the grid planner's other defaults.
 name: predictor
-description: grid guidance with oracle / constant-velocity / U-Net occupancy, tune NR
+description: grid guidance with oracle / constant-velocity / U-Net occupancy, tune NR and R
 suites: [tune]
-modes: [nr]
+modes: [nr, r]
 baseline: None
 variants:
   - {label: None, planner: unguided}
