@@ -77,22 +77,24 @@ if df is not None:
 ("markdown", "## Occupancy weight gamma"),
 ("code", """df = rows("occupancy_gamma")
 if df is not None:
-    suite, mode = df.suite.iloc[0], df["mode"].iloc[0]
-    points = []
-    for v in df.variant.unique():
-        if v.startswith("gamma "):
-            points.append((float(v.split()[1]), *bootstrap(100.0 * df[df.variant == v].score)))
-    points.sort()
-    g, est, lo, hi = map(np.array, zip(*points))
-    fig, ax = plt.subplots(figsize=(5, 3.4))
-    ax.plot(g, est, "o-")
-    ax.fill_between(g, lo, hi, alpha=0.25)
-    base = bootstrap(100.0 * df[df.variant == "None"].score)
-    ax.axhline(base[0], color="gray", ls="--", label="None")
+    suite = df.suite.iloc[0]
+    fig, ax = plt.subplots(figsize=(5.5, 3.6))
+    for mode in df["mode"].unique():  # one curve per mode, its None as a dashed line
+        sel = df[df["mode"] == mode]
+        points = []
+        for v in sel.variant.unique():
+            if v.startswith("gamma "):
+                points.append((float(v.split()[1]), *bootstrap(100.0 * sel[sel.variant == v].score)))
+        points.sort()
+        g, est, lo, hi = map(np.array, zip(*points))
+        line, = ax.plot(g, est, "o-", label=f"grid {mode.upper()}")
+        ax.fill_between(g, lo, hi, alpha=0.2, color=line.get_color())
+        base = bootstrap(100.0 * sel[sel.variant == "None"].score)
+        ax.axhline(base[0], color=line.get_color(), ls="--", lw=1, label=f"None {mode.upper()}")
     ax.set_xlabel("gamma (occupancy weight)")
     ax.set_ylabel("score (x100)")
-    ax.set_title(f"{suite} {mode.upper()}")
-    ax.legend()
+    ax.set_title(suite)
+    ax.legend(fontsize=8)
     save(fig, "occupancy_gamma")
 """),
 ("markdown", "## Guidance scale x window"),
@@ -122,14 +124,22 @@ if df is not None:
 ("code", """df = rows("footprint_aggregation")
 if df is not None:
     labels = list(df.variant.unique())
-    stats = [bootstrap(100.0 * df[df.variant == v].score) for v in labels]
-    fig, ax = plt.subplots(figsize=(6, 3.4))
-    est = np.array([s[0] for s in stats])
-    err = np.array([[s[0] - s[1] for s in stats], [s[2] - s[0] for s in stats]])
-    ax.bar(range(len(labels)), est, yerr=err, capsize=3)
+    modes = list(df["mode"].unique())
+    width = 0.8 / len(modes)
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
+    lows = []
+    for k, mode in enumerate(modes):  # grouped bars, one per mode
+        sel = df[df["mode"] == mode]
+        stats = [bootstrap(100.0 * sel[sel.variant == v].score) for v in labels]
+        est = np.array([s[0] for s in stats])
+        err = np.array([[s[0] - s[1] for s in stats], [s[2] - s[0] for s in stats]])
+        ax.bar(np.arange(len(labels)) + (k - (len(modes) - 1) / 2) * width, est, width, yerr=err,
+               capsize=3, label=mode.upper())
+        lows.append(est.min())
     ax.set_xticks(range(len(labels)), labels, rotation=20)
     ax.set_ylabel("score (x100)")
-    ax.set_ylim(max(0, est.min() - 15), min(100, est.max() + 10))
+    ax.set_ylim(max(0, min(lows) - 15), 100)
+    ax.legend(fontsize=8)
     save(fig, "footprint_aggregation")
 """),
 ("markdown", "## Refinement dependency: with minus without refinement"),

@@ -32,9 +32,9 @@ def write(name, variants, modes=("nr",)):
                         row[m] = 1 if (i + s) % 3 else 0
                     w.writerow([row[h] for h in header])
 write("guidance_modality", ["None", "Sparse (Oracle)", "Grid"])
-write("occupancy_gamma", ["None", "gamma 0", "gamma 0.5", "gamma 1.0"])
+write("occupancy_gamma", ["None", "gamma 0", "gamma 0.5", "gamma 1.0"], ("nr", "r"))
 write("scale_window", ["None"] + [f"scale {s} window {w}" for s in ("1.0", "5.0") for w in ("[7, 8]", "[6, 8]")], ("r",))
-write("footprint_aggregation", ["None", "mean", "max", "top-15"])
+write("footprint_aggregation", ["None", "mean", "max", "top-15"], ("nr", "r"))
 write("refinement_dependency", ["None", "None + pdm", "Grid", "Grid + pdm"], ("nr", "r"))
 PY
 G2DP_RESULTS_DIR="$work/results" G2DP_FIGURES_DIR="$work/figures" G2DP_HTML_DIR="$work/html" \
