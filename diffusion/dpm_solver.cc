@@ -94,17 +94,27 @@ void DpmSolverSampler::PinCurrentState() {
 
 namespace {
 
-// 1, or the factor c < 1 that brings the largest position shift |factor g_p| (metres) of one
-// sample's correction down to `cap` (0: no cap).
-double CapFactor(const double* g, int num_poses, double factor, double cap) {
-  if (!(cap > 0.0)) return 1.0;
+// max_p |g_p| in metres over poses p >= 1 of one sample's gradient (normalised x, y times std).
+double LargestShift(const double* g, int num_poses) {
   double largest = 0.0;
   for (int p = 1; p < num_poses; ++p) {
     largest = std::max(largest, std::hypot(g[p * 4] * NormalisedState::kStd[0],
                                            g[p * 4 + 1] * NormalisedState::kStd[1]));
   }
-  largest *= std::abs(factor);
-  return largest > cap ? cap / largest : 1.0;
+  return largest;
+}
+
+// The multiplier f of one sample's correction x0 -= f g: factor = lambda sigma^2 / alpha, scaled
+// down so that the largest position shift f |g_p| is at most `cap` (0: no cap); with `step`
+// > 0 instead f = step / max_p |g_p|, the normalised step (0 for a zero gradient).
+double StepFactor(const double* g, int num_poses, double factor, double cap, double step) {
+  if (step > 0.0) {
+    const double largest = LargestShift(g, num_poses);
+    return largest > 0.0 ? step / largest : 0.0;
+  }
+  if (!(cap > 0.0)) return factor;
+  const double largest = LargestShift(g, num_poses) * std::abs(factor);
+  return largest > cap ? factor * (cap / largest) : factor;
 }
 
 }  // namespace
@@ -139,10 +149,10 @@ void DpmSolverSampler::Correct(SamplerHook* hook, const SamplerStep& st, const t
         std::copy(vjp.data_ptr<double>(), vjp.data_ptr<double>() + n, grad_.begin());
       }
     }
-    const double cap = hook->max_shift_m();
+    const double cap = hook->max_shift_m(), step = hook->step_m();
     for (int s = 0; s < st.num_samples; ++s) {
       double* g = grad_.data() + s * pose_stride;
-      const double f = factor * CapFactor(g, st.num_poses, factor, cap);
+      const double f = StepFactor(g, st.num_poses, factor, cap, step);
       double* x = x0->data() + s * pose_stride;
       for (int i = 4; i < pose_stride; ++i) x[i] -= f * g[i];  // pose 0 is the current state
     }

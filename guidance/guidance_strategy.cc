@@ -31,6 +31,14 @@ bool GuidanceOptions::IsValid(std::string* error) const {
     *error = "max_shift_m must be >= 0 (0: no cap), got " + std::to_string(max_shift_m);
     return false;
   }
+  if (!(step_m >= 0.0)) {
+    *error = "step_m must be >= 0 (0: the lambda step), got " + std::to_string(step_m);
+    return false;
+  }
+  if (step_m > 0.0 && max_shift_m > 0.0) {
+    *error = "step_m and max_shift_m exclude each other (a normalised step has no cap to apply)";
+    return false;
+  }
   if (inner_steps < 1) {
     *error = "inner_steps must be >= 1";
     return false;
@@ -87,6 +95,7 @@ EnergyGuidance::EnergyGuidance(std::unique_ptr<EnergyTerm> energy, const Guidanc
       injection_(StringToInjectionForm(options.injection)),
       inner_steps_(options.inner_steps),
       max_shift_m_(options.max_shift_m),
+      step_m_(options.step_m),
       dt_(dt) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument("guidance: " + error);

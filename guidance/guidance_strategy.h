@@ -42,6 +42,7 @@ struct GuidanceOptions {
   std::string injection = "x0_straight_through";
   int inner_steps = 1;
   double max_shift_m = 0.0;  // cap of one correction's largest position shift (0: none)
+  double step_m = 0.0;       // normalised step: each correction's largest shift exactly (0: off)
   YAML::Node terms;          // list of {name, weight, options} (energy_registry.h)
 
   template <typename V>
@@ -55,6 +56,9 @@ struct GuidanceOptions {
     v("inner_steps", inner_steps, "gradient corrections per guided step");
     v("max_shift_m", max_shift_m,
       "m, largest position shift one correction may make to a sample (0: no cap)");
+    v("step_m", step_m,
+      "m, normalised step: every correction moves a sample's most-shifted pose by exactly this "
+      "(the gradient direction, lambda unused; 0: the lambda sigma^2 / alpha step)");
     v("terms", terms, "energy terms: list of {name, weight, options}");
   }
   bool IsValid(std::string* error) const;
@@ -91,6 +95,7 @@ class EnergyGuidance : public SamplerHook {
   InjectionForm injection() const override { return injection_; }
   int inner_steps() const override { return inner_steps_; }
   double max_shift_m() const override { return max_shift_m_; }
+  double step_m() const override { return step_m_; }
   bool EnergyGradient(const SamplerStep& step, const double* x0_hat, double* grad,
                       double* energies) override;
 
@@ -104,6 +109,7 @@ class EnergyGuidance : public SamplerHook {
   InjectionForm injection_;
   int inner_steps_;
   double max_shift_m_;
+  double step_m_;
   double dt_;
   Trajectory trajectory_;        // scratch, one sample in metres
   TrajectoryGradient gradient_;  // scratch

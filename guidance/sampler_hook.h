@@ -5,7 +5,9 @@
 //
 //   x0_hat <- x0_hat - lambda_t * (sigma_t^2 / alpha_t) * g,
 //
-// (per sample scaled down to a largest position shift of max_shift_m() metres when it is set),
+// (per sample scaled down to a largest position shift of max_shift_m() metres when it is set;
+// with step_m() set, per sample rescaled to a largest position shift of exactly step_m() metres,
+// i.e. the normalised gradient g / max_p |g_p| times step_m(), lambda_t and sigma_t unused),
 // where g = dE/dx0 at x0_hat (injection `x0_straight_through`, Diffusion Planner's default: the
 // Jacobian of x0_hat w.r.t. x_t is taken as the identity) or g = (d x0_hat / d x_t)^T dE/dx0
 // (injection `backprop`, a vector-Jacobian product through the denoiser that only the sampler can
@@ -58,6 +60,9 @@ class SamplerHook {
   // poses by more than this, the sampler scales that sample's whole correction down so that the
   // largest position shift is exactly this. 0 (the default): no cap.
   virtual double max_shift_m() const { return 0.0; }
+  // Normalised step: > 0 rescales every sample's correction to a largest position shift of
+  // exactly this many metres (a zero gradient stays zero); 0 keeps the lambda sigma^2 / alpha step.
+  virtual double step_m() const { return 0.0; }
   // dE/dx0 at `x0_hat` (S x P x 4, normalised) into `grad` (same shape; pose 0 rows zero), and
   // the energy of each sample into `energies` (S values) when not null. Returns false when the
   // energy or its gradient is not finite; the sampler then leaves x0_hat unchanged and reports it.

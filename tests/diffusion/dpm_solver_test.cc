@@ -38,6 +38,7 @@ class ConstantHook : public SamplerHook {
   InjectionForm injection() const override { return form_; }
   int inner_steps() const override { return inner_; }
   double max_shift_m() const override { return cap_m; }
+  double step_m() const override { return normalised_step_m; }
   bool EnergyGradient(const SamplerStep& step, const double*, double* grad,
                       double* energies) override {
     ++calls;
@@ -52,6 +53,7 @@ class ConstantHook : public SamplerHook {
   int calls = 0;
   bool fail = false;
   double cap_m = 0.0;
+  double normalised_step_m = 0.0;
 
  private:
   std::set<int> steps_;
@@ -278,6 +280,45 @@ TEST(DpmSolverTest, MaxShiftCapsTheLargestPositionShiftPerSample) {
   loose.cap_m = 1e9;  // never binds: bit for bit the uncapped sample
   EXPECT_EQ(sampler.Sample(denoiser, Request(2), &loose).x0,
             sampler.Sample(denoiser, Request(2), &free).x0);
+}
+
+// The normalised step: each sample's correction keeps the gradient's direction and moves its
+// most-shifted pose by exactly step_m metres, whatever lambda is.
+TEST(DpmSolverTest, NormalisedStepMovesTheLargestPoseByExactlyStepM) {
+  GaussianData data;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  ConstantHook free({7, 8}, 0.01, InjectionForm::kX0StraightThrough, 1);
+  ConstantHook stepped = free;
+  stepped.normalised_step_m = 0.2;
+  SamplerTrace a, b;
+  sampler.Sample(denoiser, Request(2), &free, &a);
+  sampler.Sample(denoiser, Request(2), &stepped, &b);
+  for (int e : {7, 8}) {
+    for (int s = 0; s < 2; ++s) {
+      double largest_free = 0.0, largest_step = 0.0;
+      for (int p = 1; p < kPoses; ++p) {
+        const int i = (s * kPoses + p) * 4;
+        auto shift = [i](const SamplerTrace::Entry& x) {
+          return std::hypot(20.0 * (x.x0_corrected[i] - x.x0_raw[i]),
+                            20.0 * (x.x0_corrected[i + 1] - x.x0_raw[i + 1]));
+        };
+        largest_free = std::max(largest_free, shift(a.entries[e]));
+        largest_step = std::max(largest_step, shift(b.entries[e]));
+      }
+      ASSERT_LT(largest_free, 0.2) << "the test needs a lambda step below step_m";
+      EXPECT_NEAR(largest_step, 0.2, 1e-9);  // normalisation enlarges a small step too
+      for (int i = s * kPoses * 4 + 4; i < (s + 1) * kPoses * 4; ++i) {
+        EXPECT_NEAR(b.entries[e].x0_corrected[i] - b.entries[e].x0_raw[i],
+                    (a.entries[e].x0_corrected[i] - a.entries[e].x0_raw[i]) * 0.2 / largest_free,
+                    1e-12);
+      }
+    }
+  }
+  ConstantHook other_lambda({7, 8}, 40.0, InjectionForm::kX0StraightThrough, 1);
+  other_lambda.normalised_step_m = 0.2;  // lambda does not enter a normalised step
+  EXPECT_EQ(sampler.Sample(denoiser, Request(2), &other_lambda).x0,
+            sampler.Sample(denoiser, Request(2), &stepped).x0);
 }
 
 TEST(DpmSolverTest, FailedGradientLeavesX0UnchangedAndIsReported) {

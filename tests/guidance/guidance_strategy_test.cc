@@ -158,6 +158,20 @@ TEST(GuidanceStrategyTest, DottedOverridesSwitchScaleWindowAndInjection) {
   bad.ApplyOverride("guidance.window=[9,6]");
   EXPECT_THROW(ReadGuidance(bad.Child("guidance"), Builtins().strategies, Builtins().energies),
                ConfigError);
+  ConfigNode step = GuidanceFile("grid");
+  step.ApplyOverride("guidance.step_m=0.25");
+  EXPECT_DOUBLE_EQ(MakeGuidance(Builtins().strategies, ctx, step.Child("guidance"))->step_m(),
+                   0.25);
+  for (const char* wrong : {"guidance.step_m=-0.1", "guidance.max_shift_m=0.5"}) {
+    ConfigNode both = step;  // a negative step, or a step and a cap together
+    both.ApplyOverride(wrong);
+    try {
+      ReadGuidance(both.Child("guidance"), Builtins().strategies, Builtins().energies);
+      FAIL() << "expected ConfigError for " << wrong;
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("step_m"), std::string::npos) << e.what();
+    }
+  }
   ConfigNode typo = GuidanceFile("grid");
   typo.ApplyOverride("guidance.scael=0.8");
   try {
