@@ -2,8 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <utility>
 
 #include "diffusion/gaussian_denoiser.h"
 
@@ -242,8 +244,42 @@ TEST(DpmSolverTest, BackpropAppliesTheDenoiserJacobian) {
   ExpectConstantShift(InjectionForm::kBackprop, 2);
 }
 
+// Largest position shift (metres: normalised x, y times 20) of sample s's correction in `entry`.
+double LargestShift(const SamplerTrace::Entry& entry, int s) {
+  double largest = 0.0;
+  for (int p = 1; p < kPoses; ++p) {
+    const int i = (s * kPoses + p) * 4;
+    largest =
+        std::max(largest, std::hypot(20.0 * (entry.x0_corrected[i] - entry.x0_raw[i]),
+                                     20.0 * (entry.x0_corrected[i + 1] - entry.x0_raw[i + 1])));
+  }
+  return largest;
+}
+
+// At the guided steps 7 and 8, each sample's correction in `b` has the direction of its
+// correction in `a` and a largest position shift of `shift_m`; returns the smallest and largest
+// of a's largest shifts (what the caller needs a's step to be for the test to mean something).
+std::pair<double, double> ExpectRescaledCorrections(const SamplerTrace& a, const SamplerTrace& b,
+                                                    double shift_m) {
+  double smallest = 1e300, biggest = 0.0;
+  for (int e : {7, 8}) {
+    for (int s = 0; s < 2; ++s) {
+      const double largest_a = LargestShift(a.entries[e], s);
+      smallest = std::min(smallest, largest_a);
+      biggest = std::max(biggest, largest_a);
+      EXPECT_NEAR(LargestShift(b.entries[e], s), shift_m, 1e-9);
+      for (int i = s * kPoses * 4 + 4; i < (s + 1) * kPoses * 4; ++i) {  // one common factor
+        EXPECT_NEAR(b.entries[e].x0_corrected[i] - b.entries[e].x0_raw[i],
+                    (a.entries[e].x0_corrected[i] - a.entries[e].x0_raw[i]) * shift_m / largest_a,
+                    1e-12);
+      }
+    }
+  }
+  return {smallest, biggest};
+}
+
 // With a cap, each sample's correction keeps its direction and its largest position shift is the
-// cap (in metres: normalised x, y times 20) when uncapped it would be larger; smaller ones stay.
+// cap when uncapped it would be larger; smaller ones stay.
 TEST(DpmSolverTest, MaxShiftCapsTheLargestPositionShiftPerSample) {
   GaussianData data;
   DpmSolverSampler sampler;
@@ -254,28 +290,8 @@ TEST(DpmSolverTest, MaxShiftCapsTheLargestPositionShiftPerSample) {
   SamplerTrace a, b;
   sampler.Sample(denoiser, Request(2), &free, &a);
   sampler.Sample(denoiser, Request(2), &capped, &b);
-  for (int e : {7, 8}) {
-    for (int s = 0; s < 2; ++s) {
-      double largest_free = 0.0, largest_capped = 0.0;
-      std::vector<double> d_free, d_capped;
-      for (int p = 1; p < kPoses; ++p) {
-        const int i = (s * kPoses + p) * 4;
-        auto shift = [i](const SamplerTrace::Entry& x) {
-          return std::hypot(20.0 * (x.x0_corrected[i] - x.x0_raw[i]),
-                            20.0 * (x.x0_corrected[i + 1] - x.x0_raw[i + 1]));
-        };
-        largest_free = std::max(largest_free, shift(a.entries[e]));
-        largest_capped = std::max(largest_capped, shift(b.entries[e]));
-        d_free.push_back(a.entries[e].x0_corrected[i] - a.entries[e].x0_raw[i]);
-        d_capped.push_back(b.entries[e].x0_corrected[i] - b.entries[e].x0_raw[i]);
-      }
-      ASSERT_GT(largest_free, 0.3) << "the test needs a correction above the cap";
-      EXPECT_NEAR(largest_capped, 0.3, 1e-9);
-      for (size_t k = 0; k < d_free.size(); ++k) {  // same direction, one common factor
-        EXPECT_NEAR(d_capped[k], d_free[k] * 0.3 / largest_free, 1e-12);
-      }
-    }
-  }
+  EXPECT_GT(ExpectRescaledCorrections(a, b, 0.3).first, 0.3)
+      << "the test needs corrections above the cap";
   ConstantHook loose = free;
   loose.cap_m = 1e9;  // never binds: bit for bit the uncapped sample
   EXPECT_EQ(sampler.Sample(denoiser, Request(2), &loose).x0,
@@ -283,7 +299,7 @@ TEST(DpmSolverTest, MaxShiftCapsTheLargestPositionShiftPerSample) {
 }
 
 // The normalised step: each sample's correction keeps the gradient's direction and moves its
-// most-shifted pose by exactly step_m metres, whatever lambda is.
+// most-shifted pose by exactly step_m metres, whatever lambda is (a small step is enlarged too).
 TEST(DpmSolverTest, NormalisedStepMovesTheLargestPoseByExactlyStepM) {
   GaussianData data;
   DpmSolverSampler sampler;
@@ -294,27 +310,8 @@ TEST(DpmSolverTest, NormalisedStepMovesTheLargestPoseByExactlyStepM) {
   SamplerTrace a, b;
   sampler.Sample(denoiser, Request(2), &free, &a);
   sampler.Sample(denoiser, Request(2), &stepped, &b);
-  for (int e : {7, 8}) {
-    for (int s = 0; s < 2; ++s) {
-      double largest_free = 0.0, largest_step = 0.0;
-      for (int p = 1; p < kPoses; ++p) {
-        const int i = (s * kPoses + p) * 4;
-        auto shift = [i](const SamplerTrace::Entry& x) {
-          return std::hypot(20.0 * (x.x0_corrected[i] - x.x0_raw[i]),
-                            20.0 * (x.x0_corrected[i + 1] - x.x0_raw[i + 1]));
-        };
-        largest_free = std::max(largest_free, shift(a.entries[e]));
-        largest_step = std::max(largest_step, shift(b.entries[e]));
-      }
-      ASSERT_LT(largest_free, 0.2) << "the test needs a lambda step below step_m";
-      EXPECT_NEAR(largest_step, 0.2, 1e-9);  // normalisation enlarges a small step too
-      for (int i = s * kPoses * 4 + 4; i < (s + 1) * kPoses * 4; ++i) {
-        EXPECT_NEAR(b.entries[e].x0_corrected[i] - b.entries[e].x0_raw[i],
-                    (a.entries[e].x0_corrected[i] - a.entries[e].x0_raw[i]) * 0.2 / largest_free,
-                    1e-12);
-      }
-    }
-  }
+  EXPECT_LT(ExpectRescaledCorrections(a, b, 0.2).second, 0.2)
+      << "the test needs lambda steps below step_m";
   ConstantHook other_lambda({7, 8}, 40.0, InjectionForm::kX0StraightThrough, 1);
   other_lambda.normalised_step_m = 0.2;  // lambda does not enter a normalised step
   EXPECT_EQ(sampler.Sample(denoiser, Request(2), &other_lambda).x0,
