@@ -1,12 +1,14 @@
 # The paper's footprint-aggregation table: mean, max and top-K (K = 5, 10, 15, 20) of the sampled
-# footprint costs, grid guidance at the shipped lambda 5 and window [7, 8], on the whole tuning
-# suite, NR and R (the default aggregation is chosen here). The choice rule, fixed before the run:
+# footprint costs, grid guidance at the shipped defaults (lambda and gamma as chosen by
+# grid_defaults.yaml, window [7, 8]), on every second tuning scene (84), NR and R (the default
+# aggregation is chosen here). The choice rule, fixed before the run:
 # keep the default top-15 unless another aggregation's paired delta to it excludes 0 in one mode
 # without a delta of the opposite sign excluding 0 in the other; deltas are against the default.
 name: footprint_aggregation
 description: grid guidance, footprint aggregation, tune NR and R
 suites: [tune]
 modes: [nr, r]
+stride: 2
 baseline: top-15
 variants:
   - {label: None, planner: unguided}

@@ -1,8 +1,8 @@
 # Issue 19's report: the shipped `grid` planner (its defaults as committed: U-Net occupancy,
-# lambda 5, window [7, 8], top-15 footprint, prediction reused for 5 calls) against unguided on
-# `hard`, NR and R, with paired intervals. `hard` was not used to choose any of these defaults
-# (guidance_mechanism.yaml and occupancy_refresh.yaml chose on `tune`; lambda 5 was chosen on
-# `hard` before the tune split and is kept, not re-chosen here).
+# lambda 2.5, gamma 0.6, window [7, 8], top-15 footprint, prediction reused for 5 calls) against
+# unguided on `hard`, NR and R, with paired intervals, and the grid planner of the defaults before
+# (lambda 5, gamma 0.95). `hard` was used to choose none of them: lambda and gamma were chosen on
+# `tune` (grid_defaults.yaml), as were the others (guidance_mechanism.yaml, occupancy_refresh.yaml).
 name: guidance_report
 description: the shipped grid planner against unguided, hard NR and R
 suites: [hard]
@@ -12,3 +12,4 @@ baseline: None
 variants:
   - {label: None, planner: unguided}
   - {label: Grid, planner: grid}
+  - {label: Grid (lambda 5, gamma 0.95), planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95}}

@@ -1,6 +1,6 @@
 # The guided step, one factor against the plain lambda sigma^2 / alpha step of the shipped grid
-# planner (lambda 5, one correction per guided step, no cap): the same lambda split over 2 and 4
-# corrections (inner_steps with a smaller scale), and a cap on the largest position shift of one
+# planner (its defaults as chosen by grid_defaults.yaml: one correction per guided step, no cap):
+# lambda 2.5 split over 2 and 4 corrections (inner_steps with a smaller scale), and a cap on the largest position shift of one
 # correction (guidance.max_shift_m, the clipping form of gradient normalisation) with lambda 10 and
 # 20, so that the cap rather than lambda sets the step; and the normalised step (guidance.step_m:
 # every correction moves the most-shifted pose by exactly 0.1 or 0.25 m, lambda unused). Every
@@ -16,8 +16,8 @@ baseline: plain step
 variants:
   - {label: None, planner: unguided}
   - {label: plain step, planner: grid}
-  - {label: 2 x lambda 2.5, planner: grid, overrides: {guidance.scale: 2.5, guidance.inner_steps: 2}}
-  - {label: 4 x lambda 1.25, planner: grid, overrides: {guidance.scale: 1.25, guidance.inner_steps: 4}}
+  - {label: 2 x lambda 1.25, planner: grid, overrides: {guidance.scale: 1.25, guidance.inner_steps: 2}}
+  - {label: 4 x lambda 0.625, planner: grid, overrides: {guidance.scale: 0.625, guidance.inner_steps: 4}}
   - {label: lambda 10 cap 0.5 m, planner: grid, overrides: {guidance.scale: 10.0, guidance.max_shift_m: 0.5}}
   - {label: lambda 20 cap 0.5 m, planner: grid, overrides: {guidance.scale: 20.0, guidance.max_shift_m: 0.5}}
   - {label: normalised 0.1 m, planner: grid, overrides: {guidance.step_m: 0.1}}

@@ -134,9 +134,9 @@ TEST(GuidanceStrategyTest, DefaultWindowIsThePapersStepsEightAndNine) {
   for (int step = 0; step <= 10; ++step) {
     EXPECT_EQ(hook->ActiveAt(StepAt(step, 0.05)), step == 7 || step == 8) << step;
   }
-  // The shipped lambda is 5, not the paper's 0.5 (experiments/configs/guidance/grid.yaml says
-  // why).
-  EXPECT_DOUBLE_EQ(hook->Scale(StepAt(7, 0.05)), 5.0);
+  // The shipped lambda is 2.5, chosen on `tune`, not the paper's 0.5
+  // (experiments/configs/guidance/grid.yaml says why).
+  EXPECT_DOUBLE_EQ(hook->Scale(StepAt(7, 0.05)), 2.5);
   EXPECT_EQ(hook->injection(), InjectionForm::kX0StraightThrough);
   EXPECT_EQ(hook->inner_steps(), 1);
 }

@@ -13,15 +13,15 @@ model: g2dp
 occupancy: unet
 occupancy_options:  # per predictor; `planner.occupancy=oracle` or constant_velocity need none
   unet: {checkpoint: checkpoints/occupancy_unet}
-cost_volume: {gamma: 0.95}
+# gamma 0.6 and lambda 2.5 were chosen on the whole `tune` suite, NR and R, by rules fixed before
+# the runs (experiments/ablations/occupancy_gamma.yaml, guidance_scale.yaml, grid_defaults.yaml;
+# docs/guidance.md, "Tuning on tune"); until then they were 0.95 and 5.
+cost_volume: {gamma: 0.6}
 guidance:
   strategy: weighted_sum
-  # lambda: 5, not the paper's 0.5. In g2dp's normalised state space (positions / 20 m) with psi
-  # in [0, 1], lambda sigma_t^2 / alpha_t grad E moves the sample by centimetres at 0.5. With the
-  # shipped denoiser (epoch 4) and U-Net cost volume on the full `hard` suite (NR) no lambda of
-  # 5, 10 and 20 improved on unguided, and 5 was the least harmful (docs/guidance.md, "The
-  # choice of lambda"; the shipped planner against unguided on `hard`: "... the report").
-  scale: 5.0
+  # lambda: 2.5, not the paper's 0.5. In g2dp's normalised state space (positions / 20 m) with
+  # psi in [0, 1], lambda sigma_t^2 / alpha_t grad E moves the sample by centimetres at 0.5.
+  scale: 2.5
   window: [7, 8]
   injection: x0_straight_through
   inner_steps: 1

@@ -13,7 +13,7 @@ model: dagger
 occupancy: unet
 occupancy_options:  # per predictor; `planner.occupancy=oracle` or constant_velocity need none
   unet: {checkpoint: checkpoints/occupancy_unet}
-cost_volume: {gamma: 0.95}
+cost_volume: {gamma: 0.6}  # the grid planner's defaults (grid.yaml)
 guidance:
   strategy: weighted_sum
   # lambda: 5, not the paper's 0.5. In g2dp's normalised state space (positions / 20 m) with psi
@@ -22,7 +22,7 @@ guidance:
   # 5, 10 and 20 improved on unguided, and 5 was the least harmful (docs/guidance.md, "The
   # choice of lambda"; the shipped planner against unguided on `hard`: "... the report").
   # The dagger model's lambda is unmeasured; it follows grid.yaml.
-  scale: 5.0
+  scale: 2.5
   window: [7, 8]
   injection: x0_straight_through
   inner_steps: 1

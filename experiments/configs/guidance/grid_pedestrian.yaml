@@ -7,10 +7,10 @@ model: g2dp
 occupancy: unet
 occupancy_options:
   unet: {checkpoint: checkpoints/occupancy_unet}
-cost_volume: {gamma: 0.95}
+cost_volume: {gamma: 0.6}  # the grid planner's defaults (grid.yaml)
 guidance:
   strategy: weighted_sum
-  scale: 5.0
+  scale: 2.5
   window: [7, 8]
   injection: x0_straight_through
   inner_steps: 1
