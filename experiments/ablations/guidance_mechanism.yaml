@@ -8,8 +8,8 @@
 # (cost_volume.refresh_calls: 1), so that the study sees guidance, not the reuse approximation.
 # On the tuning suite (every 8th scenario of it), NR; nothing here is reported
 # on `hard` or `interplan`.
-# Its grid rows were measured at the grid planner's defaults before grid_defaults.yaml (lambda 5,
-# gamma 0.95): pinned to what was run.
+# Its grid rows were measured at the grid planner's defaults before grid_defaults.yaml and
+# footprint_aggregation.yaml (lambda 5, gamma 0.95, top-15 footprint): pinned to what was run.
 name: guidance_mechanism
 description: grid guidance mechanism, one factor at a time, tune NR (every 8th scenario), with open-loop diagnostics
 suites: [tune]
@@ -19,14 +19,14 @@ diagnostics: true
 baseline: None
 variants:
   - {label: None, planner: unguided}
-  - {label: Grid (U-Net), planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1}}
-  - {label: Grid (oracle), planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, occupancy: oracle}}
-  - {label: Grid (oracle) to the end, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, occupancy: oracle, guidance.window: [7, 10]}}
-  - {label: Grid (oracle) gamma 1, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.refresh_calls: 1, occupancy: oracle, cost_volume.gamma: 1.0}}
+  - {label: Grid (U-Net), planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1}}
+  - {label: Grid (oracle), planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, occupancy: oracle}}
+  - {label: Grid (oracle) to the end, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, occupancy: oracle, guidance.window: [7, 10]}}
+  - {label: Grid (oracle) gamma 1, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.refresh_calls: 1, occupancy: oracle, cost_volume.gamma: 1.0}}
   - {label: Grid (oracle) inflation 1 m, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, occupancy: oracle, "guidance.terms": [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 1.0}}]}}
-  - {label: Grid (U-Net) cap 0.5 m, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, guidance.max_shift_m: 0.5}}
-  - {label: Grid (U-Net) cap 1 m, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, guidance.max_shift_m: 1.0}}
+  - {label: Grid (U-Net) cap 0.5 m, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, guidance.max_shift_m: 0.5}}
+  - {label: Grid (U-Net) cap 1 m, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, guidance.max_shift_m: 1.0}}
   - {label: Grid (U-Net) inflation 1 m, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, "guidance.terms": [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 1.0}}]}}
   - {label: Grid (U-Net) inflation 1 m cap 1 m, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, guidance.max_shift_m: 1.0, "guidance.terms": [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 1.0}}]}}
-  - {label: Select S=4 by grid energy, planner: grid, overrides: {cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, guidance.scale: 0.0, diffusion.num_samples: 4, diffusion.select: lowest_energy}}
-  - {label: Select S=16 by grid energy, planner: grid, overrides: {cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, guidance.scale: 0.0, diffusion.num_samples: 16, diffusion.select: lowest_energy}}
+  - {label: Select S=4 by grid energy, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, guidance.scale: 0.0, diffusion.num_samples: 4, diffusion.select: lowest_energy}}
+  - {label: Select S=16 by grid energy, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], cost_volume.gamma: 0.95, cost_volume.refresh_calls: 1, guidance.scale: 0.0, diffusion.num_samples: 16, diffusion.select: lowest_energy}}

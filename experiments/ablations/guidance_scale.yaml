@@ -4,8 +4,8 @@
 # delta to it excludes 0 (scale_window.yaml is the full scale x window grid). First run on every
 # fourth scene (42) on 2026-12-18; that run pointed below 5 without an interval excluding 0, so it
 # was repeated on the whole suite.
-# Its grid rows were measured at the grid planner's defaults before grid_defaults.yaml (lambda 5,
-# gamma 0.95): pinned to what was run.
+# Its grid rows were measured at the grid planner's defaults before grid_defaults.yaml and
+# footprint_aggregation.yaml (lambda 5, gamma 0.95, top-15 footprint): pinned to what was run.
 name: guidance_scale
 description: grid guidance lambda on the whole tune suite, NR and R, retrained denoiser
 suites: [tune]
@@ -13,7 +13,7 @@ modes: [nr, r]
 baseline: None
 variants:
   - {label: None, planner: unguided}
-  - {label: lambda 1, planner: grid, overrides: {cost_volume.gamma: 0.95, guidance.scale: 1.0}}
-  - {label: lambda 2.5, planner: grid, overrides: {cost_volume.gamma: 0.95, guidance.scale: 2.5}}
-  - {label: lambda 5, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95}}
-  - {label: lambda 10, planner: grid, overrides: {cost_volume.gamma: 0.95, guidance.scale: 10.0}}
+  - {label: lambda 1, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], cost_volume.gamma: 0.95, guidance.scale: 1.0}}
+  - {label: lambda 2.5, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], cost_volume.gamma: 0.95, guidance.scale: 2.5}}
+  - {label: lambda 5, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.gamma: 0.95}}
+  - {label: lambda 10, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], cost_volume.gamma: 0.95, guidance.scale: 10.0}}

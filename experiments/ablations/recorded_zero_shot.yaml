@@ -8,8 +8,8 @@
 # neighbour states only, checkpoints/denoiser_dagger) tests whether the recorded neighbours'
 # histories are what the G2DP model fails on. The failure counts (scenes below 1 on each metric)
 # are what docs/recorded_data.md's failure analysis reads.
-# Its grid rows were measured at the grid planner's defaults before grid_defaults.yaml (lambda 5,
-# gamma 0.95): pinned to what was run.
+# Its grid rows were measured at the grid planner's defaults before grid_defaults.yaml and
+# footprint_aggregation.yaml (lambda 5, gamma 0.95, top-15 footprint): pinned to what was run.
 name: recorded_zero_shot
 description: baselines, G2DP and G2DP-dagger (per-call and shared noise, unguided and grid) on tafbw and ngsim
 suites: [tafbw, ngsim]
@@ -23,8 +23,8 @@ variants:
   - {label: Constant velocity, planner: constant_velocity}
   - {label: G2DP unguided, planner: unguided}
   - {label: G2DP unguided shared noise, planner: unguided, overrides: {diffusion.noise: per_scenario}}
-  - {label: G2DP grid, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95}}
-  - {label: G2DP grid shared noise, planner: grid, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95, diffusion.noise: per_scenario}}
+  - {label: G2DP grid, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.gamma: 0.95}}
+  - {label: G2DP grid shared noise, planner: grid, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.gamma: 0.95, diffusion.noise: per_scenario}}
   - {label: G2DP-dagger unguided, planner: unguided, overrides: {model: dagger}}
   - {label: G2DP-dagger unguided shared noise, planner: unguided, overrides: {model: dagger, diffusion.noise: per_scenario}}
-  - {label: G2DP-dagger grid, planner: grid_dagger, overrides: {guidance.scale: 5.0, cost_volume.gamma: 0.95}}
+  - {label: G2DP-dagger grid, planner: grid_dagger, overrides: {guidance.terms: [{name: grid, weight: 1.0, options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}}], guidance.scale: 5.0, cost_volume.gamma: 0.95}}

@@ -1,5 +1,5 @@
-# grid: G2DP, dense cost-volume guidance (paper section III.C): top-K (K = 15) footprint cost per
-# step on psi_tau, summed over tau, lambda = 5 (see below) in steps 8-9 of 10.
+# grid: G2DP, dense cost-volume guidance (paper section III.C): top-K (K = 10) footprint cost per
+# step on psi_tau, summed over tau, lambda = 2.5 (see below) in steps 8-9 of 10.
 # Keys (GuidedPlannerOptions, experiments/assembly/guided_planner_factory.h): `model` names the denoiser
 # checkpoint checkpoints/denoiser_<model> (g2dp: 2 s neighbour histories, trained by
 # experiments/configs/denoiser.yaml; dagger: current states only, the paper's G2DP-dagger, by
@@ -13,9 +13,10 @@ model: g2dp
 occupancy: unet
 occupancy_options:  # per predictor; `planner.occupancy=oracle` or constant_velocity need none
   unet: {checkpoint: checkpoints/occupancy_unet}
-# gamma 0.6 and lambda 2.5 were chosen on the whole `tune` suite, NR and R, by rules fixed before
-# the runs (experiments/ablations/occupancy_gamma.yaml, guidance_scale.yaml, grid_defaults.yaml;
-# docs/guidance.md, "Tuning on tune"); until then they were 0.95 and 5.
+# gamma 0.6, lambda 2.5 and the top-10 footprint were chosen on `tune`, NR and R, by rules fixed
+# before the runs (experiments/ablations/occupancy_gamma.yaml, guidance_scale.yaml,
+# grid_defaults.yaml, footprint_aggregation.yaml; docs/guidance.md, "Tuning on tune"); until
+# then they were 0.95, 5 and top-15.
 cost_volume: {gamma: 0.6}
 guidance:
   strategy: weighted_sum
@@ -28,4 +29,4 @@ guidance:
   terms:
     - name: grid
       weight: 1.0
-      options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}
+      options: {aggregation: topk, k: 10, lattice_spacing: 0.0, inflation: 0.0}

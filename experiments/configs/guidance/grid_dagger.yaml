@@ -29,4 +29,4 @@ guidance:
   terms:
     - name: grid
       weight: 1.0
-      options: {aggregation: topk, k: 15, lattice_spacing: 0.0, inflation: 0.0}
+      options: {aggregation: topk, k: 10, lattice_spacing: 0.0, inflation: 0.0}

@@ -15,5 +15,5 @@ guidance:
   injection: x0_straight_through
   inner_steps: 1
   terms:
-    - {name: grid, weight: 1.0, options: {aggregation: topk, k: 15}}
+    - {name: grid, weight: 1.0, options: {aggregation: topk, k: 10}}
     - {name: pedestrian_clearance, weight: 0.5, options: {margin: 1.5, neighbours: predicted}}
