@@ -278,44 +278,47 @@ std::pair<double, double> ExpectRescaledCorrections(const SamplerTrace& a, const
   return {smallest, biggest};
 }
 
+// The Gaussian denoiser sampled with hooks: traces and final samples of two samples each.
+struct HookedSampling {
+  GaussianData data;
+  DpmSolverSampler sampler;
+  GaussianDenoiser denoiser{data.mean, data.stddev, sampler.schedule()};
+  SamplerTrace Trace(ConstantHook* hook) {
+    SamplerTrace trace;
+    sampler.Sample(denoiser, Request(2), hook, &trace);
+    return trace;
+  }
+  std::vector<double> X0(ConstantHook* hook) {
+    return sampler.Sample(denoiser, Request(2), hook).x0;
+  }
+};
+
 // With a cap, each sample's correction keeps its direction and its largest position shift is the
 // cap when uncapped it would be larger; smaller ones stay.
 TEST(DpmSolverTest, MaxShiftCapsTheLargestPositionShiftPerSample) {
-  GaussianData data;
-  DpmSolverSampler sampler;
-  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  HookedSampling run;
   ConstantHook free({7, 8}, 50.0, InjectionForm::kX0StraightThrough, 1);
   ConstantHook capped = free;
   capped.cap_m = 0.3;
-  SamplerTrace a, b;
-  sampler.Sample(denoiser, Request(2), &free, &a);
-  sampler.Sample(denoiser, Request(2), &capped, &b);
-  EXPECT_GT(ExpectRescaledCorrections(a, b, 0.3).first, 0.3)
+  EXPECT_GT(ExpectRescaledCorrections(run.Trace(&free), run.Trace(&capped), 0.3).first, 0.3)
       << "the test needs corrections above the cap";
   ConstantHook loose = free;
   loose.cap_m = 1e9;  // never binds: bit for bit the uncapped sample
-  EXPECT_EQ(sampler.Sample(denoiser, Request(2), &loose).x0,
-            sampler.Sample(denoiser, Request(2), &free).x0);
+  EXPECT_EQ(run.X0(&loose), run.X0(&free));
 }
 
 // The normalised step: each sample's correction keeps the gradient's direction and moves its
 // most-shifted pose by exactly step_m metres, whatever lambda is (a small step is enlarged too).
 TEST(DpmSolverTest, NormalisedStepMovesTheLargestPoseByExactlyStepM) {
-  GaussianData data;
-  DpmSolverSampler sampler;
-  GaussianDenoiser denoiser(data.mean, data.stddev, sampler.schedule());
+  HookedSampling run;
   ConstantHook free({7, 8}, 0.01, InjectionForm::kX0StraightThrough, 1);
   ConstantHook stepped = free;
   stepped.normalised_step_m = 0.2;
-  SamplerTrace a, b;
-  sampler.Sample(denoiser, Request(2), &free, &a);
-  sampler.Sample(denoiser, Request(2), &stepped, &b);
-  EXPECT_LT(ExpectRescaledCorrections(a, b, 0.2).second, 0.2)
+  EXPECT_LT(ExpectRescaledCorrections(run.Trace(&free), run.Trace(&stepped), 0.2).second, 0.2)
       << "the test needs lambda steps below step_m";
   ConstantHook other_lambda({7, 8}, 40.0, InjectionForm::kX0StraightThrough, 1);
   other_lambda.normalised_step_m = 0.2;  // lambda does not enter a normalised step
-  EXPECT_EQ(sampler.Sample(denoiser, Request(2), &other_lambda).x0,
-            sampler.Sample(denoiser, Request(2), &stepped).x0);
+  EXPECT_EQ(run.X0(&other_lambda), run.X0(&stepped));
 }
 
 TEST(DpmSolverTest, FailedGradientLeavesX0UnchangedAndIsReported) {
