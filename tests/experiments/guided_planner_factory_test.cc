@@ -148,7 +148,7 @@ TEST_F(GuidedPlannerFactoryTest, DottedOverridesReachGuidanceOptions) {
   EXPECT_EQ(guidance.injection, "x0_straight_through");
   ASSERT_TRUE(guidance.terms.IsSequence());
   EXPECT_EQ(guidance.terms[0]["name"].as<std::string>(), "grid");
-  EXPECT_EQ(guidance.terms[0]["options"]["k"].as<int>(), 15);
+  EXPECT_EQ(guidance.terms[0]["options"]["k"].as<int>(), 10);  // grid.yaml's top-10
   EXPECT_EQ(options.context.occupancy_options["unet"]["checkpoint"].as<std::string>(),
             guided_testing::SharedCheckpoints().unet);
 }
