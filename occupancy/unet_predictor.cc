@@ -72,7 +72,6 @@ class UNetPredictor : public OccupancyPredictor {
                 input_.begin() +
                     static_cast<size_t>(UNetInputChannels(model_config_.raster)) * g.cells());
     }
-    torch::InferenceMode guard;
     const torch::Tensor x = torch::from_blob(input_.data(), {1, planes_, g.size_y, g.size_x});
     occupancy->resize(static_cast<size_t>(grid_.num_slices) * g.cells());
     net_->Probabilities(x, occupancy->data());
