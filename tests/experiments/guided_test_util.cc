@@ -3,9 +3,10 @@
 #include <torch/torch.h>
 #include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <system_error>
+#include <vector>
 
 #include "diffusion/network_denoiser.h"
 #include "occupancy/log_input.h"
@@ -15,12 +16,31 @@
 
 namespace g2dp::guided_testing {
 
+namespace {
+
+// The folders TempDir made, removed when the test process exits.
+struct ProcessTempDirs {
+  std::vector<std::filesystem::path> dirs;
+  ~ProcessTempDirs() {
+    std::error_code ignored;
+    for (const std::filesystem::path& dir : dirs) std::filesystem::remove_all(dir, ignored);
+  }
+};
+
+ProcessTempDirs& TempDirs() {
+  static ProcessTempDirs dirs;
+  return dirs;
+}
+
+}  // namespace
+
 std::string TempDir(const std::string& name) {
   // ctest runs each test in its own process, several at once: the pid keeps them apart.
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / (name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  TempDirs().dirs.push_back(dir);
   return dir.string();
 }
 
@@ -53,8 +73,7 @@ void WriteRandomUNet(const std::string& dir, int seed) {
 
 const Checkpoints& SharedCheckpoints() {
   static const Checkpoints* checkpoints = [] {
-    static const std::string root = TempDir("g2dp_guided");
-    std::atexit([] { std::filesystem::remove_all(root); });
+    const std::string root = TempDir("g2dp_guided");
     auto* c = new Checkpoints{root + "/denoiser", root + "/dagger", root + "/unet"};
     WriteRandomDenoiser(c->denoiser, true, 1);
     WriteRandomDenoiser(c->dagger, false, 2);

@@ -12,7 +12,8 @@
 namespace g2dp::guided_testing {
 
 // A fresh folder <temp>/<name>_<pid> (removed and recreated): ctest runs tests as parallel
-// processes, so a folder without the pid would be rewritten under another test's feet.
+// processes, so a folder without the pid would be rewritten under another test's feet. The folder
+// is removed when the process exits.
 std::string TempDir(const std::string& name);
 
 // A small randomly initialised DenoiserNet (hidden 32, 1 decoder layer) saved with
