@@ -12,6 +12,7 @@ namespace {
 namespace F = torch::nn::functional;
 
 std::atomic<bool> fused_tail_enabled{true};
+std::atomic<bool> sparse_stem_enabled{true};
 
 torch::nn::Conv2d Conv(int in, int out, int kernel, int stride = 1) {
   return torch::nn::Conv2d(
@@ -77,8 +78,11 @@ UNetImpl::UNetImpl(int in_channels, int out_channels, const UNetOptions& options
 }
 
 torch::Tensor UNetImpl::HalfResolutionLogits(const torch::Tensor& x) {
+  return HeadLogits(torch::relu(stem_->forward(x)));
+}
+
+torch::Tensor UNetImpl::HeadLogits(torch::Tensor h) {
   std::vector<torch::Tensor> skips;
-  torch::Tensor h = torch::relu(stem_->forward(x));
   for (auto& enc : encoders_) {
     skips.push_back(h);
     h = torch::relu(enc->forward(F::max_pool2d(h, F::MaxPool2dFuncOptions(2).ceil_mode(true))));
@@ -92,7 +96,11 @@ torch::Tensor UNetImpl::HalfResolutionLogits(const torch::Tensor& x) {
 }
 
 torch::Tensor UNetImpl::forward(const torch::Tensor& x) {
-  torch::Tensor h = ResizeTo(HalfResolutionLogits(x), x);
+  return FullResolutionLogits(HalfResolutionLogits(x), x);
+}
+
+torch::Tensor UNetImpl::FullResolutionLogits(const torch::Tensor& head, const torch::Tensor& x) {
+  torch::Tensor h = ResizeTo(head, x);
   if (skip_) h = h + skip_->forward(x);
   if (cv_prior_) {
     const torch::Tensor p_cv = x.narrow(1, x.size(1) - out_channels_, out_channels_);
@@ -102,6 +110,34 @@ torch::Tensor UNetImpl::forward(const torch::Tensor& x) {
 }
 
 void UNetImpl::SetFusedTail(bool enabled) { fused_tail_enabled = enabled; }
+void UNetImpl::SetSparseStem(bool enabled) { sparse_stem_enabled = enabled; }
+
+UNetStem& UNetImpl::Stem() {
+  const void* data = stem_->weight.data_ptr();
+  const int64_t version = stem_->weight._version() + stem_->bias._version();
+  if (!sparse_stem_ || data != stem_weight_data_ || version != stem_weight_version_) {
+    const torch::Tensor w = stem_->weight.detach().contiguous();
+    const torch::Tensor b = stem_->bias.detach().contiguous();
+    sparse_stem_ = std::make_unique<UNetStem>(
+        static_cast<int>(w.size(0)), static_cast<int>(w.size(1)),
+        std::vector<float>(w.data_ptr<float>(), w.data_ptr<float>() + w.numel()),
+        std::vector<float>(b.data_ptr<float>(), b.data_ptr<float>() + b.numel()));
+    stem_weight_data_ = data;
+    stem_weight_version_ = version;
+  }
+  return *sparse_stem_;
+}
+
+torch::Tensor UNetImpl::StemOfFrame(const torch::Tensor& x) {
+  const int channels = static_cast<int>(stem_->weight.size(0));
+  if (!sparse_stem_enabled || !UNetStem::Supported(channels)) {
+    return torch::relu(stem_->forward(x));
+  }
+  const int h = static_cast<int>(x.size(2)), w = static_cast<int>(x.size(3));
+  torch::Tensor out = torch::empty({1, channels, (h + 1) / 2, (w + 1) / 2}, torch::kFloat32);
+  Stem().Run(x.data_ptr<float>(), h, w, out.data_ptr<float>());
+  return out;
+}
 
 UNetTail& UNetImpl::Tail() {
   const void* data = skip_ ? skip_->weight.data_ptr() : nullptr;
@@ -126,13 +162,16 @@ UNetTail& UNetImpl::Tail() {
 
 void UNetImpl::Probabilities(const torch::Tensor& x, float* out) {
   torch::InferenceMode guard;
-  if (!fused_tail_enabled || !UNetTail::Supported(static_cast<int>(x.size(1))) || x.size(0) != 1) {
-    const torch::Tensor o = torch::sigmoid(forward(x)).contiguous();
+  auto copy_out = [out](const torch::Tensor& logits) {
+    const torch::Tensor o = torch::sigmoid(logits).contiguous();
     std::memcpy(out, o.data_ptr<float>(), o.numel() * sizeof(float));
-    return;
-  }
+  };
+  if (x.size(0) != 1) return copy_out(forward(x));
   const torch::Tensor input = x.contiguous();
-  const torch::Tensor head = HalfResolutionLogits(input).contiguous();
+  const torch::Tensor head = HeadLogits(StemOfFrame(input)).contiguous();
+  if (!fused_tail_enabled || !UNetTail::Supported(static_cast<int>(x.size(1)))) {
+    return copy_out(FullResolutionLogits(head, input));
+  }
   Tail().Run(head.data_ptr<float>(), static_cast<int>(head.size(2)), static_cast<int>(head.size(3)),
              input.data_ptr<float>(), static_cast<int>(input.size(2)),
              static_cast<int>(input.size(3)), out);

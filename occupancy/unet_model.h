@@ -29,6 +29,7 @@
 
 #include "occupancy/bev_rasterizer.h"
 #include "occupancy/unet_options.h"
+#include "occupancy/unet_stem.h"
 #include "occupancy/unet_tail.h"
 
 namespace g2dp {
@@ -42,18 +43,28 @@ class UNetImpl : public torch::nn::Module {
   // [B, C_in, H, W] -> logits [B, T_occ, H, W].
   torch::Tensor forward(const torch::Tensor& x);
   // Inference of one frame: x [1, C_in, H, W] -> out = sigmoid(forward(x)), T_occ H W floats.
-  // The full-resolution stage runs fused (occupancy/unet_tail.h) where the CPU supports it and
-  // SetFusedTail(true) (the default); otherwise LibTorch's operators. Equal within 1e-5.
+  // The full-resolution stage runs fused (occupancy/unet_tail.h) and the stem over the nonzero
+  // input cells only (occupancy/unet_stem.h) where the CPU supports them and SetFusedTail(true),
+  // SetSparseStem(true) (the defaults); otherwise LibTorch's operators. Equal within 1e-5.
   void Probabilities(const torch::Tensor& x, float* out);
-  // Process-wide switch of the fused stage, for benchmarks and tests.
+  // Process-wide switches of the fused stage and the sparse stem, for benchmarks and tests.
   static void SetFusedTail(bool enabled);
+  static void SetSparseStem(bool enabled);
 
  private:
   // The head's logits at the stem's resolution: [B, T_occ, H / 2, W / 2] (rounded up).
   torch::Tensor HalfResolutionLogits(const torch::Tensor& x);
+  // The same from the stem's output h = relu(stem(x)).
+  torch::Tensor HeadLogits(torch::Tensor h);
+  // The logits [B, T_occ, H, W] from the head's and the input x: up(head) + skip(x) + logit(p_cv).
+  torch::Tensor FullResolutionLogits(const torch::Tensor& head, const torch::Tensor& x);
+  // relu(stem(x)) of one frame, by the sparse stem where it is enabled and supported.
+  torch::Tensor StemOfFrame(const torch::Tensor& x);
   // The fused stage for the current skip weights (rebuilt when they change, e.g. after a load:
   // keyed by the weight's storage and the weight's and bias's version counters).
   UNetTail& Tail();
+  // The sparse stem for the current stem weights (rebuilt when they change, as Tail()).
+  UNetStem& Stem();
 
   torch::nn::Conv2d stem_{nullptr}, head_conv_{nullptr}, head_out_{nullptr}, skip_{nullptr};
   std::vector<torch::nn::Conv2d> encoders_, decoders_;
@@ -62,6 +73,9 @@ class UNetImpl : public torch::nn::Module {
   std::unique_ptr<UNetTail> tail_;
   const void* tail_weight_data_ = nullptr;
   int64_t tail_weight_version_ = -1;
+  std::unique_ptr<UNetStem> sparse_stem_;
+  const void* stem_weight_data_ = nullptr;
+  int64_t stem_weight_version_ = -1;
 };
 TORCH_MODULE(UNet);
 

@@ -195,10 +195,11 @@ BENCHMARK(BM_UNetForward)
 // The cv_prior `unet` predictor per frame at the default grid, batch 1, ONE intra-op thread:
 // rasterize + constant_velocity slices + U-Net forward + sigmoid (what UNetPredictor::Predict
 // does, random weights). Args: input skip, fused full-resolution stage (occupancy/unet_tail.h;
-// 0: LibTorch's operators).
+// 0: LibTorch's operators), sparse stem (occupancy/unet_stem.h; 0: LibTorch's conv).
 void BM_UNetCvPriorPredict(benchmark::State& state) {
   torch::set_num_threads(1);
   UNetImpl::SetFusedTail(state.range(1) != 0);
+  UNetImpl::SetSparseStem(state.range(2) != 0);
   BevRasterOptions raster;
   BevRasterizer rasterizer(raster);
   BevRasters rasters;
@@ -224,12 +225,14 @@ void BM_UNetCvPriorPredict(benchmark::State& state) {
     benchmark::DoNotOptimize(occupancy.data());
   }
   UNetImpl::SetFusedTail(true);
+  UNetImpl::SetSparseStem(true);
 }
 BENCHMARK(BM_UNetCvPriorPredict)
-    ->Args({1, 1})
-    ->Args({1, 0})
-    ->Args({0, 1})
-    ->Args({0, 0})
+    ->Args({1, 1, 1})
+    ->Args({1, 1, 0})
+    ->Args({1, 0, 0})
+    ->Args({0, 1, 1})
+    ->Args({0, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
 

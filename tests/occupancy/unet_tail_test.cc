@@ -1,6 +1,6 @@
-// The fused full-resolution stage of the U-Net (occupancy/unet_tail.h) against LibTorch's
-// operators: same probabilities within float rounding, on sparse and dense inputs, odd and even
-// grids, with and without the input skip and the cv_prior.
+// The fused full-resolution stage of the U-Net (occupancy/unet_tail.h) with the sparse stem
+// (occupancy/unet_stem.h) against LibTorch's operators: same probabilities within float rounding,
+// on sparse and dense inputs, odd and even grids, with and without the input skip and the cv_prior.
 #include "occupancy/unet_tail.h"
 
 #include <gtest/gtest.h>
@@ -38,8 +38,10 @@ float MaxAbsDifference(UNet& net, const torch::Tensor& x) {
   UNetImpl::SetFusedTail(true);
   net->Probabilities(x, fused.data());
   UNetImpl::SetFusedTail(false);
+  UNetImpl::SetSparseStem(false);
   net->Probabilities(x, reference.data());
   UNetImpl::SetFusedTail(true);
+  UNetImpl::SetSparseStem(true);
   float worst = 0.0f;
   for (int64_t i = 0; i < n; ++i) worst = std::max(worst, std::abs(fused[i] - reference[i]));
   return worst;
