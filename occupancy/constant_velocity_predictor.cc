@@ -142,18 +142,25 @@ void ConstantVelocityPredictor::Accumulate(const Motion& m, double t, float* fre
 
 void ConstantVelocityPredictor::Predict(const PlannerInput& input, std::vector<float>* occupancy) {
   const OccupancyGridOptions& g = options_.grid;
+  occupancy->resize(g.grid.cells() * g.num_slices);
+  PredictInto(input, occupancy->data());
+}
+
+void ConstantVelocityPredictor::PredictInto(const PlannerInput& input, float* out) {
+  const OccupancyGridOptions& g = options_.grid;
   const size_t cells = g.grid.cells();
+  float* const end = out + cells * g.num_slices;
   // Accumulate the probability that a cell stays free, then O = 1 - free.
-  occupancy->assign(cells * g.num_slices, 1.0f);
+  std::fill(out, end, 1.0f);
   for (const ObservedAgent& agent : input.agents) {
     if (agent.history.empty() || !agent.current().valid) continue;
     if (!options_.include_static && agent.type == AgentType::kStaticObject) continue;
     const Motion m = MotionOf(agent, input.ego.pose);
     for (int tau = 1; tau <= g.num_slices; ++tau) {
-      Accumulate(m, tau * g.slice_dt, occupancy->data() + (tau - 1) * cells);
+      Accumulate(m, tau * g.slice_dt, out + (tau - 1) * cells);
     }
   }
-  for (float& v : *occupancy) v = std::clamp(1.0f - v, 0.0f, 1.0f);
+  for (float* v = out; v != end; ++v) *v = std::clamp(1.0f - *v, 0.0f, 1.0f);
 }
 
 }  // namespace g2dp

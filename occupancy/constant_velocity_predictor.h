@@ -58,6 +58,8 @@ class ConstantVelocityPredictor : public OccupancyPredictor {
   std::string_view name() const override { return "constant_velocity"; }
   const OccupancyGridOptions& grid_options() const override { return options_.grid; }
   void Predict(const PlannerInput& input, std::vector<float>* occupancy) override;
+  // The same into num_slices x cells floats at `out` (the U-Net's input planes, without a copy).
+  void PredictInto(const PlannerInput& input, float* out);
 
  private:
   struct Motion {

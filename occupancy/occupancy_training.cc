@@ -112,9 +112,8 @@ void OccupancySampleBuilder::Build(const Scenario& scenario, int frame, float* i
   RastersToInput(rasters_, input);
   const GridSpec& g = model_.raster.grid;
   if (cv_) {
-    cv_->Predict(planner_input, &cv_slices_);
-    std::copy(cv_slices_.begin(), cv_slices_.end(),
-              input + static_cast<size_t>(UNetInputChannels(model_.raster)) * g.cells());
+    cv_->PredictInto(planner_input,
+                     input + static_cast<size_t>(UNetInputChannels(model_.raster)) * g.cells());
   }
   std::fill(label, label + static_cast<size_t>(model_.num_slices) * g.cells(), 0.0f);
   for (int tau = 1; tau <= model_.num_slices; ++tau) {

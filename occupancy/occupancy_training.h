@@ -131,7 +131,6 @@ class OccupancySampleBuilder {
   BevRasterizer rasterizer_;
   BevRasters rasters_;
   std::unique_ptr<ConstantVelocityPredictor> cv_;  // null without cv_prior
-  std::vector<float> cv_slices_;
 };
 
 // Reads the scenarios of a suite (at most max_scenarios, 0 = all); throws naming the file.

@@ -67,10 +67,9 @@ class UNetPredictor : public OccupancyPredictor {
     RastersToInput(rasters_, input_.data());
     const GridSpec& g = grid_.grid;
     if (cv_) {
-      cv_->Predict(input, &cv_slices_);
-      std::copy(cv_slices_.begin(), cv_slices_.end(),
-                input_.begin() +
-                    static_cast<size_t>(UNetInputChannels(model_config_.raster)) * g.cells());
+      cv_->PredictInto(
+          input,
+          input_.data() + static_cast<size_t>(UNetInputChannels(model_config_.raster)) * g.cells());
     }
     const torch::Tensor x = torch::from_blob(input_.data(), {1, planes_, g.size_y, g.size_x});
     occupancy->resize(static_cast<size_t>(grid_.num_slices) * g.cells());
@@ -84,7 +83,6 @@ class UNetPredictor : public OccupancyPredictor {
   UNet net_{nullptr};
   int64_t planes_ = 0;
   std::unique_ptr<ConstantVelocityPredictor> cv_;  // the cv_prior planes; null without cv_prior
-  std::vector<float> cv_slices_;
   BevRasters rasters_;
   std::vector<float> input_;
 };

@@ -212,14 +212,13 @@ void BM_UNetCvPriorPredict(benchmark::State& state) {
   UNet net(planes, 30, options);
   net->eval();
   const GridSpec& g = raster.grid;
-  std::vector<float> input(static_cast<size_t>(planes) * g.cells()), slices,
+  std::vector<float> input(static_cast<size_t>(planes) * g.cells()),
       occupancy(static_cast<size_t>(30) * g.cells());
   for (auto _ : state) {
     rasterizer.Rasterize(BenchScene().input, &rasters);
     RastersToInput(rasters, input.data());
-    cv.Predict(BenchScene().input, &slices);
-    std::copy(slices.begin(), slices.end(),
-              input.begin() + static_cast<size_t>(UNetInputChannels(raster)) * g.cells());
+    cv.PredictInto(BenchScene().input,
+                   input.data() + static_cast<size_t>(UNetInputChannels(raster)) * g.cells());
     net->Probabilities(torch::from_blob(input.data(), {1, planes, g.size_y, g.size_x}),
                        occupancy.data());
     benchmark::DoNotOptimize(occupancy.data());
