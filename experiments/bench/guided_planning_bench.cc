@@ -169,10 +169,12 @@ BENCHMARK(BM_GuidanceCostRatio)->Iterations(40)->Unit(benchmark::kMillisecond);
 // consecutive logged frames (0.1 s apart) of the fixture's scenario, each frame planned by the
 // unguided planner and the grid planner in turn. Counters: mean and median thread-CPU ms per call
 // of both and their ratios (the mean counts the predicting calls in proportion). Second Arg: the
-// U-Net's fused full-resolution stage (occupancy/unet_tail.h; 0: LibTorch's operators).
+// U-Net's fused full-resolution stage and sparse stem (occupancy/unet_tail.h, unet_stem.h; 0:
+// LibTorch's operators).
 void BM_GridEndToEnd(benchmark::State& state) {
   PlanFixture& f = SharedPlan();
   UNetImpl::SetFusedTail(state.range(1) != 0);
+  UNetImpl::SetSparseStem(state.range(1) != 0);
   PlanningContextOptions options;
   options.occupancy = "unet";
   options.occupancy_options["checkpoint"] = "checkpoints/occupancy_unet";
@@ -218,9 +220,10 @@ void BM_GridEndToEnd(benchmark::State& state) {
   state.counters["median_ratio"] = median[1] / median[0];
   state.counters["predictions"] = context.predictions();
   UNetImpl::SetFusedTail(true);
+  UNetImpl::SetSparseStem(true);
 }
 BENCHMARK(BM_GridEndToEnd)
-    ->ArgsProduct({{1, 3, 5}, {1, 0}})
+    ->ArgsProduct({{1, 3, 5, 10}, {1, 0}})
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond);
 
