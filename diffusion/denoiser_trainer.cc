@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "core/blas_threads.h"
 #include "core/provenance.h"
@@ -101,12 +102,15 @@ DenoiserTrainer::DenoiserTrainer(const DenoiserTrainerOptions& options, std::vec
       schedule_(options.sampler.schedule) {
   std::string error;
   if (!options_.IsValid(&error)) throw std::invalid_argument("DenoiserTrainerOptions: " + error);
-  torch::set_num_threads(options_.threads);
-  SetBlasThreads(options_.threads);
+  torch::set_num_threads(1);  // the parallelism is the shards' (ShardedBackward)
+  SetBlasThreads(1);
   torch::manual_seed(options_.seed);
   net_ = DenoiserNet(options_.model);
   ema_ = DenoiserNet(options_.model);
   CopyParameters(net_, ema_);
+  for (int k = 1; k < options_.threads; ++k) {
+    replicas_.push_back({DenoiserNet(options_.model), FeatureBuilder(options_.model.features())});
+  }
   const int future = options_.model.features().future_poses;
   for (int s = 0; s < static_cast<int>(train_.size()); ++s) {
     const std::vector<int> frames = SampleFrames(train_[s], future);
@@ -126,7 +130,8 @@ DenoiserTrainer::DenoiserTrainer(const DenoiserTrainerOptions& options, std::vec
       torch::optim::AdamWOptions(options_.learning_rate).weight_decay(options_.weight_decay));
 }
 
-DenoiserTrainer::Batch DenoiserTrainer::MakeBatch(const std::vector<Scenario>& scenarios,
+DenoiserTrainer::Batch DenoiserTrainer::MakeBatch(FeatureBuilder& features,
+                                                  const std::vector<Scenario>& scenarios,
                                                   const std::vector<SampleRef>& index,
                                                   const std::vector<int>& indices,
                                                   std::uint64_t seed, bool augment) {
@@ -143,25 +148,37 @@ DenoiserTrainer::Batch DenoiserTrainer::MakeBatch(const std::vector<Scenario>& s
       Rng rng(DeriveSeed(seed, scenario.id, frame));
       PerturbSample(options_.augmentation, rng, &input, &target);
     }
-    items.push_back(features_.Build(input).Clone());
+    items.push_back(features.Build(input).Clone());
     targets.push_back(NormalisedTarget(target, input.ego.pose));
   }
   return {SceneFeatures::Stack(items), torch::cat(targets, 0)};
 }
 
-torch::Tensor DenoiserTrainer::Loss(DenoiserNet& net, const Batch& batch, std::uint64_t seed) {
+DenoiserTrainer::Noise DenoiserTrainer::DrawNoise(int64_t batch, std::uint64_t seed) const {
   torch::manual_seed(seed);
+  Noise noise;
+  noise.t = torch::rand({batch}) * (1.0 - 1e-3) + 1e-3;
+  noise.z = torch::randn({batch, options_.model.features().future_poses, 4});
+  return noise;
+}
+
+torch::Tensor DenoiserTrainer::SquaredError(DenoiserNet& net, const Batch& batch,
+                                            const Noise& noise) {
   const int64_t b = batch.x0.size(0);
   const double b0 = options_.sampler.schedule.beta_min, b1 = options_.sampler.schedule.beta_max;
-  const torch::Tensor t = torch::rand({b}) * (1.0 - 1e-3) + 1e-3;
+  const torch::Tensor& t = noise.t;
   const torch::Tensor log_alpha = -0.25 * t * t * (b1 - b0) - 0.5 * t * b0;
   const torch::Tensor alpha = log_alpha.exp().view({b, 1, 1});
   const torch::Tensor sigma = (1.0 - alpha * alpha).sqrt();
   const torch::Tensor future = batch.x0.slice(1, 1);
-  const torch::Tensor noisy = alpha * future + sigma * torch::randn_like(future);
+  const torch::Tensor noisy = alpha * future + sigma * noise.z;
   const torch::Tensor x_t = torch::cat({batch.x0.slice(1, 0, 1), noisy}, 1);
   const torch::Tensor pred = net->forward(x_t, t, batch.features);
-  return torch::mse_loss(pred.slice(1, 1), future);
+  return (pred.slice(1, 1) - future).square().sum();
+}
+
+torch::Tensor DenoiserTrainer::Loss(DenoiserNet& net, const Batch& batch, std::uint64_t seed) {
+  return SquaredError(net, batch, DrawNoise(batch.x0.size(0), seed)) / batch.x0.slice(1, 1).numel();
 }
 
 void DenoiserTrainer::UpdateEma() {
@@ -176,6 +193,59 @@ void DenoiserTrainer::UpdateEma() {
   for (size_t i = 0; i < src.size(); ++i) dst[i].mul_(d).add_(src[i], 1.0 - d);
 }
 
+double DenoiserTrainer::ShardedBackward(const std::vector<int>& indices, std::uint64_t seed) {
+  const int64_t b = static_cast<int64_t>(indices.size());
+  const int shards = static_cast<int>(std::min<int64_t>(1 + replicas_.size(), b));
+  const Noise noise = DrawNoise(b, seed);
+  const double elements = static_cast<double>(b) * options_.model.features().future_poses * 4;
+  for (int k = 1; k < shards; ++k) {
+    CopyParameters(net_, replicas_[k - 1].net);
+    replicas_[k - 1].net->train();
+    replicas_[k - 1].net->zero_grad();
+  }
+  std::vector<double> losses(shards, 0.0);
+  std::vector<std::exception_ptr> errors(shards);
+  auto run_shard = [&](int k) {
+    try {
+      torch::set_num_threads(1);
+      const int64_t lo = b * k / shards, hi = b * (k + 1) / shards;
+      const std::vector<int> part(indices.begin() + lo, indices.begin() + hi);
+      DenoiserNet& net = k == 0 ? net_ : replicas_[k - 1].net;
+      FeatureBuilder& features = k == 0 ? features_ : replicas_[k - 1].features;
+      const Batch batch = MakeBatch(features, train_, train_index_, part, seed, true);
+      const Noise slice{noise.t.slice(0, lo, hi), noise.z.slice(0, lo, hi)};
+      const torch::Tensor loss = SquaredError(net, batch, slice) / elements;
+      loss.backward();
+      losses[k] = loss.item<double>();
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int k = 1; k < shards; ++k) workers.emplace_back(run_shard, k);
+  run_shard(0);
+  for (std::thread& w : workers) w.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  torch::NoGradGuard no_grad;
+  std::vector<torch::Tensor> params = net_->parameters();
+  for (int k = 1; k < shards; ++k) {
+    const std::vector<torch::Tensor> shard = replicas_[k - 1].net->parameters();
+    for (size_t i = 0; i < params.size(); ++i) {
+      if (!shard[i].grad().defined()) continue;
+      if (params[i].grad().defined()) {
+        params[i].mutable_grad().add_(shard[i].grad());
+      } else {
+        params[i].mutable_grad() = shard[i].grad().clone();
+      }
+    }
+  }
+  double loss = 0.0;
+  for (double l : losses) loss += l;
+  return loss;
+}
+
 double DenoiserTrainer::Step(const std::vector<int>& indices, std::uint64_t step_seed) {
   for (int i : indices) {
     if (i < 0 || i >= num_train_samples()) {
@@ -184,19 +254,17 @@ double DenoiserTrainer::Step(const std::vector<int>& indices, std::uint64_t step
     }
   }
   net_->train();
-  const Batch batch = MakeBatch(train_, train_index_, indices, step_seed, true);
   const double lr = LearningRateAt(options_, step_, steps_per_epoch());
   for (auto& group : optimizer_->param_groups()) {
     static_cast<torch::optim::AdamWOptions&>(group.options()).lr(lr);
   }
   optimizer_->zero_grad();
-  torch::Tensor loss = Loss(net_, batch, step_seed);
-  loss.backward();
+  const double loss = ShardedBackward(indices, step_seed);
   torch::nn::utils::clip_grad_norm_(net_->parameters(), options_.grad_clip);
   optimizer_->step();
   UpdateEma();
   ++step_;
-  return loss.item<double>();
+  return loss;
 }
 
 EpochMetrics DenoiserTrainer::Validate(DenoiserNet& net) {
@@ -210,7 +278,7 @@ EpochMetrics DenoiserTrainer::Validate(DenoiserNet& net) {
   for (int start = 0; start < n; start += 64) {
     std::vector<int> indices;
     for (int i = start; i < std::min(n, start + 64); ++i) indices.push_back(i);
-    const Batch batch = MakeBatch(val_, val_index_, indices, options_.seed, false);
+    const Batch batch = MakeBatch(features_, val_, val_index_, indices, options_.seed, false);
     loss_sum += Loss(net, batch, DeriveSeed(options_.seed, "val", start)).item<double>();
     ++batches;
   }

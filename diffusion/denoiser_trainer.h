@@ -5,6 +5,11 @@
 // rate or a cosine decay (LearningRateAt), gradient-norm clipping and an EMA of the weights. After
 // every epoch the EMA model is validated on the val suite (loss and open-loop ADE / FDE in metres
 // of the sampled plan against the expert) and saved; training resumes from the last finished epoch.
+// Data parallel: with `threads` = n > 1 every batch is cut into n contiguous shards, each built and
+// run forward and backward on its own replica of the network in its own thread (one LibTorch and
+// one BLAS thread each); the shards' losses are sum((x0_hat - x0)^2) / (batch elements), so their
+// gradients add up, in shard order, to the whole batch's. t and the noise are drawn for the whole
+// batch first: every thread count follows the same loss curve up to float rounding.
 // Deterministic for a given seed and thread count.
 #pragma once
 
@@ -64,7 +69,7 @@ struct DenoiserTrainerOptions {
     v("ema_decay", ema_decay, "EMA decay of the weights");
     v("ema_warmup", ema_warmup, "warm the decay up as min(d, (1 + k) / (10 + k)) at step k");
     v("seed", seed, "seed for shuffling, augmentation, t and noise");
-    v("threads", threads, "LibTorch intra-op threads");
+    v("threads", threads, "data-parallel shards of every batch, one thread each");
     v("frame_stride", frame_stride, "use every k-th frame of each log");
     v("max_val_samples", max_val_samples, "validation samples per epoch");
     v("log_every", log_every, "steps between progress lines");
@@ -123,15 +128,33 @@ class DenoiserTrainer {
     SceneFeatures features;
     torch::Tensor x0;  // [B, P, 4] normalised target
   };
-  Batch MakeBatch(const std::vector<Scenario>& scenarios, const std::vector<SampleRef>& index,
-                  const std::vector<int>& indices, std::uint64_t seed, bool augment);
+  // The diffusion times t [B] and the noise z [B, P - 1, 4] of one batch, from `seed`.
+  struct Noise {
+    torch::Tensor t, z;
+  };
+  // A data-parallel shard's own network replica and feature builder (shards 1 .. threads - 1).
+  struct Replica {
+    DenoiserNet net;
+    FeatureBuilder features;
+  };
+  Batch MakeBatch(FeatureBuilder& features, const std::vector<Scenario>& scenarios,
+                  const std::vector<SampleRef>& index, const std::vector<int>& indices,
+                  std::uint64_t seed, bool augment);
+  Noise DrawNoise(int64_t batch, std::uint64_t seed) const;
+  // sum over the batch's future poses and channels of (x0_hat - x0)^2, x_t from `noise`.
+  torch::Tensor SquaredError(DenoiserNet& net, const Batch& batch, const Noise& noise);
+  // The mean squared error of `batch` (validation).
   torch::Tensor Loss(DenoiserNet& net, const Batch& batch, std::uint64_t seed);
+  // Forward and backward of the training batch `indices`, cut into shards run in parallel;
+  // leaves the batch's gradient in net_ and returns its loss.
+  double ShardedBackward(const std::vector<int>& indices, std::uint64_t seed);
   void UpdateEma();
 
   DenoiserTrainerOptions options_;
   std::vector<Scenario> train_, val_;
   std::vector<SampleRef> train_index_, val_index_;
   DenoiserNet net_, ema_;
+  std::vector<Replica> replicas_;
   std::unique_ptr<torch::optim::AdamW> optimizer_;
   FeatureBuilder features_;
   NoiseSchedule schedule_;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <memory>
 
 #include "diffusion/denoiser_trainer.h"
 #include "diffusion/diffusion_planner.h"
@@ -343,6 +344,43 @@ double SquaredDistance(DenoiserNet& a, DenoiserNet& b) {
   auto pb = b->parameters();
   for (size_t i = 0; i < pa.size(); ++i) sum += (pa[i] - pb[i]).pow(2).sum().item<double>();
   return sum;
+}
+
+// Sum over parameters of |a|^2.
+double SquaredNorm(DenoiserNet& a) {
+  torch::NoGradGuard no_grad;
+  double sum = 0.0;
+  for (const torch::Tensor& p : a->parameters()) sum += p.pow(2).sum().item<double>();
+  return sum;
+}
+
+// Data-parallel shards: 2 and 3 threads (the 3 shards of 16 samples are 5 + 5 + 6) follow one
+// thread's loss curve and weights up to float rounding, and a thread count repeats itself exactly.
+TEST(DenoiserTrainerTest, ShardedStepsFollowOneThread) {
+  auto train = [](int threads) {
+    DenoiserTrainerOptions options = TinyTraining("");
+    options.threads = threads;
+    auto trainer = std::make_unique<DenoiserTrainer>(options, Scenarios(), std::vector<Scenario>{});
+    std::vector<int> batch;
+    const int n = trainer->num_train_samples();
+    for (int i = 0; i < 16; ++i) batch.push_back(i * n / 16);
+    std::vector<double> losses;
+    for (int k = 0; k < 4; ++k) losses.push_back(trainer->Step(batch, 10 + k));
+    return std::make_pair(std::move(trainer), losses);
+  };
+  auto [one, one_losses] = train(1);
+  const double weights = SquaredNorm(one->net());
+  for (int threads : {2, 3}) {
+    auto [many, losses] = train(threads);
+    for (size_t k = 0; k < losses.size(); ++k) {
+      EXPECT_NEAR(losses[k], one_losses[k], 1e-5 * one_losses[k]) << threads << " step " << k;
+    }
+    EXPECT_LT(SquaredDistance(many->net(), one->net()), 1e-9 * weights) << threads;
+    EXPECT_LT(SquaredDistance(many->ema(), one->ema()), 1e-9 * weights) << threads;
+    auto [again, repeated] = train(threads);
+    EXPECT_EQ(repeated, losses) << threads;
+    EXPECT_EQ(SquaredDistance(again->net(), many->net()), 0.0) << threads;
+  }
 }
 
 // With the decay warmed up (d_k = min(d, (1 + k) / (10 + k))), the average follows the trained
