@@ -27,7 +27,8 @@ struct CostVolumeOptions {
   double gamma = 0.95;  // occupancy weight
   RouteProgressOptions route;
   // Calls served by one prediction (1: predict every call). 5 (0.5 s) was chosen on `tune` NR
-  // (experiments/ablations/occupancy_refresh.yaml, docs/occupancy.md).
+  // (experiments/ablations/occupancy_refresh.yaml) and kept at the tuned grid defaults: 10 lost
+  // 1.39 NR points, measurably, 20 lost 1.15 (refresh_interval.yaml; docs/occupancy.md).
   int refresh_calls = 5;
 
   template <typename V>

@@ -4,6 +4,7 @@ name: injection
 description: grid guidance, x0_straight_through vs backprop, tune NR and R
 suites: [tune]
 modes: [nr, r]
+diagnostics: true
 baseline: None
 variants:
   - {label: None, planner: unguided}

@@ -4,6 +4,7 @@ name: predictor
 description: grid guidance with oracle / constant-velocity / U-Net occupancy, tune NR and R
 suites: [tune]
 modes: [nr, r]
+diagnostics: true
 baseline: None
 variants:
   - {label: None, planner: unguided}
