@@ -193,41 +193,23 @@ void DenoiserTrainer::UpdateEma() {
   for (size_t i = 0; i < src.size(); ++i) dst[i].mul_(d).add_(src[i], 1.0 - d);
 }
 
-double DenoiserTrainer::ShardedBackward(const std::vector<int>& indices, std::uint64_t seed) {
+double DenoiserTrainer::ShardLoss(int k, int shards, const std::vector<int>& indices,
+                                  std::uint64_t seed, const Noise& noise) {
+  torch::set_num_threads(1);
   const int64_t b = static_cast<int64_t>(indices.size());
-  const int shards = static_cast<int>(std::min<int64_t>(1 + replicas_.size(), b));
-  const Noise noise = DrawNoise(b, seed);
+  const int64_t lo = b * k / shards, hi = b * (k + 1) / shards;
+  const std::vector<int> part(indices.begin() + lo, indices.begin() + hi);
+  DenoiserNet& net = k == 0 ? net_ : replicas_[k - 1].net;
+  FeatureBuilder& features = k == 0 ? features_ : replicas_[k - 1].features;
+  const Batch batch = MakeBatch(features, train_, train_index_, part, seed, true);
+  const Noise slice{noise.t.slice(0, lo, hi), noise.z.slice(0, lo, hi)};
   const double elements = static_cast<double>(b) * options_.model.features().future_poses * 4;
-  for (int k = 1; k < shards; ++k) {
-    CopyParameters(net_, replicas_[k - 1].net);
-    replicas_[k - 1].net->train();
-    replicas_[k - 1].net->zero_grad();
-  }
-  std::vector<double> losses(shards, 0.0);
-  std::vector<std::exception_ptr> errors(shards);
-  auto run_shard = [&](int k) {
-    try {
-      torch::set_num_threads(1);
-      const int64_t lo = b * k / shards, hi = b * (k + 1) / shards;
-      const std::vector<int> part(indices.begin() + lo, indices.begin() + hi);
-      DenoiserNet& net = k == 0 ? net_ : replicas_[k - 1].net;
-      FeatureBuilder& features = k == 0 ? features_ : replicas_[k - 1].features;
-      const Batch batch = MakeBatch(features, train_, train_index_, part, seed, true);
-      const Noise slice{noise.t.slice(0, lo, hi), noise.z.slice(0, lo, hi)};
-      const torch::Tensor loss = SquaredError(net, batch, slice) / elements;
-      loss.backward();
-      losses[k] = loss.item<double>();
-    } catch (...) {
-      errors[k] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> workers;
-  for (int k = 1; k < shards; ++k) workers.emplace_back(run_shard, k);
-  run_shard(0);
-  for (std::thread& w : workers) w.join();
-  for (const std::exception_ptr& e : errors) {
-    if (e) std::rethrow_exception(e);
-  }
+  const torch::Tensor loss = SquaredError(net, batch, slice) / elements;
+  loss.backward();
+  return loss.item<double>();
+}
+
+void DenoiserTrainer::AddReplicaGradients(int shards) {
   torch::NoGradGuard no_grad;
   std::vector<torch::Tensor> params = net_->parameters();
   for (int k = 1; k < shards; ++k) {
@@ -241,6 +223,34 @@ double DenoiserTrainer::ShardedBackward(const std::vector<int>& indices, std::ui
       }
     }
   }
+}
+
+double DenoiserTrainer::ShardedBackward(const std::vector<int>& indices, std::uint64_t seed) {
+  const int64_t b = static_cast<int64_t>(indices.size());
+  const int shards = static_cast<int>(std::min<int64_t>(1 + replicas_.size(), b));
+  const Noise noise = DrawNoise(b, seed);
+  for (int k = 1; k < shards; ++k) {
+    CopyParameters(net_, replicas_[k - 1].net);
+    replicas_[k - 1].net->train();
+    replicas_[k - 1].net->zero_grad();
+  }
+  std::vector<double> losses(shards, 0.0);
+  std::vector<std::exception_ptr> errors(shards);
+  auto run_shard = [&](int k) {
+    try {
+      losses[k] = ShardLoss(k, shards, indices, seed, noise);
+    } catch (...) {
+      errors[k] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int k = 1; k < shards; ++k) workers.emplace_back(run_shard, k);
+  run_shard(0);
+  for (std::thread& w : workers) w.join();
+  for (const std::exception_ptr& e : errors) {
+    if (e) std::rethrow_exception(e);
+  }
+  AddReplicaGradients(shards);
   double loss = 0.0;
   for (double l : losses) loss += l;
   return loss;

@@ -148,6 +148,12 @@ class DenoiserTrainer {
   // Forward and backward of the training batch `indices`, cut into shards run in parallel;
   // leaves the batch's gradient in net_ and returns its loss.
   double ShardedBackward(const std::vector<int>& indices, std::uint64_t seed);
+  // Shard k of `shards`: its part of the batch forward and backward on its network; returns its
+  // share of the batch loss.
+  double ShardLoss(int k, int shards, const std::vector<int>& indices, std::uint64_t seed,
+                   const Noise& noise);
+  // Adds the gradients of replicas 1 .. shards - 1 to net_'s, in shard order.
+  void AddReplicaGradients(int shards);
   void UpdateEma();
 
   DenoiserTrainerOptions options_;

@@ -12,16 +12,9 @@ namespace {
 constexpr int kLanes = 8;  // output channels per AVX register
 constexpr int kMaxOutputs = 64;
 
-// The output rows (or columns) that input row r feeds through tap a of a stride-2, padding-1,
-// 3-tap kernel: 2 i + a - 1 = r. An even r feeds i = r / 2 by a = 1; an odd r feeds (r + 1) / 2
-// by a = 0 (when inside the output) and (r - 1) / 2 by a = 2.
-struct Taps {
-  int count = 0;
-  int index[2];  // output row / column
-  int tap[2];    // a
-};
+}  // namespace
 
-Taps TapsOf(int r, int out_size) {
+UNetStem::Taps UNetStem::TapsOf(int r, int out_size) {
   Taps t;
   if (r % 2 == 0) {
     t.index[0] = r / 2;
@@ -37,8 +30,6 @@ Taps TapsOf(int r, int out_size) {
   t.tap[t.count++] = 2;
   return t;
 }
-
-}  // namespace
 
 UNetStem::UNetStem(int out_channels, int in_channels, const std::vector<float>& weight,
                    const std::vector<float>& bias)
@@ -82,12 +73,14 @@ __attribute__((target("avx2,fma"))) void UNetStem::Run(const float* x, int h, in
   for (size_t p = 0; p < out_cells; ++p) {
     std::copy(bias_.begin(), bias_.end(), acc_.begin() + p * padded_);
   }
-  std::vector<Taps> columns(w);
-  for (int s = 0; s < w; ++s) columns[s] = TapsOf(s, wo);
+  if (static_cast<int>(columns_.size()) != w) {
+    columns_.resize(w);
+    for (int s = 0; s < w; ++s) columns_[s] = TapsOf(s, wo);
+  }
   const __m256 zero = _mm256_setzero_ps();
   // Scatters the nonzero cell (r, s) of plane c, value v, to the output cells it feeds.
   auto scatter = [&](int c, const Taps& rows, int s, float v) {
-    const Taps& cols = columns[s];
+    const Taps& cols = columns_[s];
     for (int u = 0; u < rows.count; ++u) {
       for (int q = 0; q < cols.count; ++q) {
         const float* wt = weight_.data() + ((c * 3 + rows.tap[u]) * 3 + cols.tap[q]) * padded_;

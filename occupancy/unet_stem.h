@@ -29,6 +29,15 @@ class UNetStem {
   static bool Supported(int out_channels);
 
  private:
+  // The output rows (or columns) that input row r feeds through tap a of a stride-2, padding-1,
+  // 3-tap kernel: 2 i + a - 1 = r. An even r feeds i = r / 2 by a = 1; an odd r feeds (r + 1) / 2
+  // by a = 0 (when inside the output) and (r - 1) / 2 by a = 2.
+  struct Taps {
+    int count = 0;
+    int index[2];  // output row / column
+    int tap[2];    // a
+  };
+  static Taps TapsOf(int r, int out_size);
   // Adds v W[:, c, a, e] to the accumulator of output cell `cell` (channels last).
   void Add(float v, const float* w, float* acc) const;
 
@@ -36,6 +45,7 @@ class UNetStem {
   std::vector<float> weight_;  // [C, 3, 3, padded_]: W with the output channel last, zero-padded
   std::vector<float> bias_;    // [padded_]
   std::vector<float> acc_;     // [ho, wo, padded_]: the sums of one Run
+  std::vector<Taps> columns_;  // TapsOf each input column of the last Run's width
 };
 
 }  // namespace g2dp
