@@ -101,7 +101,7 @@ bool GeneratorOptions::IsValid(std::string* error) const {
   }
   if (difficulty < 0.0 || difficulty > 1.0) return fail("difficulty must be in [0, 1]");
   if (max_attempts < 1) return fail("max_attempts must be >= 1");
-  return true;
+  return randomization.IsValid(error);
 }
 
 int GeneratorOptions::num_frames() const {
@@ -113,11 +113,15 @@ GeneratedScenario SimulateScenario(const GeneratorOptions& options, const std::s
   const std::unique_ptr<ScenarioType> spec = BuiltinScenarioTypes().Create(type);
   Sampler rng(attempt_seed);
   const bool imperfect = rng.Bernoulli(options.imperfect_expert_share);
+  const SceneRandomization randomized = DrawSceneRandomization(options.randomization, attempt_seed);
   SceneOptions scene_options;
   scene_options.difficulty = options.difficulty;
   scene_options.imperfect_agent_share = options.imperfect_agent_share;
+  scene_options.lane_width = randomized.lane_width;
   SceneBuilder builder(rng, scene_options, imperfect);
   spec->build(builder);
+  ThinTraffic(&builder.vehicles(), builder.facts(), randomized.vehicle_keep,
+              randomized.traffic_seed);
   std::unique_ptr<RoadLayout> layout = builder.TakeLayout();
   const int frames = options.num_frames();
   layout->FillLightStates(frames, options.history_frames, options.dt);
@@ -144,12 +148,16 @@ GeneratedScenario SimulateScenario(const GeneratorOptions& options, const std::s
   sc.tags.push_back("generated");
   if (options.difficulty > 0.0) sc.tags.push_back("hard_pool");
   if (builder.style().imperfect) sc.tags.push_back("imperfect_expert");
+  if (options.randomization.enabled()) sc.tags.push_back("domain_randomized");
   for (const std::string& tag : out.facts.tags) sc.tags.push_back(tag);
   sc.seed = attempt_seed;
   sc.dt = options.dt;
   sc.history_frames = options.history_frames;
   sc.num_frames = frames;
   sc.map = layout->map;
+  if (randomized.map_spacing > 0.0) {
+    CoarsenLanes(&sc.map, randomized.map_tolerance, randomized.map_spacing);
+  }
   sc.map.BuildIndex();
   for (const Actor& a : sim.vehicles()) {
     if (a.ego) continue;
@@ -174,6 +182,7 @@ GeneratedScenario SimulateScenario(const GeneratorOptions& options, const std::s
     agent.states = p.log;
     sc.agents.push_back(std::move(agent));
   }
+  AddTrackingNoise(&sc.agents, randomized.position_noise, randomized.noise_seed);
   const Actor& ego_actor = sim.vehicles()[sim.ego_index()];
   sc.expert_log = ExpertLog(ego_actor, sc.ego_vehicle, options.dt, options.history_frames);
   sc.ego_initial = sc.expert_log[sc.start_frame()];

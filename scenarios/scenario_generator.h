@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/scenario.h"
+#include "scenarios/domain_randomization.h"
 #include "scenarios/scene_builder.h"
 
 namespace g2dp {
@@ -22,6 +23,7 @@ struct GeneratorOptions {
   double imperfect_agent_share = 0.1;
   double difficulty = 0.0;  // 0 ordinary scenes, 1 the hard pool
   int max_attempts = 16;
+  DomainRandomization randomization;  // identity by default
 
   template <typename V>
   void Visit(V& v) {
@@ -32,6 +34,7 @@ struct GeneratorOptions {
     v("imperfect_agent_share", imperfect_agent_share, "share of imperfect agents");
     v("difficulty", difficulty, "0 ordinary, 1 hard (denser, faster, later)");
     v("max_attempts", max_attempts, "draws per scenario before giving up");
+    v("randomization", randomization, "procedural domain randomisation (identity by default)");
   }
   bool IsValid(std::string* error) const;
   int num_frames() const;

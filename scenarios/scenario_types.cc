@@ -69,6 +69,7 @@ std::vector<RoadCurve> GentleCurves(Sampler& rng, double length, double p, doubl
 
 std::shared_ptr<const LanePath> BuildRoadScene(SceneBuilder& b, RoadScene& scene) {
   std::string error;
+  if (b.lane_width() > 0.0) scene.road.lane_width = b.lane_width();
   if (!scene.road.IsValid(&error)) throw std::logic_error("road scene: " + error);
   b.SetLayout(BuildRoad(scene.road));
   RoadLayout& layout = b.layout();

@@ -69,6 +69,7 @@ void BuildJunction(SceneBuilder& b, Turn turn, JunctionMode mode) {
   }
   o.speed_limit = b.SpeedLimit(30, 60);
   o.rotation = rng.Uniform(-kPi, kPi);
+  if (b.lane_width() > 0.0) o.lane_width = b.lane_width();
   SignalPlan plan;
   for (int a = 0; a < o.arms; ++a) plan.green.push_back(rng.Uniform(9.0, 15.0));
   // A layout without signals first, to know which arms allow the turn.

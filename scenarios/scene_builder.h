@@ -30,6 +30,7 @@ struct ScenarioFacts {
 struct SceneOptions {
   double difficulty = 0.0;             // 0 ordinary, 1 hard (denser, faster, later, ruder)
   double imperfect_agent_share = 0.1;  // share of agents that drive imperfectly
+  double lane_width = 0.0;             // m; > 0 overrides the layout's (domain randomisation)
 };
 
 class SceneBuilder {
@@ -38,6 +39,8 @@ class SceneBuilder {
 
   Sampler& rng() { return rng_; }
   double difficulty() const { return options_.difficulty; }
+  // The lane width a layout must use, 0 when the type's own.
+  double lane_width() const { return options_.lane_width; }
   RoadLayout& layout() { return *layout_; }
   void SetLayout(RoadLayout layout) { layout_ = std::make_unique<RoadLayout>(std::move(layout)); }
   std::unique_ptr<RoadLayout> TakeLayout() { return std::move(layout_); }

@@ -16,7 +16,8 @@
 namespace g2dp {
 
 const std::vector<std::string>& BuiltinSuiteNames() {
-  static const std::vector<std::string> names = {"train", "val", "hard", "interplan", "tune"};
+  static const std::vector<std::string> names = {"train",     "val",  "hard",
+                                                 "interplan", "tune", "train_dr"};
   return names;
 }
 
@@ -28,6 +29,22 @@ SuiteSpec BuiltinSuite(const std::string& name) {
     for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 250});
     for (const std::string& t : InterplanScenarioTypes()) spec.counts.push_back({t, 170});
     spec.generator.imperfect_expert_share = 0.05;
+  } else if (name == "train_dr") {
+    // The train recipe with procedural domain randomisation towards the recorded suites' maps and
+    // tracks (domain_randomization.h; the ranges are TAF-BW's and NGSIM's, docs/recorded_data.md).
+    spec.seed = 20260006;
+    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 250});
+    for (const std::string& t : InterplanScenarioTypes()) spec.counts.push_back({t, 170});
+    spec.generator.imperfect_expert_share = 0.05;
+    DomainRandomization& r = spec.generator.randomization;
+    r.lane_width_min = 2.9;
+    r.lane_width_max = 4.4;
+    r.vehicle_keep_min = 0.15;
+    r.vehicle_keep_max = 1.0;
+    r.map_share = 0.8;
+    r.map_spacing_min = 2.0;
+    r.map_spacing_max = 20.0;
+    r.position_noise_max = 0.08;
   } else if (name == "val") {
     spec.seed = 20260002;
     for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 20});

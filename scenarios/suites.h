@@ -8,6 +8,9 @@
 //   interplan  30 per interPlan type (90), seed 20260004
 //   tune       the hard recipe (168) with seed 20260005: the only suite hyperparameters are
 //              chosen on; the others report
+//   train_dr   the train recipe (4010) with procedural domain randomisation (lane widths,
+//              traffic density, coarse map polylines, agent tracking noise;
+//              domain_randomization.h), seed 20260006
 //
 // Scenario i of type T is named "<suite>_<T>_<i:04d>" and generated from
 // DeriveSeed(suite seed, name, attempt), so the suite is bit-identical for any thread count.
