@@ -1,7 +1,10 @@
 #include "occupancy/cost_volume_builder.h"
 
 #include <chrono>
+#include <cmath>
 #include <stdexcept>
+
+#include "occupancy/occupancy_margin.h"
 
 namespace g2dp {
 
@@ -12,6 +15,10 @@ bool CostVolumeOptions::IsValid(std::string* error) const {
   }
   if (refresh_calls < 1) {
     if (error) *error = "refresh_calls must be >= 1, got " + std::to_string(refresh_calls);
+    return false;
+  }
+  if (!(std::isfinite(margin) && margin >= 0.0 && margin <= 20.0)) {
+    if (error) *error = "margin must be in [0, 20] m, got " + std::to_string(margin);
     return false;
   }
   return route.IsValid(error);
@@ -47,6 +54,7 @@ std::shared_ptr<const CostVolume> CostVolumeBuilder::Build(const PlannerInput& i
     volume_ = std::make_shared<CostVolume>(predictor_->grid(), predictor_->num_slices(),
                                            predictor_->slice_dt());
   }
+  ApplyOccupancyMargin(predictor_->grid(), predictor_->num_slices(), options_.margin, &occupancy_);
   FuseCostVolumeInto(occupancy_, route_map_, options_.gamma, volume_.get());
   fuse_ms_ = Ms(std::chrono::steady_clock::now() - routed).count();
   predict_ms_ = Ms(predicted - start).count();

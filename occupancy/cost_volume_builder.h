@@ -1,6 +1,7 @@
 // One planning call's cost volume: occupancy predictor -> O, route-progress map -> R, fused as
-// psi_tau = gamma O_tau + (1 - gamma) R (occupancy/cost_volume.h). The builder owns every buffer;
-// the volume it returns is reused on the next Build() when no one else still holds it
+// psi_tau = gamma O_tau + (1 - gamma) R (occupancy/cost_volume.h), O optionally widened by a
+// safety margin with a linear fall-off first (occupancy/occupancy_margin.h). The builder owns every
+// buffer; the volume it returns is reused on the next Build() when no one else still holds it
 // (use_count() == 1), so steady-state planning allocates nothing beyond the predictor's and the
 // volume's buffers. Its cost and its parts' (occupancy_bench): docs/occupancy.md, "Costs".
 //
@@ -30,6 +31,8 @@ struct CostVolumeOptions {
   // (experiments/ablations/occupancy_refresh.yaml) and kept at the tuned grid defaults: 10 lost
   // 1.39 NR points, measurably, 20 lost 1.15 (refresh_interval.yaml; docs/occupancy.md).
   int refresh_calls = 5;
+  // m; > 0 replaces O by max_c' (O(c') - d(c, c') / margin)_+ before the fusion (0: off).
+  double margin = 0.0;
 
   template <typename V>
   void Visit(V& v) {
@@ -38,6 +41,9 @@ struct CostVolumeOptions {
     v("refresh_calls", refresh_calls,
       "calls served by one prediction, reused shifted into the later ego frames (1: predict "
       "every call)");
+    v("margin", margin,
+      "m of linear fall-off added around occupancy before the fusion, O' = max(O - d / margin) "
+      "(0: off)");
   }
   bool IsValid(std::string* error) const;
 };

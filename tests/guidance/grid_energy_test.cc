@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "occupancy/occupancy_margin.h"
 #include "tests/guidance/grid_energy_reference.h"
 #include "tests/guidance/guidance_test_util.h"
 
@@ -218,6 +219,53 @@ TEST(GridEnergyTest, ReframedVolumeEqualsReferenceAndFiniteDifferences) {
       }
     }
   }
+}
+
+// How far from an agent the gradient reaches, at the shipped grid (0.5 m cells, lattice at the
+// resolution, top-10): an occupied half-plane y > 3 m (binary, as oracle occupancy), the ego
+// (2 m wide) beside it with a gap g between its left side and the first occupied cell's edge.
+// Without a margin the gradient is zero at every gap > 0 (psi is read between cell centres, and
+// the outermost lattice row lies a quarter metre inside the footprint): guidance cannot push a
+// plan away before its footprint already touches the agent. A margin m gives it a reach of
+// m - 0.5 m: the fall-off is measured from the occupied cell's centre (a quarter metre inside the
+// agent) to the outermost lattice point (a quarter metre inside the ego).
+double LargestGapWithGradient(double margin) {
+  GridSpec spec;
+  spec.size_x = 80;
+  spec.size_y = 80;
+  spec.resolution = 0.5;
+  spec.origin_x = -20.0;
+  spec.origin_y = -20.0;
+  std::vector<float> occupancy(spec.cells(), 0.0f);
+  for (int j = 0; j < spec.size_y; ++j) {
+    for (int i = 0; i < spec.size_x; ++i) {
+      occupancy[j * spec.size_x + i] = spec.CellCenterY(j) > 3.0 ? 1.0f : 0.0f;
+    }
+  }
+  ApplyOccupancyMargin(spec, 1, margin, &occupancy);
+  const auto volume =
+      FuseCostVolume(spec, occupancy, 1, std::vector<float>(spec.cells(), 0.0f), 1.0, 0.1);
+  GridEnergy::Options options;
+  options.k = 10;
+  GridEnergy energy(volume, SquareVehicle(), options);
+  double largest = 0.0;
+  for (double gap = 0.01; gap < 4.0; gap += 0.02) {
+    Trajectory traj = Stationary(2, 0.0, 3.0 - 1.0 - gap);  // left side at y = 3 - gap
+    double value = 0.0;
+    TrajectoryGradient grad;
+    EXPECT_TRUE(energy.Evaluate(traj, &value, &grad));
+    if (std::abs(grad(1, 1)) > 0.0) {
+      EXPECT_GT(grad(1, 1), 0.0) << "dE/dy must point towards the agent, gap " << gap;
+      largest = gap;
+    }
+  }
+  return largest;
+}
+
+TEST(GridEnergyTest, GradientReachIsZeroWithoutAMarginAndTheMarginLessHalfACellWithIt) {
+  EXPECT_EQ(LargestGapWithGradient(0.0), 0.0);
+  EXPECT_NEAR(LargestGapWithGradient(1.0), 0.5, 0.02);
+  EXPECT_NEAR(LargestGapWithGradient(2.0), 1.5, 0.02);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include "occupancy/constant_velocity_predictor.h"
 #include "occupancy/cost_volume_builder.h"
 #include "occupancy/log_input.h"
+#include "occupancy/occupancy_margin.h"
 #include "occupancy/oracle_predictor.h"
 #include "tests/occupancy/scene_util.h"
 
@@ -154,6 +155,32 @@ TEST(RegistryTest, BuiltinPredictorsByNameWithOptionChecks) {
   EXPECT_THROW(registry.Create("oracle", ConfigNode::FromString("shift_bit: 2")), ConfigError);
   EXPECT_THROW(registry.Create("unet", ConfigNode::FromString("checkpoint: /nonexistent/x")),
                std::runtime_error);
+}
+
+TEST(CostVolumeBuilderTest, MarginWidensTheOccupancyBeforeTheFusion) {
+  Scenario scenario = occupancy_test::StraightRoadScenario();
+  scenario.agents.push_back(occupancy_test::ConstantVelocityAgent(scenario, 3, AgentType::kVehicle,
+                                                                  15.0, 0.0, 4.0, 0.0, 0.0));
+  const PlannerInput input = LogPlannerInput(scenario, scenario.start_frame());
+  ConstantVelocityPredictor plain_predictor{ConstantVelocityOptions{}};
+  ConstantVelocityPredictor margin_predictor{ConstantVelocityOptions{}};
+  CostVolumeOptions options;
+  CostVolumeBuilder plain(&plain_predictor, options);
+  options.margin = 2.0;
+  CostVolumeBuilder widened(&margin_predictor, options);
+  const auto a = plain.Build(input);
+  const auto b = widened.Build(input);
+  std::vector<float> expected = plain.last_occupancy();
+  ApplyOccupancyMargin(a->spec(), plain_predictor.num_slices(), 2.0, &expected);
+  EXPECT_EQ(widened.last_occupancy(), expected);
+  // 1 m beside the agent's side (y = 1 + 1): nearly free without the margin, costly with it;
+  // on the agent and 2 m beyond the margin the same.
+  EXPECT_LT(a->Query(1, 15.0, 2.0).value, 0.06);
+  EXPECT_GT(b->Query(1, 15.0, 2.0).value, 0.15);
+  EXPECT_NEAR(a->Query(1, 15.0, 0.0).value, b->Query(1, 15.0, 0.0).value, 1e-6);
+  EXPECT_NEAR(a->Query(1, 15.0, 4.0).value, b->Query(1, 15.0, 4.0).value, 1e-6);
+  options.margin = -1.0;
+  EXPECT_THROW(CostVolumeBuilder(&margin_predictor, options), std::invalid_argument);
 }
 
 TEST(CostVolumeBuilderTest, FusesPredictionAndRouteAndReusesItsVolume) {
