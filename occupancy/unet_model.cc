@@ -112,18 +112,20 @@ torch::Tensor UNetImpl::FullResolutionLogits(const torch::Tensor& head, const to
 void UNetImpl::SetFusedTail(bool enabled) { fused_tail_enabled = enabled; }
 void UNetImpl::SetSparseStem(bool enabled) { sparse_stem_enabled = enabled; }
 
+UNetImpl::ParameterStamp UNetImpl::StampOf(const torch::nn::Conv2d& conv) {
+  return {conv->weight.data_ptr(), conv->weight._version() + conv->bias._version()};
+}
+
 UNetStem& UNetImpl::Stem() {
-  const void* data = stem_->weight.data_ptr();
-  const int64_t version = stem_->weight._version() + stem_->bias._version();
-  if (!sparse_stem_ || data != stem_weight_data_ || version != stem_weight_version_) {
+  const ParameterStamp now = StampOf(stem_);
+  if (!sparse_stem_ || !(now == stem_stamp_)) {
     const torch::Tensor w = stem_->weight.detach().contiguous();
     const torch::Tensor b = stem_->bias.detach().contiguous();
     sparse_stem_ = std::make_unique<UNetStem>(
         static_cast<int>(w.size(0)), static_cast<int>(w.size(1)),
         std::vector<float>(w.data_ptr<float>(), w.data_ptr<float>() + w.numel()),
         std::vector<float>(b.data_ptr<float>(), b.data_ptr<float>() + b.numel()));
-    stem_weight_data_ = data;
-    stem_weight_version_ = version;
+    stem_stamp_ = now;
   }
   return *sparse_stem_;
 }
@@ -140,9 +142,8 @@ torch::Tensor UNetImpl::StemOfFrame(const torch::Tensor& x) {
 }
 
 UNetTail& UNetImpl::Tail() {
-  const void* data = skip_ ? skip_->weight.data_ptr() : nullptr;
-  const int64_t version = skip_ ? skip_->weight._version() + skip_->bias._version() : 0;
-  if (!tail_ || data != tail_weight_data_ || version != tail_weight_version_) {
+  const ParameterStamp now = skip_ ? StampOf(skip_) : ParameterStamp{nullptr, 0};
+  if (!tail_ || !(now == tail_stamp_)) {
     std::vector<float> weight, bias;
     if (skip_) {
       const torch::Tensor w = skip_->weight.detach().reshape({out_channels_, -1}).contiguous();
@@ -154,8 +155,7 @@ UNetTail& UNetImpl::Tail() {
     tail_ = std::make_unique<UNetTail>(out_channels_, in_channels, weight, bias,
                                        cv_prior_ ? in_channels - out_channels_ : -1,
                                        static_cast<float>(kCvPriorEps));
-    tail_weight_data_ = data;
-    tail_weight_version_ = version;
+    tail_stamp_ = now;
   }
   return *tail_;
 }

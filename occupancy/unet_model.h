@@ -65,17 +65,26 @@ class UNetImpl : public torch::nn::Module {
   UNetTail& Tail();
   // The sparse stem for the current stem weights (rebuilt when they change, as Tail()).
   UNetStem& Stem();
+  // A convolution's parameters as they are now: the weight's storage and the weight's and bias's
+  // version counters (bumped by every in-place change: an optimizer step, a load). A kernel built
+  // from them is stale when the stamp differs.
+  struct ParameterStamp {
+    const void* data = nullptr;
+    int64_t version = -1;
+    bool operator==(const ParameterStamp& o) const {
+      return data == o.data && version == o.version;
+    }
+  };
+  static ParameterStamp StampOf(const torch::nn::Conv2d& conv);
 
   torch::nn::Conv2d stem_{nullptr}, head_conv_{nullptr}, head_out_{nullptr}, skip_{nullptr};
   std::vector<torch::nn::Conv2d> encoders_, decoders_;
   int out_channels_ = 0;
   bool cv_prior_ = false;
   std::unique_ptr<UNetTail> tail_;
-  const void* tail_weight_data_ = nullptr;
-  int64_t tail_weight_version_ = -1;
+  ParameterStamp tail_stamp_;
   std::unique_ptr<UNetStem> sparse_stem_;
-  const void* stem_weight_data_ = nullptr;
-  int64_t stem_weight_version_ = -1;
+  ParameterStamp stem_stamp_;
 };
 TORCH_MODULE(UNet);
 
