@@ -1,6 +1,11 @@
 # The paper's guidance scale x window heatmap (reactive): grid guidance at scales around the
-# shipped 5 and windows ending at the last solver step or before it, on the tuning suite (the
-# default scale and window are chosen here).
+# shipped 2.5 and windows ending at the last solver step or before it, on the tuning suite, at
+# the grid planner's other defaults (gamma 0.6, top-10, refresh 5). The rows of None and of the
+# shipped cell (scale 2.5 window [7, 8]) are refresh_interval.yaml's None and refresh 5 rows (same
+# scenarios, seed, build arithmetic and planner files), copied under these labels. The rule, fixed
+# before the run: the shipped scale and window change only if a cell's paired score delta against
+# the shipped cell excludes 0 upwards on tune R; such a cell is then checked on tune NR before it
+# ships.
 name: scale_window
 description: grid guidance, scale x window, tune R
 suites: [tune]

@@ -1,0 +1,25 @@
+# Zero-shot on recorded traffic with a randomised training distribution (issue 21;
+# docs/recorded_data.md, "Procedural domain randomisation"): the shipped G2DP denoiser against the
+# same recipe trained on `train_dr` (experiments/configs/denoiser_dr.yaml; lane widths, traffic
+# density, coarse map polylines and agent tracking noise drawn per scene,
+# scenarios/domain_randomization.h), unguided and grid-guided at the grid planner's defaults, on
+# the recorded suites (zero-shot: neither model saw them) and on `tune` (the procedural tuning
+# suite: does randomisation cost the scenes it was trained for?), NR and R, paired against the
+# shipped model unguided. The randomisation ranges come from measured input statistics of the
+# recorded suites (lane widths, polyline spacing, vehicle counts, position jitter), not from
+# scores. Every row is run here (with the plan-to-plan diagnostics).
+# What ships: the randomised weights are an option (`planner.model=dr`); the default model stays
+# checkpoints/denoiser_g2dp, since changing it would change every committed table.
+name: domain_randomization
+description: G2DP trained on train against train_dr (domain randomisation), unguided and grid, on tafbw, ngsim and tune
+suites: [tafbw, ngsim, tune]
+modes: [nr, r]
+diagnostics: closed_loop
+failure_counts: true
+baseline: G2DP unguided
+variants:
+  - {label: IDM, planner: idm}
+  - {label: G2DP unguided, planner: unguided}
+  - {label: G2DP-DR unguided, planner: unguided, overrides: {model: dr}}
+  - {label: G2DP grid, planner: grid}
+  - {label: G2DP-DR grid, planner: grid, overrides: {model: dr}}
