@@ -8,10 +8,14 @@
 # shipped model unguided. The randomisation ranges come from measured input statistics of the
 # recorded suites (lane widths, polyline spacing, vehicle counts, position jitter), not from
 # scores. Every row is run here (with the plan-to-plan diagnostics).
+# G2DP-DR dynamics (experiments/configs/denoiser_dr_dynamics.yaml) adds the ego's current speed
+# and acceleration to the randomised model's inputs: on the recorded suites the plans of the
+# models without them start a median 1.8 m/s slower than the ego drives (docs/recorded_data.md,
+# "The plan's speed against the ego's").
 # What ships: the randomised weights are an option (`planner.model=dr`); the default model stays
 # checkpoints/denoiser_g2dp, since changing it would change every committed table.
 name: domain_randomization
-description: G2DP trained on train against train_dr (domain randomisation), unguided and grid, on tafbw, ngsim and tune
+description: G2DP trained on train against train_dr (domain randomisation), with and without the ego's speed as an input, on tafbw, ngsim and tune
 suites: [tafbw, ngsim, tune]
 modes: [nr, r]
 diagnostics: closed_loop
@@ -23,3 +27,4 @@ variants:
   - {label: G2DP-DR unguided, planner: unguided, overrides: {model: dr}}
   - {label: G2DP grid, planner: grid}
   - {label: G2DP-DR grid, planner: grid, overrides: {model: dr}}
+  - {label: G2DP-DR dynamics unguided, planner: unguided, overrides: {model: dr_dynamics}}
