@@ -52,7 +52,6 @@ void ApplyOccupancyMargin(const GridSpec& spec, int num_slices, double margin,
     float* slice = occupancy->data() + t * cells;
     Pass(slice, spec.size_x, spec.size_y, true, axial, diagonal);
     Pass(slice, spec.size_x, spec.size_y, false, axial, diagonal);
-    for (long c = 0; c < cells; ++c) slice[c] = std::max(slice[c], 0.0f);
   }
 }
 

@@ -18,8 +18,9 @@
 
 namespace g2dp {
 
-// `occupancy` holds `num_slices` slices laid out as CostVolume's data on `spec`; margin in metres
-// (<= 0: unchanged). Throws std::invalid_argument on a size mismatch.
+// `occupancy` holds `num_slices` slices of values >= 0 (probabilities) laid out as CostVolume's
+// data on `spec`, so O' >= O >= 0 needs no clamp; margin in metres (<= 0: unchanged). Throws
+// std::invalid_argument on a size mismatch.
 void ApplyOccupancyMargin(const GridSpec& spec, int num_slices, double margin,
                           std::vector<float>* occupancy);
 
