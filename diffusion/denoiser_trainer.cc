@@ -144,11 +144,15 @@ DenoiserTrainer::Batch DenoiserTrainer::MakeBatch(FeatureBuilder& features,
     const int frame = index[i].frame;
     ExpertInputAt(scenario, frame, f.history_frames, &input);
     Trajectory target = ExpertFuture(scenario, frame, f.future_poses);
+    bool drop_dynamics = false;
     if (augment) {
       Rng rng(DeriveSeed(seed, scenario.id, frame));
       PerturbSample(options_.augmentation, rng, &input, &target);
+      Rng dropout_rng(DeriveSeed(DeriveSeed(seed, "dynamics_dropout"), scenario.id, frame));
+      drop_dynamics = f.ego_dynamics && DropsDynamics(options_.augmentation, dropout_rng);
     }
     items.push_back(features.Build(input).Clone());
+    if (drop_dynamics) items.back().ego_current.slice(1, 4, 6).zero_();
     targets.push_back(NormalisedTarget(target, input.ego.pose));
   }
   return {SceneFeatures::Stack(items), torch::cat(targets, 0)};

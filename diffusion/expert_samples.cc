@@ -11,6 +11,10 @@ bool AugmentationOptions::IsValid(std::string* error) const {
     if (error) *error = "need probability in [0, 1], non-negative bounds and blend_poses >= 1";
     return false;
   }
+  if (!(dynamics_dropout >= 0.0 && dynamics_dropout <= 1.0)) {
+    if (error) *error = "need dynamics_dropout in [0, 1], got " + std::to_string(dynamics_dropout);
+    return false;
+  }
   return true;
 }
 
@@ -87,6 +91,11 @@ bool PerturbSample(const AugmentationOptions& options, Rng& rng, PlannerInput* i
     p.heading = WrapAngle(p.heading + w * yaw);
   }
   return true;
+}
+
+bool DropsDynamics(const AugmentationOptions& options, Rng& rng) {
+  if (options.dynamics_dropout <= 0.0) return false;
+  return std::uniform_real_distribution<double>(0.0, 1.0)(rng) < options.dynamics_dropout;
 }
 
 }  // namespace g2dp

@@ -7,6 +7,11 @@
 // rotated by u_th ~ U[-max_yaw, max_yaw]; the target future re-joins the expert path over
 // `blend_poses` poses with the quintic smoothstep w(s) = 1 - (10 s^3 - 15 s^4 + 6 s^5), so pose k
 // of the target is expert_k + w(k / blend_poses) * offset (in position and heading).
+//
+// State dropout (PlanTF's remedy for a planner that copies the ego's speed instead of reading the
+// scene): with probability `dynamics_dropout`, drawn per sample on its own stream, the ego's speed
+// and acceleration inputs (ego_current channels 4-5, models with ego_dynamics) are zeroed, so the
+// model must also plan from the scene alone. Inference always sees them.
 #pragma once
 
 #include <string>
@@ -25,6 +30,7 @@ struct AugmentationOptions {
   double max_yaw = 0.35;          // rad
   double max_speed_change = 1.0;  // m/s added to the ego speed input
   int blend_poses = 20;
+  double dynamics_dropout = 0.0;  // share of samples whose speed / acceleration inputs are zeroed
 
   template <typename V>
   void Visit(V& v) {
@@ -34,6 +40,8 @@ struct AugmentationOptions {
     v("max_yaw", max_yaw, "rad, heading perturbation bound");
     v("max_speed_change", max_speed_change, "m/s, speed input perturbation bound");
     v("blend_poses", blend_poses, "poses over which the target re-joins the expert");
+    v("dynamics_dropout", dynamics_dropout,
+      "share of samples whose ego speed / acceleration inputs are zeroed (ego_dynamics models)");
   }
   bool IsValid(std::string* error) const;
 };
@@ -54,5 +62,9 @@ Trajectory ExpertFuture(const Scenario& scenario, int frame, int future_poses);
 // Returns true when the sample was perturbed.
 bool PerturbSample(const AugmentationOptions& options, Rng& rng, PlannerInput* input,
                    Trajectory* target);
+
+// Whether the sample's ego dynamics inputs are dropped: a draw u ~ U[0, 1) from `rng` (made only
+// when dynamics_dropout > 0) below dynamics_dropout.
+bool DropsDynamics(const AugmentationOptions& options, Rng& rng);
 
 }  // namespace g2dp

@@ -336,6 +336,52 @@ TEST(DenoiserTrainerTest, LossFallsOnARepeatedBatch) {
   EXPECT_LT(last, 0.5 * first);
 }
 
+// State dropout: rate 0 draws nothing and drops nothing, rate 1 drops every sample, and a rate
+// in between drops about that share; the rate is validated by name.
+TEST(ExpertSamplesTest, DynamicsDropoutDropsItsShareOfSamples) {
+  AugmentationOptions aug;
+  Rng rng(7);
+  const Rng untouched = rng;
+  EXPECT_FALSE(DropsDynamics(aug, rng));
+  EXPECT_EQ(rng, untouched);
+  aug.dynamics_dropout = 1.0;
+  EXPECT_TRUE(DropsDynamics(aug, rng));
+  aug.dynamics_dropout = 0.3;
+  int dropped = 0;
+  for (int k = 0; k < 10000; ++k) dropped += DropsDynamics(aug, rng);
+  EXPECT_NEAR(dropped / 10000.0, 0.3, 0.015);
+  aug.dynamics_dropout = 1.5;
+  std::string error;
+  EXPECT_FALSE(aug.IsValid(&error));
+  EXPECT_NE(error.find("dynamics_dropout"), std::string::npos);
+}
+
+// The first-layer weights of the dynamics MLP of an ego_dynamics model: with every sample's
+// speed and acceleration dropped their input is 0, so their gradient is exactly 0 and (without
+// weight decay) steps leave them as they are; without dropout the same steps move them (after the
+// first, which reaches only the zero-initialised output layer).
+TEST(DenoiserTrainerTest, DynamicsDropoutZeroesTheSpeedInput) {
+  auto first_layer_change = [](double dropout) {
+    DenoiserTrainerOptions options = TinyTraining("");
+    options.model.features().ego_dynamics = true;
+    options.weight_decay = 0.0;
+    options.augmentation.dynamics_dropout = dropout;
+    DenoiserTrainer trainer(options, Scenarios(), {});
+    torch::Tensor weight;
+    for (const auto& item : trainer.net()->named_parameters()) {
+      if (item.key().rfind("dynamics_mlp.0.", 0) == 0 && item.value().dim() == 2) {
+        weight = item.value();
+      }
+    }
+    EXPECT_TRUE(weight.defined());
+    const torch::Tensor before = weight.detach().clone();
+    for (int k = 0; k < 4; ++k) trainer.Step({0, 1, 2, 3, 4, 5, 6, 7}, 1 + k);
+    return (weight.detach() - before).abs().max().item<double>();
+  };
+  EXPECT_EQ(first_layer_change(1.0), 0.0);
+  EXPECT_GT(first_layer_change(0.0), 1e-6);
+}
+
 // Sum over parameters of |a - b|^2.
 double SquaredDistance(DenoiserNet& a, DenoiserNet& b) {
   torch::NoGradGuard no_grad;
