@@ -10,27 +10,31 @@ namespace g2dp {
 namespace {
 
 // One raster pass over a slice: f(i, j) = max(f(i, j), f(i + di, j + dj) - w) over the four
-// neighbours (di, dj) of `steps`, visited in the order that makes them already final.
+// neighbours (di, dj) visited before (i, j) in the pass's order, so that they are already final.
+// Each row takes the three neighbours of the row before it first (independent per cell, so the
+// loop vectorises), then its own previous cell in one sequential scan; max is associative, so this
+// equals visiting the four together.
 void Pass(float* slice, int nx, int ny, bool forward, float axial, float diagonal) {
   const int dir = forward ? 1 : -1;
   const int j0 = forward ? 0 : ny - 1, j1 = forward ? ny : -1;
-  const int i0 = forward ? 0 : nx - 1, i1 = forward ? nx : -1;
   for (int j = j0; j != j1; j += dir) {
     float* row = slice + static_cast<long>(j) * nx;
-    const float* prev =
-        (j - dir >= 0 && j - dir < ny) ? row - static_cast<long>(dir) * nx : nullptr;
-    for (int i = i0; i != i1; i += dir) {
-      float v = row[i];
-      const int back = i - dir;  // the neighbour already visited in this row
-      const bool has_back = back >= 0 && back < nx;
-      const bool has_ahead = i + dir >= 0 && i + dir < nx;
-      if (has_back) v = std::max(v, row[back] - axial);
-      if (prev) {
-        v = std::max(v, prev[i] - axial);
-        if (has_back) v = std::max(v, prev[back] - diagonal);
-        if (has_ahead) v = std::max(v, prev[i + dir] - diagonal);
+    if (j != j0) {
+      const float* prev = row - static_cast<long>(dir) * nx;
+      for (int i : {0, nx - 1}) row[i] = std::max(row[i], prev[i] - axial);
+      if (nx > 1) {
+        row[0] = std::max(row[0], prev[1] - diagonal);
+        row[nx - 1] = std::max(row[nx - 1], prev[nx - 2] - diagonal);
       }
-      row[i] = v;
+      for (int i = 1; i + 1 < nx; ++i) {
+        row[i] =
+            std::max({row[i], prev[i] - axial, prev[i - 1] - diagonal, prev[i + 1] - diagonal});
+      }
+    }
+    if (forward) {
+      for (int i = 1; i < nx; ++i) row[i] = std::max(row[i], row[i - 1] - axial);
+    } else {
+      for (int i = nx - 2; i >= 0; --i) row[i] = std::max(row[i], row[i + 1] - axial);
     }
   }
 }

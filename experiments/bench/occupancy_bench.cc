@@ -1,7 +1,8 @@
-// Occupancy-layer timings: cost-volume build from the constant-velocity predictor, its parts, the
-// BEV rasterizer and the U-Net forward pass, at the default grid (200 x 200 at 0.5 m) and the
-// paper's (400 x 400 at 0.25 m). The scene: a four-way crossing of two 4-lane roads (lanes every
-// 5 m of centreline points, 3.5 m wide), 24 moving vehicles and 6 pedestrians within the grid.
+// Occupancy-layer timings: cost-volume build from the constant-velocity predictor (also with a
+// safety margin), its parts, the BEV rasterizer and the U-Net forward pass, at the default grid
+// (200 x 200 at 0.5 m) and the paper's (400 x 400 at 0.25 m). The scene: a four-way crossing of two
+// 4-lane roads (lanes every 5 m of centreline points, 3.5 m wide), 24 moving vehicles and 6
+// pedestrians within the grid.
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
@@ -99,6 +100,20 @@ void BM_CostVolumeFromConstantVelocity(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(builder.Build(input).get());
 }
 BENCHMARK(BM_CostVolumeFromConstantVelocity)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The build with the safety margin (occupancy_margin.h) at 0, 1 and 2 m: its cost per predicting
+// call is the difference to margin 0.
+void BM_CostVolumeWithMargin(benchmark::State& state) {
+  ConstantVelocityOptions options;
+  options.grid.grid = Grid(state.range(0));
+  ConstantVelocityPredictor predictor(options);
+  CostVolumeOptions volume_options;
+  volume_options.margin = static_cast<double>(state.range(1));
+  CostVolumeBuilder builder(&predictor, volume_options);
+  const PlannerInput& input = BenchScene().input;
+  for (auto _ : state) benchmark::DoNotOptimize(builder.Build(input).get());
+}
+BENCHMARK(BM_CostVolumeWithMargin)->ArgsProduct({{0, 1}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 void BM_ConstantVelocityPredict(benchmark::State& state) {
   ConstantVelocityOptions options;

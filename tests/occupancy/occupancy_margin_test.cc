@@ -28,10 +28,12 @@ double Chamfer(int di, int dj, double res) {
   return (std::max(a, b) - std::min(a, b) + std::sqrt(2.0) * std::min(a, b)) * res;
 }
 
-TEST(OccupancyMarginTest, EqualsBruteForceDilationOnAGreyField) {
-  const GridSpec spec = SmallGrid(23, 17, 0.5);
+// Applies the margin to a sparse random grey field on an nx x ny grid and compares every cell
+// with the brute-force maximum.
+void ExpectBruteForceDilation(int nx, int ny, unsigned seed) {
+  const GridSpec spec = SmallGrid(nx, ny, 0.5);
   const int slices = 3;
-  std::mt19937 rng(5);
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<float> u(0.0f, 1.0f);
   std::vector<float> occupancy(spec.cells() * slices);
   for (float& v : occupancy) v = u(rng) < 0.1f ? u(rng) : 0.0f;  // sparse grey peaks
@@ -50,10 +52,20 @@ TEST(OccupancyMarginTest, EqualsBruteForceDilationOnAGreyField) {
             expected = std::max(expected, in[jj * spec.size_x + ii] - d / margin);
           }
         }
-        ASSERT_NEAR(out[j * spec.size_x + i], expected, 2e-6) << t << " " << i << " " << j;
+        ASSERT_NEAR(out[j * spec.size_x + i], expected, 2e-6)
+            << nx << "x" << ny << " slice " << t << " cell " << i << " " << j;
       }
     }
   }
+}
+
+TEST(OccupancyMarginTest, EqualsBruteForceDilationOnAGreyField) {
+  ExpectBruteForceDilation(23, 17, 5);
+  // Grids one or two cells wide or tall, where a row has no interior.
+  ExpectBruteForceDilation(1, 9, 6);
+  ExpectBruteForceDilation(2, 7, 7);
+  ExpectBruteForceDilation(9, 1, 8);
+  ExpectBruteForceDilation(9, 2, 9);
 }
 
 TEST(OccupancyMarginTest, OneOccupiedCellBecomesATruncatedDistanceTransform) {
