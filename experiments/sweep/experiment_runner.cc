@@ -14,7 +14,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "core/provenance.h"
 #include "evaluation/plan_consistency.h"
 #include "evaluation/simulator.h"
 #include "experiments/assembly/guided_planner_factory.h"
@@ -22,6 +21,7 @@
 #include "experiments/assembly/refined_planner.h"
 #include "experiments/report/diagnostics_rows.h"
 #include "experiments/sweep/progress.h"
+#include "experiments/sweep/run_provenance.h"
 #include "scenarios/scenario_io.h"
 
 namespace g2dp {
@@ -155,15 +155,21 @@ std::string JobKey(const ExperimentJob& job) {
   return row.Key();
 }
 
-void WriteProvenance(const Experiment& experiment, const RunOptions& options,
+// Rewrites the provenance file, keeping the history of the invocations that ran jobs
+// (run_provenance.h).
+void WriteProvenance(const Experiment& experiment, const RunOptions& options, size_t jobs_run,
                      const std::string& path) {
   YAML::Node resolved = YAML::LoadFile(experiment.source);
   resolved["shard"] = options.shard.ToString();
-  std::ofstream out(path);
-  out << ProvenanceJson(CurrentProvenance("g2dp experiment run " + experiment.source),
-                        YAML::Dump(resolved))
-             .dump(2)
-      << "\n";
+  nlohmann::json previous;
+  if (fs::exists(path)) {
+    std::ifstream in(path);
+    previous = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+    if (previous.is_discarded()) previous = nullptr;  // unreadable: start the history anew
+  }
+  const nlohmann::json provenance =
+      ExperimentProvenance(experiment, YAML::Dump(resolved), jobs_run, previous);
+  std::ofstream(path) << provenance.dump(2) << "\n";
 }
 
 }  // namespace
@@ -185,14 +191,6 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
   if (!fs::exists(summary.rows_path) || fs::file_size(summary.rows_path) == 0) {
     std::ofstream(summary.rows_path) << ExperimentCsvHeader() << "\n";
   }
-  WriteProvenance(experiment, options,
-                  (fs::path(options.out_dir) /
-                   ("provenance" +
-                    (options.shard.count == 1 ? std::string()
-                                              : ".shard-" + std::to_string(options.shard.index)) +
-                    ".json"))
-                      .string());
-
   const std::vector<ExperimentJob> all = ExperimentJobs(
       experiment, [](const std::string& suite) { return ListSuiteFiles(ResolveSuitePath(suite)); });
   std::vector<ExperimentJob> jobs;
@@ -205,6 +203,13 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
     }
     jobs.push_back(all[i]);
   }
+  WriteProvenance(experiment, options, jobs.size(),
+                  (fs::path(options.out_dir) /
+                   ("provenance" +
+                    (options.shard.count == 1 ? std::string()
+                                              : ".shard-" + std::to_string(options.shard.index)) +
+                    ".json"))
+                      .string());
 
   ConfigNode simulator_node;
   simulator_node.ApplyOverrides(experiment.simulator_overrides);

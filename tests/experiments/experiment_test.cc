@@ -12,11 +12,13 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "experiments/report/diagnostics_rows.h"
 #include "experiments/report/experiment_report.h"
 #include "experiments/sweep/experiment_runner.h"
+#include "experiments/sweep/run_provenance.h"
 #include "scenarios/scenario_io.h"
 #include "tests/experiments/guided_test_util.h"
 
@@ -207,6 +209,60 @@ TEST_F(ExperimentTest, ResumeSkipsFinishedRowsAndAFailingScenarioBecomesAFailedR
     }
   }
   EXPECT_EQ(failed, 6);
+}
+
+nlohmann::json ReadJson(const fs::path& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// The provenance keeps one entry per invocation that ran jobs: a resume that runs nothing adds
+// none, and the top level is the newest entry; the config is hashed.
+TEST_F(ExperimentTest, ProvenanceKeepsTheRunsThatWroteTheRows) {
+  Run("prov", 1);
+  const nlohmann::json first = ReadJson(dir_ / "prov" / "provenance.json");
+  ASSERT_EQ(first["runs"].size(), 1u);
+  EXPECT_EQ(first["runs"][0]["jobs_run"], 18);
+  EXPECT_EQ(first["git_revision"], first["runs"][0]["git_revision"]);
+  EXPECT_EQ(first["config_hash"].get<std::string>().size(), 16u);
+  EXPECT_NE(first["config"].get<std::string>().find("shard: 1/1"), std::string::npos);
+  Run("prov", 1);
+  const nlohmann::json again = ReadJson(dir_ / "prov" / "provenance.json");
+  EXPECT_EQ(again["runs"].size(), 1u);
+  EXPECT_EQ(again["config_hash"], first["config_hash"]);
+}
+
+// Old files without a history become its first entry; a variant's checkpoint override is hashed
+// (a folder by its model.pt), and the hash is the file's bytes'; an unreadable file is named.
+TEST_F(ExperimentTest, ProvenanceHashesCheckpointsAndReadsOldFiles) {
+  fs::create_directories(dir_ / "ckpt");
+  std::ofstream(dir_ / "ckpt" / "model.pt") << "weights";
+  std::ofstream(dir_ / "other.pt") << "other weights";
+  Experiment e = Tiny();
+  e.variants[0].overrides.push_back("diffusion.checkpoint=" + (dir_ / "ckpt").string());
+  e.variants[1].overrides.push_back("checkpoint=" + (dir_ / "other.pt").string());
+  const nlohmann::json old = {
+      {"git_revision", "0123abc"}, {"timestamp", "2026-01-01T00:00:00Z"}, {"config", "name: tiny"}};
+  const nlohmann::json none_run = ExperimentProvenance(e, "name: tiny\n", 0, old);
+  ASSERT_EQ(none_run["runs"].size(), 1u);
+  EXPECT_EQ(none_run["git_revision"], "0123abc");
+  EXPECT_FALSE(none_run["runs"][0].contains("config"));
+  const nlohmann::json ran = ExperimentProvenance(e, "name: tiny\n", 5, old);
+  ASSERT_EQ(ran["runs"].size(), 2u);
+  EXPECT_EQ(ran["runs"][1]["jobs_run"], 5);
+  EXPECT_NE(ran["git_revision"], "0123abc");
+  const nlohmann::json& checkpoints = ran["checkpoints"];
+  const std::string model = (dir_ / "ckpt" / "model.pt").string();
+  ASSERT_TRUE(checkpoints.contains(model)) << checkpoints.dump();
+  EXPECT_EQ(checkpoints[model], FileHash(model));
+  ASSERT_TRUE(checkpoints.contains((dir_ / "other.pt").string()));
+  EXPECT_NE(checkpoints[model], checkpoints[(dir_ / "other.pt").string()]);
+  try {
+    FileHash((dir_ / "missing.pt").string());
+    FAIL() << "no throw";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("missing.pt"), std::string::npos);
+  }
 }
 
 TEST_F(ExperimentTest, KilledRunResumesWithoutLosingOrTearingRows) {

@@ -1,0 +1,88 @@
+// Experiment provenance with the history of the builds that ran its rows (see run_provenance.h).
+#include "experiments/sweep/run_provenance.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "core/provenance.h"
+#include "core/rng.h"
+
+namespace g2dp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Hex(std::uint64_t value) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(value));
+  return buffer;
+}
+
+// checkpoints/*/model.pt, and the files that the variants' checkpoint overrides name.
+nlohmann::json CheckpointHashes(const Experiment& experiment) {
+  nlohmann::json out = nlohmann::json::object();
+  auto add = [&out](fs::path path) {
+    if (fs::is_directory(path)) path /= "model.pt";
+    if (fs::is_regular_file(path)) out[path.string()] = FileHash(path.string());
+  };
+  if (fs::is_directory("checkpoints")) {
+    for (const fs::directory_entry& entry : fs::directory_iterator("checkpoints"))
+      add(entry.path());
+  }
+  for (const ExperimentVariant& v : experiment.variants) {
+    for (const std::string& override : v.overrides) {
+      const size_t eq = override.find('=');
+      const std::string key = override.substr(0, eq);
+      if (eq != std::string::npos && key.size() >= 10 &&
+          key.compare(key.size() - 10, 10, "checkpoint") == 0) {
+        add(override.substr(eq + 1));
+      }
+    }
+  }
+  return out;
+}
+
+nlohmann::json RunEntry(const std::string& command_line, size_t jobs_run) {
+  nlohmann::json entry = ProvenanceJson(CurrentProvenance(command_line), "");
+  entry.erase("config");
+  entry["jobs_run"] = jobs_run;
+  return entry;
+}
+
+}  // namespace
+
+std::string FileHash(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot be read to hash it");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return Hex(HashString(bytes));
+}
+
+nlohmann::json ExperimentProvenance(const Experiment& experiment, const std::string& resolved_yaml,
+                                    size_t jobs_run, const nlohmann::json& previous) {
+  nlohmann::json runs = nlohmann::json::array();
+  if (previous.is_object()) {
+    if (previous.contains("runs") && previous["runs"].is_array()) {
+      runs = previous["runs"];
+    } else if (previous.contains("git_revision")) {  // written before the history was kept
+      nlohmann::json entry = previous;
+      entry.erase("config");
+      runs.push_back(entry);
+    }
+  }
+  if (jobs_run > 0 || runs.empty()) {
+    runs.push_back(RunEntry("g2dp experiment run " + experiment.source, jobs_run));
+  }
+  nlohmann::json out = runs.back();
+  out.erase("jobs_run");
+  out["config"] = resolved_yaml;
+  out["config_hash"] = Hex(HashString(resolved_yaml));
+  out["checkpoints"] = CheckpointHashes(experiment);
+  out["runs"] = runs;
+  return out;
+}
+
+}  // namespace g2dp
