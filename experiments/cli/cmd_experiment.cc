@@ -1,5 +1,5 @@
-// `g2dp experiment run | merge | report | slurm`: experiments as config (experiments/sweep), their
-// rows, and tables with confidence intervals (experiments/report).
+// `g2dp experiment run | merge | report | cost | slurm`: experiments as config (experiments/sweep),
+// their rows, and tables with confidence intervals (experiments/report).
 //
 //   g2dp experiment run experiments/ablations/guidance_modality.yaml [--threads 2] [--shard 1/4]
 //   g2dp experiment merge runs/experiments/guidance_modality            # shards -> one file
@@ -8,6 +8,8 @@
 //   g2dp experiment report FILE.yaml --baseline "G2DP unguided"   # deltas against another variant
 //   g2dp experiment report FILE.yaml --update README.md   # rewrite the table block in a doc
 //   g2dp experiment report FILE.yaml --check README.md    # exit 1 when the block differs
+//   g2dp experiment cost [--workers 2] [--update README.md | --check README.md]
+//                                         # what each committed experiment's rows took to run
 //   g2dp experiment slurm FILE.yaml --shards 8            # sbatch array + dependent merge job
 //
 // Rows of a run land in runs/experiments/<name>/ (rows.csv or rows.shard-K-of-N.csv); the
@@ -25,6 +27,7 @@
 #include "experiments/cli/commands.h"
 #include "experiments/report/diagnostics_report.h"
 #include "experiments/report/experiment_report.h"
+#include "experiments/report/reproduce_cost.h"
 #include "experiments/sweep/experiment_runner.h"
 #include "experiments/sweep/progress.h"
 
@@ -150,6 +153,36 @@ int ReportCommand(const ReportArgs& args) {
   return 0;
 }
 
+struct CostArgs {
+  int workers = 2;
+  std::string update, check;
+};
+
+// The reproduce_cost block: what every committed experiment's rows took (reproduce_cost.h).
+int CostCommand(const CostArgs& args) {
+  const std::string table = ReproduceCostTable(
+      CommittedCosts("experiments/ablations", "experiments/results"), args.workers);
+  const std::string doc = !args.check.empty() ? args.check : args.update;
+  if (doc.empty()) {
+    std::cout << table;
+    return 0;
+  }
+  const std::string text = ReadText(doc);
+  const std::string updated = WithExperimentBlock(text, "reproduce_cost", table, doc);
+  if (!args.check.empty()) {
+    if (updated == text) {
+      std::cout << doc << ": the reproduce_cost block matches\n";
+      return 0;
+    }
+    std::cerr << doc << ": the reproduce_cost block differs from the committed rows; run `g2dp "
+              << "experiment cost --update " << doc << "`\n";
+    return 1;
+  }
+  std::ofstream(doc) << updated;
+  std::cout << "updated the reproduce_cost block of " << doc << "\n";
+  return 0;
+}
+
 struct SlurmArgs {
   std::string file, out, partition, time = "04:00:00", binary;
   int shards = 4, cpus = 2;
@@ -191,7 +224,7 @@ void Slurm(const SlurmArgs& args) {
 }  // namespace
 
 void AddExperimentCommands(CLI::App& app) {
-  CLI::App* group = GroupCommand(app, "experiment", "Experiments: run, merge, report, slurm");
+  CLI::App* group = GroupCommand(app, "experiment", "Experiments: run, merge, report, cost, slurm");
 
   auto run = std::make_shared<RunArgs>();
   CLI::App* cmd = group->add_subcommand("run", "Run (or resume) an experiment's jobs");
@@ -220,6 +253,17 @@ void AddExperimentCommands(CLI::App& app) {
                   "take the deltas against this variant instead of the file's baseline");
   cmd->callback([report] {
     const int code = ReportCommand(*report);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+
+  auto cost = std::make_shared<CostArgs>();
+  cmd = group->add_subcommand("cost", "What every committed experiment's rows took to run");
+  cmd->add_option("--workers", cost->workers, "workers the wall time is divided over")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--update", cost->update, "rewrite the doc's reproduce_cost block");
+  cmd->add_option("--check", cost->check, "exit 1 when the doc's reproduce_cost block differs");
+  cmd->callback([cost] {
+    const int code = CostCommand(*cost);
     if (code != 0) throw CLI::RuntimeError(code);
   });
 

@@ -3,7 +3,9 @@
 // committed as experiments/results/<name>.csv.gz (+ .provenance.json, + .diagnostics.csv.gz when
 // the experiment records open-loop diagnostics), and every table block of
 // the docs regenerated from them (README.md, docs/*.md: `<!-- experiment: <name> -->` blocks, see
-// cmd_experiment.cc). Prints each experiment's wall time, so a reader knows what a table costs.
+// cmd_experiment.cc), and the `reproduce_cost` block (experiments/report/reproduce_cost.h: what
+// every committed experiment's rows took, on two workers). Prints each experiment's wall time, so a
+// reader knows what a table costs.
 //
 // --quick (CI): every experiment on one scenario of a small generated suite (val, one scenario
 // per type, in runs/quick/suite), NR only, its baseline and one other variant; rows and tables go
@@ -22,6 +24,7 @@
 #include "experiments/cli/commands.h"
 #include "experiments/report/diagnostics_report.h"
 #include "experiments/report/experiment_report.h"
+#include "experiments/report/reproduce_cost.h"
 #include "experiments/sweep/experiment_runner.h"
 #include "experiments/sweep/progress.h"
 #include "scenarios/scenario_io.h"
@@ -113,6 +116,11 @@ int UpdateDocs(const std::vector<Experiment>& experiments, const std::string& re
                             e.Labels(), {}, e.baseline);
       text = WithExperimentBlock(text, e.name, table, doc);
       ++updated;
+    }
+    if (HasExperimentBlock(text, "reproduce_cost")) {
+      text = WithExperimentBlock(
+          text, "reproduce_cost",
+          ReproduceCostTable(CommittedCosts("experiments/ablations", results), 2), doc);
     }
     if (text != original) std::ofstream(doc) << text;
   }
