@@ -12,10 +12,13 @@
 # and acceleration to the randomised model's inputs: on the recorded suites the plans of the
 # models without them start a median 1.8 m/s slower than the ego drives (docs/recorded_data.md,
 # "The plan's speed against the ego's").
+# G2DP-DR dropout (experiments/configs/denoiser_dr_dropout.yaml) is G2DP-DR dynamics trained with
+# PlanTF's state dropout: the speed and acceleration inputs zeroed in half of the training
+# samples, the remedy for a model that copies the ego's speed instead of reading the scene.
 # What ships: the randomised weights are an option (`planner.model=dr`); the default model stays
 # checkpoints/denoiser_g2dp, since changing it would change every committed table.
 name: domain_randomization
-description: G2DP trained on train against train_dr (domain randomisation), with and without the ego's speed as an input, on tafbw, ngsim and tune
+description: G2DP trained on train against train_dr (domain randomisation), with and without the ego's speed as an input (raw or with state dropout), on tafbw, ngsim and tune
 suites: [tafbw, ngsim, tune]
 modes: [nr, r]
 diagnostics: closed_loop
@@ -28,3 +31,4 @@ variants:
   - {label: G2DP grid, planner: grid}
   - {label: G2DP-DR grid, planner: grid, overrides: {model: dr}}
   - {label: G2DP-DR dynamics unguided, planner: unguided, overrides: {model: dr_dynamics}}
+  - {label: G2DP-DR dropout unguided, planner: unguided, overrides: {model: dr_dropout}}
