@@ -9,6 +9,7 @@
 
 #include "core/provenance.h"
 #include "core/rng.h"
+#include "experiments/report/experiment_rows.h"
 
 namespace g2dp {
 namespace {
@@ -35,9 +36,7 @@ nlohmann::json CheckpointHashes(const Experiment& experiment) {
   for (const ExperimentVariant& v : experiment.variants) {
     for (const std::string& override : v.overrides) {
       const size_t eq = override.find('=');
-      const std::string key = override.substr(0, eq);
-      if (eq != std::string::npos && key.size() >= 10 &&
-          key.compare(key.size() - 10, 10, "checkpoint") == 0) {
+      if (eq != std::string::npos && EndsWith(override.substr(0, eq), "checkpoint")) {
         add(override.substr(eq + 1));
       }
     }
