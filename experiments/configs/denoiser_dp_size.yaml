@@ -4,6 +4,8 @@
 # per 8 poses (10 tokens; Diffusion Planner has one token per agent trajectory). The size study of
 # the denoiser compares it with experiments/configs/denoiser.yaml on the same data and schedule;
 # `diffusion_bench` (G2DP_BENCH_MODEL=experiments/configs/denoiser_dp_size.yaml) times it.
+# On 2 cores an epoch takes about 29 min (143 samples/s), the 8 epochs about 3.8 h: the trainer
+# writes its state after every epoch, and the same command resumes from it.
 train_suite: data/suites/train
 val_suite: data/suites/val
 output_dir: checkpoints/denoiser_dp_size
@@ -21,7 +23,7 @@ seed: 3407
 threads: 2
 frame_stride: 2
 max_val_samples: 256
-time_budget_s: 6600
+time_budget_s: 0      # no budget: the 8 epochs of the shipped schedule; rerunning resumes
 model:
   hidden: 192
   heads: 6
