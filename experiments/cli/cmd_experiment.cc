@@ -113,6 +113,32 @@ std::string ReadText(const std::string& path) {
   return text.str();
 }
 
+// Prints `content`, or compares it with (`check`) or writes it into (`update`) the
+// `<!-- experiment: block -->` block of a Markdown file. A check that differs returns 1 and names
+// the command (`mend_command --update FILE`) that rewrites the block.
+int PrintOrMendBlock(const std::string& block, const std::string& content, const std::string& check,
+                     const std::string& update, const std::string& mend_command) {
+  if (check.empty() && update.empty()) {
+    std::cout << content;
+    return 0;
+  }
+  const std::string& doc = check.empty() ? update : check;
+  const std::string text = ReadText(doc);
+  const std::string mended = WithExperimentBlock(text, block, content, doc);
+  if (!check.empty()) {
+    if (mended != text) {
+      std::cerr << doc << ": the " << block << " block differs from its committed rows; run `"
+                << mend_command << " --update " << doc << "`\n";
+      return 1;
+    }
+    std::cout << doc << ": the " << block << " block matches its rows\n";
+    return 0;
+  }
+  std::ofstream(doc) << mended;
+  std::cout << "updated the " << block << " block of " << doc << "\n";
+  return 0;
+}
+
 int ReportCommand(const ReportArgs& args) {
   Experiment e = ReadExperiment(args.file);
   if (!args.baseline.empty()) {
@@ -130,27 +156,8 @@ int ReportCommand(const ReportArgs& args) {
     }
     e.baseline = args.baseline;
   }
-  const std::string report = Report(args, e);
-  if (!args.check.empty()) {
-    const std::string text = ReadText(args.check);
-    if (WithExperimentBlock(text, e.name, report, args.check) != text) {
-      std::cerr << args.check << ": the block of experiment " << e.name
-                << " differs from its committed rows; run `g2dp experiment report " << args.file
-                << " --update " << args.check << "`\n";
-      return 1;
-    }
-    std::cout << args.check << ": the " << e.name << " block matches its rows\n";
-    return 0;
-  }
-  if (!args.update.empty()) {
-    const std::string text =
-        WithExperimentBlock(ReadText(args.update), e.name, report, args.update);
-    std::ofstream(args.update) << text;
-    std::cout << "updated the " << e.name << " block of " << args.update << "\n";
-    return 0;
-  }
-  std::cout << report;
-  return 0;
+  return PrintOrMendBlock(e.name, Report(args, e), args.check, args.update,
+                          "g2dp experiment report " + args.file);
 }
 
 struct CostArgs {
@@ -162,25 +169,8 @@ struct CostArgs {
 int CostCommand(const CostArgs& args) {
   const std::string table = ReproduceCostTable(
       CommittedCosts("experiments/ablations", "experiments/results"), args.workers);
-  const std::string doc = !args.check.empty() ? args.check : args.update;
-  if (doc.empty()) {
-    std::cout << table;
-    return 0;
-  }
-  const std::string text = ReadText(doc);
-  const std::string updated = WithExperimentBlock(text, "reproduce_cost", table, doc);
-  if (!args.check.empty()) {
-    if (updated == text) {
-      std::cout << doc << ": the reproduce_cost block matches\n";
-      return 0;
-    }
-    std::cerr << doc << ": the reproduce_cost block differs from the committed rows; run `g2dp "
-              << "experiment cost --update " << doc << "`\n";
-    return 1;
-  }
-  std::ofstream(doc) << updated;
-  std::cout << "updated the reproduce_cost block of " << doc << "\n";
-  return 0;
+  return PrintOrMendBlock("reproduce_cost", table, args.check, args.update,
+                          "g2dp experiment cost --workers " + std::to_string(args.workers));
 }
 
 struct SlurmArgs {
