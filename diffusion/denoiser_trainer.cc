@@ -16,6 +16,7 @@
 #include "core/provenance.h"
 #include "core/rng.h"
 #include "diffusion/network_denoiser.h"
+#include "diffusion/open_loop_eval.h"
 #include "scenarios/scenario_io.h"
 
 namespace g2dp {
@@ -118,12 +119,9 @@ DenoiserTrainer::DenoiserTrainer(const DenoiserTrainerOptions& options, std::vec
       train_index_.push_back({s, frames[i]});
     }
   }
-  std::vector<SampleRef> all_val;
-  for (int s = 0; s < static_cast<int>(val_.size()); ++s) {
-    for (int f : SampleFrames(val_[s], future)) all_val.push_back({s, f});
+  if (options_.max_val_samples > 0) {
+    val_index_ = EvenlySpreadFrames(val_, future, options_.max_val_samples);
   }
-  const size_t keep = std::min<size_t>(all_val.size(), options_.max_val_samples);
-  for (size_t i = 0; i < keep; ++i) val_index_.push_back(all_val[i * all_val.size() / keep]);
   if (train_index_.empty()) throw std::runtime_error("DenoiserTrainer: no training samples");
   optimizer_ = std::make_unique<torch::optim::AdamW>(
       net_->parameters(),
@@ -298,30 +296,12 @@ EpochMetrics DenoiserTrainer::Validate(DenoiserNet& net) {
   }
   m.val_loss = loss_sum / batches;
   NetworkDenoiser denoiser(net);
-  DpmSolverSampler sampler(options_.sampler);
-  const FeatureOptions& f = options_.model.features();
-  PlannerInput input;
-  SampleResult result;
   double ade = 0.0, fde = 0.0;
-  for (const SampleRef& ref : val_index_) {
-    const Scenario& scenario = val_[ref.scenario];
-    ExpertInputAt(scenario, ref.frame, f.history_frames, &input);
-    denoiser.Condition(features_.Build(input));
-    SampleRequest request;
-    request.num_poses = f.num_poses();
-    request.seed = DeriveSeed(options_.seed, scenario.id, ref.frame);
-    sampler.Sample(denoiser, request, nullptr, &result);
-    const EgoCentricStates expert =
-        ExpertFuture(scenario, ref.frame, f.future_poses).ToEgoCentric(input.ego.pose);
-    double sum = 0.0, last = 0.0;
-    for (int p = 1; p < f.num_poses(); ++p) {
-      const double x = result.x0[p * 4] * NormalisedState::kStd[0] + NormalisedState::kMean[0];
-      const double y = result.x0[p * 4 + 1] * NormalisedState::kStd[1];
-      last = std::hypot(x - expert(p, 0), y - expert(p, 1));
-      sum += last;
-    }
-    ade += sum / f.future_poses;
-    fde += last;
+  const int horizon = options_.model.features().future_poses;
+  for (const std::vector<double>& row :
+       PlanDisplacements(denoiser, options_.sampler, val_, val_index_, options_.seed)) {
+    ade += AverageDisplacement(row, horizon);
+    fde += FinalDisplacement(row, horizon);
   }
   m.val_ade = ade / n;
   m.val_fde = fde / n;

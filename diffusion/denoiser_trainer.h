@@ -21,6 +21,7 @@
 #include "diffusion/denoiser_net.h"
 #include "diffusion/dpm_solver.h"
 #include "diffusion/expert_samples.h"
+#include "diffusion/open_loop_eval.h"
 
 namespace g2dp {
 
@@ -120,10 +121,7 @@ class DenoiserTrainer {
   static std::vector<Scenario> LoadSuite(const std::string& suite);
 
  private:
-  struct SampleRef {
-    int scenario;
-    int frame;
-  };
+  using SampleRef = LoggedFrame;
   struct Batch {
     SceneFeatures features;
     torch::Tensor x0;  // [B, P, 4] normalised target

@@ -29,6 +29,7 @@ std::vector<CommandAdder> BuiltinCommands() {
       AddTrainOccupancyCommand,
       AddTrainDenoiserCommand,
       AddEvalOccupancyCommand,
+      AddEvalDenoiserCommand,
       AddEvalCompareCommand,
       AddRenderCostVolumeCommand,
       AddRenderGuidanceCommand,

@@ -30,8 +30,9 @@ void AddEvalCompareCommand(CLI::App& app);
 // `render cost-volume` (cmd_render.cc).
 void AddRenderCostVolumeCommand(CLI::App& app);
 
-// `train denoiser` (cmd_train_denoiser.cc).
+// `train denoiser` (cmd_train_denoiser.cc), `eval denoiser` (cmd_eval_denoiser.cc).
 void AddTrainDenoiserCommand(CLI::App& app);
+void AddEvalDenoiserCommand(CLI::App& app);
 // `render guidance` (cmd_render.cc).
 void AddRenderGuidanceCommand(CLI::App& app);
 
