@@ -13,6 +13,7 @@ description: S = 1 / 4 / 16 candidates per call, selected by medoid or by grid e
 suites: [tune]
 modes: [nr]
 baseline: None
+latency: true
 variants:
   - {label: None, planner: unguided}
   - {label: Grid, planner: grid}

@@ -2,6 +2,7 @@
 #include "experiments/report/experiment_report.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -152,6 +153,45 @@ void FailureCountTable(std::ostream& out, const std::vector<ExperimentRow>& rows
   }
 }
 
+// Each run's mean planner time per call over the variant's ok runs: median, p90 and the median's
+// ratio to the baseline's.
+void LatencyTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
+                  const std::vector<std::string>& order, const std::string& baseline,
+                  const std::string& suite, const std::string& mode) {
+  auto call_ms = [&](const std::string& variant) {
+    std::vector<double> ms;
+    for (const ExperimentRow& r : rows) {
+      if (r.variant == variant && r.suite == suite && r.row.mode == mode && r.row.status == "ok") {
+        ms.push_back(r.row.planner_ms);
+      }
+    }
+    return ms;
+  };
+  const std::vector<double> base = call_ms(baseline);
+  const double base_median = base.empty() ? 0.0 : Quantile(base, 0.5);
+  out << "Planner time per call (ms; each run's mean, over the runs):\n\n"
+      << "| Variant | N | median | p90 | median / " << baseline
+      << "'s |\n|---|---:|---:|---:|---:|\n";
+  for (const std::string& variant : order) {
+    const std::vector<double> ms = call_ms(variant);
+    out << "| " << variant << " | " << ms.size() << " |";
+    if (ms.empty()) {
+      out << " - | - | - |\n";
+      continue;
+    }
+    const double median = Quantile(ms, 0.5);
+    char cells[96];
+    std::snprintf(cells, sizeof(cells), " %.2f | %.2f | ", median, Quantile(ms, 0.9));
+    out << cells;
+    if (base_median > 0.0) {
+      std::snprintf(cells, sizeof(cells), "%.2fx |\n", median / base_median);
+      out << cells;
+    } else {
+      out << "- |\n";
+    }
+  }
+}
+
 // The score of each variant on the units of each scenario type, types in sorted order.
 void ByTypeTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
                  const std::vector<std::string>& order, const std::string& baseline,
@@ -252,6 +292,10 @@ std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
     }
     if (options.by_type) {
       ByTypeTable(out, rows, order, baseline, suite, mode, options);
+      out << "\n";
+    }
+    if (options.latency) {
+      LatencyTable(out, rows, order, baseline, suite, mode);
       out << "\n";
     }
   }

@@ -7,6 +7,9 @@
 //   failure counts (ReportOptions::failure_counts): | Variant | N | <metric> ... | score 0 |, the
 //                 units on which each metric of kMetricFields is below 1 (a multiplier or a
 //                 weighted metric not fully met) and the units that score 0.
+//   latency (ReportOptions::latency): | Variant | N | median | p90 | median / baseline's |, the
+//                 planner time per call in ms (each run's mean, `planner_ms`) over the variant's
+//                 ok runs: the cost column of a table whose variants differ in cost.
 //   by type (ReportOptions::by_type): | Variant | <scenario type> ... |, each cell the score of the
 //                 variant's units of that type "value [CI]", and for the other variants also the
 //                 paired delta on them.
@@ -39,6 +42,7 @@ struct ReportOptions {
                                       "making_progress",        "comfort"};
   bool failure_counts = false;  // add the failure-count table of each (suite, mode)
   bool by_type = false;         // add the score table by scenario type of each (suite, mode)
+  bool latency = false;         // add the planner-time table of each (suite, mode)
 };
 
 // One variant's value of `column` (score or a metric) on each unit, and the units' keys.

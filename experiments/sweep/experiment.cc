@@ -83,13 +83,14 @@ ReportOptions ReportOptionsOf(const Experiment& e) {
   ReportOptions options;
   options.failure_counts = e.failure_counts;
   options.by_type = e.by_type;
+  options.latency = e.latency;
   return options;
 }
 
 Experiment ParseExperiment(const ConfigNode& node) {
   RequireKnownKeys(
       node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit", "stride",
-             "simulator", "diagnostics", "failure_counts", "by_type", "variants"});
+             "simulator", "diagnostics", "failure_counts", "by_type", "latency", "variants"});
   Experiment e;
   e.source = node.source();
   if (!node.Has("name")) throw ConfigError(node.Where("name") + " is missing");
@@ -125,6 +126,7 @@ Experiment ParseExperiment(const ConfigNode& node) {
     e.failure_counts = config_internal::ReadScalar<bool>(node, "failure_counts");
   }
   if (node.Has("by_type")) e.by_type = config_internal::ReadScalar<bool>(node, "by_type");
+  if (node.Has("latency")) e.latency = config_internal::ReadScalar<bool>(node, "latency");
   const YAML::Node variants = node.yaml()["variants"];
   if (!variants.IsSequence() || variants.size() == 0) {
     throw ConfigError(node.Where("variants") + " must be a non-empty list");

@@ -17,6 +17,7 @@
 //                               # and an occupancy prediction per call); to diagnostics.csv
 //   failure_counts: false       # the report adds the scenes below 1 on each metric per variant
 //   by_type: false              # the report adds the score of each variant by scenario type
+//   latency: false              # the report adds each variant's planner ms per call
 //   variants:
 //     - {label: None, planner: unguided}
 //     - {label: Sparse (Oracle), planner: sparse_oracle}
@@ -65,12 +66,14 @@ struct Experiment {
   bool records_diagnostics() const { return diagnostics != Diagnostics::kNone; }
   bool failure_counts = false;  // the report's failure-count tables (experiment_report.h)
   bool by_type = false;         // the report's score-by-type tables
+  bool latency = false;         // the report's planner-time tables
 
   const ExperimentVariant& Variant(const std::string& label) const;  // throws naming the label
   std::vector<std::string> Labels() const;                           // the variants', in order
 };
 
-// The report options the experiment's file asks for (failure counts, by type); the rest default.
+// The report options the experiment's file asks for (failure counts, by type, latency); the rest
+// default.
 ReportOptions ReportOptionsOf(const Experiment& e);
 
 // Throws ConfigError naming the file and field on unknown keys, missing or duplicate labels,

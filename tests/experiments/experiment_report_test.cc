@@ -1,7 +1,8 @@
 // The optional tables of an experiment report on hand-made rows. Failure counts: a metric below 1
 // counts, a failed run counts on every metric under the default policy and on none when excluded,
 // a missing variant is listed. Scores by scenario type: the means and paired deltas per type.
-// Neither table appears unless asked for, and asking changes no other table.
+// Planner time: median, p90 and the ratio to the baseline over ok runs. No optional table appears
+// unless asked for, and asking changes no other table.
 #include "experiments/report/experiment_report.h"
 
 #include <gtest/gtest.h>
@@ -75,6 +76,23 @@ TEST(ExperimentReportTest, FailureCountsOnlyWhenAsked) {
   const std::string with = ExperimentReport(Rows(), {"A", "B"}, "A", options);
   EXPECT_NE(with.find("Scenes below 1 on each metric"), std::string::npos) << with;
   EXPECT_EQ(with.substr(0, plain.size()), plain);  // the other tables are unchanged
+}
+
+TEST(ExperimentReportTest, LatencyKnownAnswer) {
+  std::vector<ExperimentRow> rows = Rows();
+  const double ms[] = {4.0, 5.0, 9.0, 10.0, 12.0, 100.0};  // B on c failed: not counted
+  for (size_t i = 0; i < rows.size(); ++i) rows[i].row.planner_ms = ms[i];
+  ReportOptions options;
+  options.latency = true;
+  const std::string report = ExperimentReport(rows, {"A", "B", "C"}, "A", options);
+  // A: median 5, p90 = 5 + 0.8 (9 - 5) = 8.2; B (ok runs 10, 12): median 11, p90 11.8, 2.2x.
+  const std::string table =
+      "| Variant | N | median | p90 | median / A's |\n|---|---:|---:|---:|---:|\n"
+      "| A | 3 | 5.00 | 8.20 | 1.00x |\n| B | 2 | 11.00 | 11.80 | 2.20x |\n| C | 0 | - | - | - |\n";
+  EXPECT_NE(report.find(table), std::string::npos) << report;
+  const std::string plain = ExperimentReport(rows, {"A", "B", "C"}, "A");
+  EXPECT_EQ(plain.find("Planner time per call"), std::string::npos) << plain;
+  EXPECT_EQ(report.substr(0, plain.size()), plain);  // the other tables are unchanged
 }
 
 }  // namespace
