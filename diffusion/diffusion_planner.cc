@@ -49,6 +49,62 @@ void HoldInsteadOfReversing(EgoCentricStates* states) {
   }
 }
 
+namespace {
+
+// The quintic fade of AnchorStartSpeed: 1 at x = 0, 0 from x = 1 on, flat at both ends.
+double Fade(double x) {
+  if (x >= 1.0) return 0.0;
+  return 1.0 - x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+}
+
+// The (x, y, cos, sin) row at arc length `sigma` of the polyline `path` with arc lengths `s`;
+// past the end, along the last segment of non-zero length (or the last heading).
+Eigen::RowVector4d AtArcLength(const EgoCentricStates& path, const std::vector<double>& s,
+                               double sigma) {
+  const Eigen::Index last = path.rows() - 1;
+  if (sigma >= s[last]) {
+    Eigen::Index j = last;
+    while (j > 0 && s[j] - s[j - 1] <= 0.0) --j;
+    Eigen::RowVector4d row = path.row(last);
+    const double excess = sigma - s[last];
+    if (j == 0) {
+      row(0) += excess * path(last, 2);
+      row(1) += excess * path(last, 3);
+    } else {
+      const double length = s[j] - s[j - 1];
+      row(0) += excess * (path(j, 0) - path(j - 1, 0)) / length;
+      row(1) += excess * (path(j, 1) - path(j - 1, 1)) / length;
+    }
+    return row;
+  }
+  const Eigen::Index j = std::upper_bound(s.begin(), s.end(), sigma) - s.begin();  // s[j] > sigma
+  const double f = (sigma - s[j - 1]) / (s[j] - s[j - 1]);
+  Eigen::RowVector4d row = (1.0 - f) * path.row(j - 1) + f * path.row(j);
+  const double norm = std::hypot(row(2), row(3));
+  if (norm > 0.0) row.tail<2>() /= norm;
+  return row;
+}
+
+}  // namespace
+
+void AnchorStartSpeed(EgoCentricStates* states, double ego_speed, int blend_poses, double dt) {
+  const Eigen::Index n = states->rows();
+  if (blend_poses < 1 || n < 2) return;
+  std::vector<double> s(n, 0.0);
+  for (Eigen::Index k = 1; k < n; ++k) {
+    s[k] = s[k - 1] +
+           std::hypot((*states)(k, 0) - (*states)(k - 1, 0), (*states)(k, 1) - (*states)(k - 1, 1));
+  }
+  const double offset = ego_speed - s[1] / dt;
+  const EgoCentricStates path = *states;
+  double sigma = 0.0;
+  for (Eigen::Index k = 1; k < n; ++k) {
+    const double v = (s[k] - s[k - 1]) / dt;
+    sigma += dt * std::max(0.0, v + offset * Fade(static_cast<double>(k - 1) / blend_poses));
+    states->row(k) = AtArcLength(path, s, sigma);
+  }
+}
+
 std::vector<double> WarmStartPrior(const Trajectory& previous, const Pose2& origin, double time,
                                    int num_poses, double dt) {
   std::vector<double> prior;
@@ -99,6 +155,7 @@ bool DiffusionPlannerOptions::IsValid(std::string* error) const {
     return fail("name either checkpoint or torchscript, not both");
   }
   if (threads < 0) return fail("threads must be >= 0");
+  if (anchor_speed_poses < 0) return fail("anchor_speed_poses must be >= 0");
   if (noise != "per_call" && noise != "per_scenario") {
     return fail("noise must be per_call or per_scenario, got '" + noise + "'");
   }
@@ -208,6 +265,7 @@ Trajectory DiffusionPlanner::Candidate(int s, const PlannerInput& input) const {
     }
   }
   if (!options_.allow_reverse) HoldInsteadOfReversing(&states);
+  AnchorStartSpeed(&states, input.ego.speed(), options_.anchor_speed_poses, 0.1);
   if (options_.heading == "path") HeadingsAlongPath(&states, options_.path_heading, 0.1);
   return Trajectory::FromEgoCentric(states, input.ego.pose, 0.1, input.time);
 }

@@ -77,6 +77,9 @@ struct DiffusionPlannerOptions {
   // false: a pose that would move backwards along the previous pose's heading holds the previous
   // position instead (HoldInsteadOfReversing); the benchmark has no manoeuvre that reverses.
   bool allow_reverse = false;
+  // > 0: the plan is re-timed along its path to start at the ego's speed, blended back to its own
+  // speed profile over this many poses (AnchorStartSpeed); 0: the sampled timing.
+  int anchor_speed_poses = 0;
 
   template <typename V>
   void Visit(V& v) {
@@ -93,6 +96,8 @@ struct DiffusionPlannerOptions {
     v("heading", heading, "output headings: model (sampled cos / sin) | path (from positions)");
     v("path_heading", path_heading, "heading=path: stencil and blend speeds");
     v("allow_reverse", allow_reverse, "false: backward steps of the sample hold position");
+    v("anchor_speed_poses", anchor_speed_poses,
+      "re-time the plan to start at the ego's speed, blending over this many poses (0 = off)");
   }
   bool IsValid(std::string* error) const;
 };
@@ -111,6 +116,15 @@ void HeadingsAlongPath(EgoCentricStates* states, const PathHeadingOptions& optio
 // shipped denoiser samples the first poses up to ~0.2 m behind the ego, which nuPlan's LQR
 // tracks as a steady reverse at -0.2 m/s into the queue behind (val stationary_in_traffic).
 void HoldInsteadOfReversing(EgoCentricStates* states);
+
+// Re-times poses 1..T along the plan's own path so that it starts at the ego's speed v0. With the
+// path's arc length s_k (s_0 = 0) and speed v_k = (s_k - s_{k-1}) / dt, the new speed is
+//   u_k = max(0, v_k + (v0 - v_1) w((k - 1) / B)),  w(x) = 1 - (10 x^3 - 15 x^4 + 6 x^5) on
+//   [0, 1), 0 beyond,
+// so u_1 = v0 and u_k = v_k from k = B + 1 on; pose k moves to arc length sigma_k = dt sum_{j<=k}
+// u_j of the path (past its end, along its last segment), its (cos, sin) interpolated alike. The
+// path keeps its shape; only the timing changes. B = blend_poses < 1 leaves the plan as it is.
+void AnchorStartSpeed(EgoCentricStates* states, double ego_speed, int blend_poses, double dt);
 
 // The previous plan as a warm-start prior: its poses at times `time` + k dt (k = 0 .. P - 1;
 // past its end extrapolated at its last step's velocity), as normalised (x, y, cos, sin) rows in

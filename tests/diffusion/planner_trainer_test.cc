@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -320,6 +321,87 @@ TEST(HeadingsAlongPathTest, BadOptionsAreRejectedByName) {
   options.path_heading.full_speed = 1.0;  // below min_speed
   EXPECT_FALSE(options.IsValid(&error));
   EXPECT_NE(error.find("path_heading"), std::string::npos);
+}
+
+// A plan along +x at `speed` m/s (0.1 s poses), heading (1, 0).
+EgoCentricStates StraightPlan(double speed, int poses = 31) {
+  EgoCentricStates states(poses, 4);
+  for (int k = 0; k < poses; ++k) states.row(k) << 0.1 * speed * k, 0.0, 1.0, 0.0;
+  return states;
+}
+
+double StepLength(const EgoCentricStates& s, int k) {
+  return std::hypot(s(k, 0) - s(k - 1, 0), s(k, 1) - s(k - 1, 1));
+}
+
+double Fade(double x) { return x >= 1.0 ? 0.0 : 1.0 - x * x * x * (10.0 - 15.0 * x + 6.0 * x * x); }
+
+TEST(AnchorStartSpeedTest, StartsAtTheEgoSpeedAndRejoinsThePlansSpeed) {
+  EgoCentricStates states = StraightPlan(5.0);
+  AnchorStartSpeed(&states, 8.0, 10, 0.1);
+  for (int k = 1; k <= 30; ++k) {
+    // u_k = 5 + 3 w((k - 1) / 10): 8 m/s at k = 1, the plan's 5 m/s from k = 11 on.
+    EXPECT_NEAR(StepLength(states, k), 0.1 * (5.0 + 3.0 * Fade((k - 1) / 10.0)), 1e-12) << k;
+    EXPECT_EQ(states(k, 1), 0.0);
+    EXPECT_EQ(states(k, 2), 1.0);
+  }
+  EXPECT_NEAR(StepLength(states, 1), 0.8, 1e-12);
+}
+
+TEST(AnchorStartSpeedTest, KeepsThePathsShape) {
+  // A quarter circle of radius 20 m driven at 6 m/s; the ego drives 3 m/s: every re-timed pose
+  // lies on the sampled polyline, further along it than the one before.
+  EgoCentricStates arc(31, 4);
+  for (int k = 0; k < 31; ++k) {
+    const double a = 0.03 * k;
+    arc.row(k) << 20.0 * std::sin(a), 20.0 * (1.0 - std::cos(a)), std::cos(a), std::sin(a);
+  }
+  EgoCentricStates states = arc;
+  AnchorStartSpeed(&states, 3.0, 10, 0.1);
+  EXPECT_NEAR(StepLength(states, 1), 0.3, 1e-9);
+  for (int k = 1; k <= 30; ++k) {
+    double nearest = 1e9;
+    for (int j = 1; j <= 30; ++j) {
+      const Eigen::Vector2d a = arc.block<1, 2>(j - 1, 0).transpose();
+      const Eigen::Vector2d b = arc.block<1, 2>(j, 0).transpose();
+      const Eigen::Vector2d p = states.block<1, 2>(k, 0).transpose();
+      const double f = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      nearest = std::min(nearest, (a + f * (b - a) - p).norm());
+    }
+    EXPECT_LT(nearest, 1e-9) << "pose " << k;
+    EXPECT_NEAR(std::hypot(states(k, 2), states(k, 3)), 1.0, 1e-12);
+    EXPECT_GT(StepLength(states, k), 0.0);
+  }
+}
+
+TEST(AnchorStartSpeedTest, AStoppedPlanBecomesASmoothStop) {
+  // The plan stands still while the ego drives 4 m/s: it now brakes to a stop over 10 poses,
+  // ahead along the heading, instead of in 0.1 s.
+  EgoCentricStates states = StraightPlan(0.0);
+  AnchorStartSpeed(&states, 4.0, 10, 0.1);
+  double x = 0.0;
+  for (int k = 1; k <= 30; ++k) {
+    x += 0.4 * Fade((k - 1) / 10.0);
+    EXPECT_NEAR(states(k, 0), x, 1e-12) << k;
+    EXPECT_EQ(states(k, 1), 0.0);
+  }
+  EXPECT_NEAR(StepLength(states, 1), 0.4, 1e-12);
+  EXPECT_EQ(StepLength(states, 11), 0.0);
+}
+
+TEST(AnchorStartSpeedTest, OffOrAtTheEgoSpeedLeavesThePlan) {
+  const EgoCentricStates plan = StraightPlan(5.0);
+  EgoCentricStates off = plan;
+  AnchorStartSpeed(&off, 9.0, 0, 0.1);
+  EXPECT_EQ(off, plan);
+  EgoCentricStates same = plan;
+  AnchorStartSpeed(&same, 5.0, 10, 0.1);
+  EXPECT_LT((same - plan).cwiseAbs().maxCoeff(), 1e-12);
+  DiffusionPlannerOptions options;
+  options.anchor_speed_poses = -1;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("anchor_speed_poses"), std::string::npos);
 }
 
 TEST(DenoiserTrainerTest, LossFallsOnARepeatedBatch) {
