@@ -1,0 +1,20 @@
+hidden: 192
+heads: 6
+encoder_layers: 3
+decoder_layers: 3
+mlp_ratio: 4
+poses_per_token: 8
+features:
+  num_neighbours: 32
+  max_vulnerable: 10
+  neighbour_history: true
+  history_frames: 21
+  num_static: 5
+  num_lanes: 70
+  lane_points: 20
+  num_route_lanes: 25
+  map_radius: 100
+  lane_behind: 20
+  lane_ahead: 60
+  ego_dynamics: false
+  future_poses: 80
