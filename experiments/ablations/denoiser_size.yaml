@@ -9,11 +9,11 @@
 # same planner file, scenarios and seed, copied under this label.
 # Unguided, so that the comparison is the network's alone. The choice is made on `tune` and
 # fixed here before the run: the larger model ships if its paired score delta on `tune` excludes
-# 0 upward in NR or R and downward in neither; `hard` and `val` report (`val`'s rows are the next
-# to run: the suites listed are those whose rows are committed).
+# 0 upward in NR or R and downward in neither; `hard` and `val` report. The shipped model's `val`
+# rows were run in the same sitting as the larger model's.
 name: denoiser_size
-description: the shipped denoiser against Diffusion Planner's sizes, unguided, tune and hard NR and R
-suites: [tune, hard]   # val: its rows are the next to run
+description: the shipped denoiser against Diffusion Planner's sizes, unguided, tune, hard and val NR and R
+suites: [tune, hard, val]
 modes: [nr, r]
 diagnostics: closed_loop
 baseline: G2DP (1.27 M)
