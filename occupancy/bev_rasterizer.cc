@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <stdexcept>
 
@@ -77,14 +78,36 @@ void BevRasterizer::RasterizeDynamic(const PlannerInput& input, BevRasters* out)
 
 namespace {
 
-void DrawLaneDirection(GridPainter& painter, const Lane& lane, double ego_heading,
-                       cv::Mat& cos_plane, cv::Mat& sin_plane) {
-  const std::vector<Vec2>& pts = lane.centerline.points();
-  for (size_t k = 0; k + 1 < pts.size(); ++k) {
-    const Vec2 d = pts[k + 1] - pts[k];
-    const double rel = std::atan2(d.y(), d.x()) - ego_heading;
-    painter.DrawSegment(cos_plane, pts[k], pts[k + 1], std::cos(rel), lane.width);
-    painter.DrawSegment(sin_plane, pts[k], pts[k + 1], std::sin(rel), lane.width);
+// The lane-direction planes: each centreline segment of the lanes within reach, in map order, is a
+// band of the lane's width holding cos and sin of its heading relative to the ego (a later segment
+// over an earlier one). Drawn once per segment, as its index into an id plane whose cells then
+// take that segment's values: the same cells and values as drawing every segment into both
+// planes, with half the line drawing.
+void DrawLaneDirections(GridPainter& painter, const Map& map, double ego_heading, float* cos_plane,
+                        float* sin_plane) {
+  const GridSpec& g = painter.grid();
+  thread_local std::vector<int32_t> ids;
+  thread_local std::vector<float> cos_of, sin_of;  // per segment id - 1
+  ids.assign(g.cells(), 0);
+  cos_of.clear();
+  sin_of.clear();
+  cv::Mat id_plane(g.size_y, g.size_x, CV_32S, ids.data());
+  for (const Lane& lane : map.lanes) {
+    if (!painter.MayTouch(lane.centerline.points(), lane.width)) continue;
+    const std::vector<Vec2>& pts = lane.centerline.points();
+    for (size_t k = 0; k + 1 < pts.size(); ++k) {
+      const Vec2 d = pts[k + 1] - pts[k];
+      const double rel = std::atan2(d.y(), d.x()) - ego_heading;
+      cos_of.push_back(static_cast<float>(std::cos(rel)));
+      sin_of.push_back(static_cast<float>(std::sin(rel)));
+      painter.DrawSegment(id_plane, pts[k], pts[k + 1], static_cast<double>(cos_of.size()),
+                          lane.width);
+    }
+  }
+  for (int c = 0; c < g.cells(); ++c) {
+    if (ids[c] == 0) continue;
+    cos_plane[c] = cos_of[ids[c] - 1];
+    sin_plane[c] = sin_of[ids[c] - 1];
   }
 }
 
@@ -99,7 +122,6 @@ void BevRasterizer::RasterizeStatic(const PlannerInput& input, BevRasters* out) 
   GridPainter painter(options_.grid, input.ego.pose, options_.shift_bits);
   auto plane = [&](int c) { return painter.Wrap(out->StaticPlane(c)); };
   cv::Mat drivable = plane(kDrivableArea), centerline = plane(kLaneCenterline);
-  cv::Mat dir_cos = plane(kLaneDirectionCos), dir_sin = plane(kLaneDirectionSin);
   cv::Mat boundary = plane(kLaneBoundary), crosswalk = plane(kCrosswalk);
   cv::Mat route = plane(kRoute), stop = plane(kRedStopLine);
   const double line = options_.line_width;
@@ -108,10 +130,12 @@ void BevRasterizer::RasterizeStatic(const PlannerInput& input, BevRasters* out) 
     if (painter.MayTouch(area, 0.0)) painter.FillPolygon(drivable, area, 1.0);
   }
   for (const Lane& lane : map.lanes) {
-    if (!painter.MayTouch(lane.centerline.points(), lane.width)) continue;
-    painter.FillPolygon(drivable, lane.AsPolygon(), 1.0);
-    DrawLaneDirection(painter, lane, input.ego.pose.heading, dir_cos, dir_sin);
+    if (painter.MayTouch(lane.centerline.points(), lane.width)) {
+      painter.FillPolygon(drivable, lane.AsPolygon(), 1.0);
+    }
   }
+  DrawLaneDirections(painter, map, input.ego.pose.heading, out->StaticPlane(kLaneDirectionCos),
+                     out->StaticPlane(kLaneDirectionSin));
   // Lines go on top of the direction bands so that every lane's own line is visible.
   for (const Lane& lane : map.lanes) {
     if (!painter.MayTouch(lane.centerline.points(), lane.width)) continue;

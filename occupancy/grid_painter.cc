@@ -78,17 +78,36 @@ void GridPainter::FillPixelPolygon(cv::Mat& image, const std::vector<cv::Point2d
   const int rows = image.rows, cols = image.cols;
   const int j0 = std::max(0, static_cast<int>(std::ceil(v_min)));
   const int j1 = std::min(rows - 1, static_cast<int>(std::ceil(v_max)) - 1);
+  if (j0 > j1) return;
+  // Each edge with the rows it crosses: an edge counts for rows y with
+  // min(a.y, b.y) <= y < max(a.y, b.y) (half-open in v), i.e. ceil(min) .. ceil(max) - 1.
   const size_t n = polygon.size();
+  edges_.clear();
+  for (size_t k = 0; k < n; ++k) {
+    const double ya = polygon[k].y, yb = polygon[(k + 1) % n].y;
+    if (ya == yb) continue;
+    const double first = std::max(std::ceil(std::min(ya, yb)), static_cast<double>(j0));
+    const double last = std::min(std::ceil(std::max(ya, yb)) - 1.0, static_cast<double>(j1));
+    if (first <= last) {
+      edges_.push_back({static_cast<int>(first), static_cast<int>(last), static_cast<int>(k)});
+    }
+  }
+  std::sort(edges_.begin(), edges_.end(),
+            [](const Edge& a, const Edge& b) { return a.first_row < b.first_row; });
+  active_.clear();
+  size_t next = 0;
   for (int j = j0; j <= j1; ++j) {
+    while (next < edges_.size() && edges_[next].first_row == j) active_.push_back(edges_[next++]);
+    active_.erase(std::remove_if(active_.begin(), active_.end(),
+                                 [j](const Edge& e) { return e.last_row < j; }),
+                  active_.end());
+    if (active_.empty()) continue;
     const double y = j;
     crossings_.clear();
-    for (size_t k = 0; k < n; ++k) {
-      const cv::Point2d& a = polygon[k];
-      const cv::Point2d& b = polygon[(k + 1) % n];
-      // Half-open in v: an edge counts for rows with min(a.y, b.y) <= y < max(a.y, b.y).
-      if ((a.y <= y && y < b.y) || (b.y <= y && y < a.y)) {
-        crossings_.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
-      }
+    for (const Edge& e : active_) {
+      const cv::Point2d& a = polygon[e.index];
+      const cv::Point2d& b = polygon[(e.index + 1) % n];
+      crossings_.push_back(a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y));
     }
     std::sort(crossings_.begin(), crossings_.end());
     float* row = image.ptr<float>(j);

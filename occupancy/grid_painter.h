@@ -8,10 +8,12 @@
 //
 // Areas (FillPolygon, FillBox) are filled exactly: a cell is set iff its centre lies inside the
 // polygon by the even-odd rule (half-open: u in [u_left, u_right), rows likewise), computed by a
-// scanline over the cell-centre rows in double precision. cv::fillPoly is not used for areas
-// because it also paints the rounded outline, inflating every footprint by up to a cell, which
-// would bias the occupancy labels. Lines (DrawPolyline, DrawSegment) are drawn by cv::polylines /
-// cv::line with `shift_bits` fractional bits (vertices rounded to 1 / 2^shift_bits of a cell).
+// scanline over the cell-centre rows in double precision (each row visits only the edges that
+// cross it, from a list sorted by first row: O(n log n + crossings) per polygon). cv::fillPoly is
+// not used for areas because it also paints the rounded outline, inflating every footprint by up to
+// a cell, which would bias the occupancy labels. Lines (DrawPolyline, DrawSegment) are drawn by
+// cv::polylines / cv::line with `shift_bits` fractional bits (vertices rounded to 1 / 2^shift_bits
+// of a cell).
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -60,6 +62,11 @@ class GridPainter {
   std::vector<cv::Point> points_;    // scratch, reused
   std::vector<cv::Point2d> pixels_;  // scratch, reused
   std::vector<double> crossings_;    // scratch, reused
+  struct Edge {
+    int first_row, last_row;  // the cell-centre rows the edge crosses
+    int index;                // edge index..index + 1 of the polygon
+  };
+  std::vector<Edge> edges_, active_;  // scratch, reused
 };
 
 }  // namespace g2dp

@@ -2,19 +2,27 @@
 // safety margin), its parts, the BEV rasterizer and the U-Net forward pass, at the default grid
 // (200 x 200 at 0.5 m) and the paper's (400 x 400 at 0.25 m). The scene: a four-way crossing of two
 // 4-lane roads (lanes every 5 m of centreline points, 3.5 m wide), 24 moving vehicles and 6
-// pedestrians within the grid.
+// pedestrians within the grid. BM_LoggedFramePart times each part of a predicting grid call (the
+// shipped U-Net checkpoint's grid) on logged frames of a recorded scenario, as in closed loop (run
+// from the repository root; G2DP_BENCH_SCENARIO names another scenario file).
 #include <benchmark/benchmark.h>
 #include <torch/torch.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
 #include <random>
 
 #include "occupancy/bev_rasterizer.h"
 #include "occupancy/constant_velocity_predictor.h"
 #include "occupancy/cost_volume_builder.h"
+#include "occupancy/log_input.h"
+#include "occupancy/occupancy_training.h"
 #include "occupancy/route_progress.h"
 #include "occupancy/unet_model.h"
+#include "occupancy/unet_predictor.h"
+#include "scenarios/scenario_io.h"
 
 namespace g2dp {
 namespace {
@@ -249,6 +257,60 @@ BENCHMARK(BM_UNetCvPriorPredict)
     ->Args({0, 0, 0})
     ->Unit(benchmark::kMillisecond)
     ->MinTime(1.0);
+
+// One part of a predicting grid call on 10 consecutive logged frames (cycled) of a recorded
+// scenario, at the shipped U-Net's grid (200 x 200 at 0.5 m, 30 slices), one LibTorch thread.
+// Arg: 0 BEV rasters, 1 constant-velocity slices, 2 route-progress map, 3 the U-Net predictor
+// (rasters, p_cv slices, network: UNetPredictor::Predict), 4 the whole cost volume (predictor,
+// route map, fusion: CostVolumeBuilder::Build with refresh_calls 1).
+void BM_LoggedFramePart(benchmark::State& state) {
+  torch::set_num_threads(1);
+  static const Scenario scenario = [] {
+    const char* file = std::getenv("G2DP_BENCH_SCENARIO");
+    return ReadScenario(
+        file != nullptr ? file : "data/suites/val/val_near_multiple_vehicles_0000.json.gz");
+  }();
+  std::vector<PlannerInput> frames;
+  for (int k = 0; k < 10; ++k) {
+    frames.push_back(LogPlannerInput(scenario, scenario.start_frame() + 20 + k));
+  }
+  const UNetPredictorOptions unet_options;
+  std::unique_ptr<OccupancyPredictor> unet = MakeUNetPredictor(unet_options);
+  const OccupancyModelConfig model =
+      ReadOptions<OccupancyTrainConfig>(
+          ConfigNode::FromFile(unet_options.checkpoint + "/config.yaml"))
+          .model;
+  BevRasterizer rasterizer(model.raster);
+  BevRasters rasters;
+  ConstantVelocityPredictor cv(CvPriorOptions(model));
+  RouteProgressMap route(model.raster.grid, RouteProgressOptions{});
+  CostVolumeOptions volume_options;
+  volume_options.refresh_calls = 1;
+  CostVolumeBuilder builder(unet.get(), volume_options);
+  std::vector<float> out;
+  size_t k = 0;
+  for (auto _ : state) {
+    const PlannerInput& input = frames[k++ % frames.size()];
+    switch (state.range(0)) {
+      case 0:
+        rasterizer.Rasterize(input, &rasters);
+        break;
+      case 1:
+        cv.Predict(input, &out);
+        break;
+      case 2:
+        route.Compute(input, &out);
+        break;
+      case 3:
+        unet->Predict(input, &out);
+        break;
+      default:
+        benchmark::DoNotOptimize(builder.Build(input).get());
+    }
+    benchmark::DoNotOptimize(out.data());
+  }
+}
+BENCHMARK(BM_LoggedFramePart)->DenseRange(0, 4)->Unit(benchmark::kMillisecond)->MinTime(1.0);
 
 }  // namespace
 }  // namespace g2dp

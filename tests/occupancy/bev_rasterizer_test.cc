@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "occupancy/grid_painter.h"
 #include "occupancy/log_input.h"
 #include "tests/occupancy/scene_util.h"
 
@@ -151,6 +152,50 @@ TEST(BevRasterizerTest, LaneDirectionIsRelativeToTheEgoHeading) {
   const int i = 100, j = 80;  // ego (0.25, -9.75) = global (9.75, 0.25)
   EXPECT_NEAR(rasters.StaticAt(kLaneDirectionCos, i, j), 0.0, 1e-6);
   EXPECT_NEAR(rasters.StaticAt(kLaneDirectionSin, i, j), -1.0, 1e-6);
+}
+
+// The lane-direction planes, drawn once per segment as an index, equal drawing every segment's cos
+// and sin into the two planes in map order, on a map where a diagonal lane crosses the road (the
+// later lane's band over the earlier ones).
+TEST(BevRasterizerTest, LaneDirectionsEqualDrawingEachSegmentIntoBothPlanes) {
+  Scenario scenario = occupancy_test::StraightRoadScenario();
+  Lane diagonal;
+  diagonal.id = 7;
+  diagonal.width = 4.0;
+  std::vector<Vec2> c;
+  for (int n = 0; n <= 40; ++n) c.push_back(Vec2(-30.0 + 1.5 * n, -25.0 + 1.2 * n + 0.01 * n * n));
+  diagonal.centerline = Polyline(c);
+  scenario.map.lanes.push_back(diagonal);
+  scenario.map.BuildIndex();
+  PlannerInput input = LogPlannerInput(scenario, scenario.start_frame());
+  input.ego.pose = Pose2{3.0, 0.7, 0.3};
+  BevRasterOptions options;
+  BevRasters rasters;
+  BevRasterizer(options).Rasterize(input, &rasters);
+
+  const GridSpec& g = options.grid;
+  std::vector<float> cos_plane(g.cells(), 0.0f), sin_plane(g.cells(), 0.0f);
+  GridPainter painter(g, input.ego.pose, options.shift_bits);
+  cv::Mat cos_image = painter.Wrap(cos_plane.data()), sin_image = painter.Wrap(sin_plane.data());
+  for (const Lane& lane : scenario.map.lanes) {
+    if (!painter.MayTouch(lane.centerline.points(), lane.width)) continue;
+    const std::vector<Vec2>& pts = lane.centerline.points();
+    for (size_t k = 0; k + 1 < pts.size(); ++k) {
+      const Vec2 d = pts[k + 1] - pts[k];
+      const double rel = std::atan2(d.y(), d.x()) - input.ego.pose.heading;
+      painter.DrawSegment(cos_image, pts[k], pts[k + 1], std::cos(rel), lane.width);
+      painter.DrawSegment(sin_image, pts[k], pts[k + 1], std::sin(rel), lane.width);
+    }
+  }
+  int drawn = 0, crossed = 0;
+  for (int cell = 0; cell < g.cells(); ++cell) {
+    ASSERT_EQ(rasters.static_map[kLaneDirectionCos * g.cells() + cell], cos_plane[cell]) << cell;
+    ASSERT_EQ(rasters.static_map[kLaneDirectionSin * g.cells() + cell], sin_plane[cell]) << cell;
+    drawn += cos_plane[cell] != 0.0f;
+    crossed += sin_plane[cell] > 0.3f;  // the diagonal lane's cells (the road's are near -0.3)
+  }
+  EXPECT_GT(drawn, 2000);
+  EXPECT_GT(crossed, 300);
 }
 
 TEST(BevRasterizerTest, PaperGridAndInvalidOptions) {
