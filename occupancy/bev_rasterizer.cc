@@ -52,12 +52,29 @@ void BevRasterizer::Rasterize(const PlannerInput& input, BevRasters* out) const 
   RasterizeStatic(input, out);
 }
 
+void BevRasterizer::RasterizeInto(const PlannerInput& input, float* planes) const {
+  DynamicInto(input, planes);
+  StaticInto(input, planes + static_cast<size_t>(options_.DynamicPlanes()) * options_.grid.cells());
+}
+
 void BevRasterizer::RasterizeDynamic(const PlannerInput& input, BevRasters* out) const {
-  const int t_hist = options_.history_frames;
   out->grid = options_.grid;
-  out->history_frames = t_hist;
-  out->dynamic_history.assign(static_cast<size_t>(options_.DynamicPlanes()) * out->grid.cells(),
-                              0.0f);
+  out->history_frames = options_.history_frames;
+  out->dynamic_history.resize(static_cast<size_t>(options_.DynamicPlanes()) * out->grid.cells());
+  DynamicInto(input, out->dynamic_history.data());
+}
+
+void BevRasterizer::RasterizeStatic(const PlannerInput& input, BevRasters* out) const {
+  out->grid = options_.grid;
+  out->history_frames = options_.history_frames;
+  out->static_map.resize(static_cast<size_t>(kNumStaticChannels) * out->grid.cells());
+  StaticInto(input, out->static_map.data());
+}
+
+void BevRasterizer::DynamicInto(const PlannerInput& input, float* dynamic) const {
+  const int t_hist = options_.history_frames;
+  const size_t cells = options_.grid.cells();
+  std::fill(dynamic, dynamic + options_.DynamicPlanes() * cells, 0.0f);
   GridPainter painter(options_.grid, input.ego.pose, options_.shift_bits);
   for (const ObservedAgent& agent : input.agents) {
     const int channel = static_cast<int>(agent.type);
@@ -70,7 +87,7 @@ void BevRasterizer::RasterizeDynamic(const PlannerInput& input, BevRasters* out)
       const AgentState& s = agent.history[index];
       if (!s.valid || !painter.MayTouch(s.position(), radius)) continue;
       OrientedBox box{s.position(), s.heading, agent.length, agent.width};
-      cv::Mat plane = painter.Wrap(out->DynamicPlane(channel, k));
+      cv::Mat plane = painter.Wrap(dynamic + (channel * t_hist + k) * cells);
       painter.FillBox(plane, box, 1.0);
     }
   }
@@ -113,14 +130,13 @@ void DrawLaneDirections(GridPainter& painter, const Map& map, double ego_heading
 
 }  // namespace
 
-void BevRasterizer::RasterizeStatic(const PlannerInput& input, BevRasters* out) const {
-  out->grid = options_.grid;
-  out->history_frames = options_.history_frames;
-  out->static_map.assign(static_cast<size_t>(kNumStaticChannels) * out->grid.cells(), 0.0f);
+void BevRasterizer::StaticInto(const PlannerInput& input, float* static_planes) const {
+  const size_t cells = options_.grid.cells();
+  std::fill(static_planes, static_planes + kNumStaticChannels * cells, 0.0f);
   if (input.map == nullptr) return;
   const Map& map = *input.map;
   GridPainter painter(options_.grid, input.ego.pose, options_.shift_bits);
-  auto plane = [&](int c) { return painter.Wrap(out->StaticPlane(c)); };
+  auto plane = [&](int c) { return painter.Wrap(static_planes + c * cells); };
   cv::Mat drivable = plane(kDrivableArea), centerline = plane(kLaneCenterline);
   cv::Mat boundary = plane(kLaneBoundary), crosswalk = plane(kCrosswalk);
   cv::Mat route = plane(kRoute), stop = plane(kRedStopLine);
@@ -134,8 +150,9 @@ void BevRasterizer::RasterizeStatic(const PlannerInput& input, BevRasters* out) 
       painter.FillPolygon(drivable, lane.AsPolygon(), 1.0);
     }
   }
-  DrawLaneDirections(painter, map, input.ego.pose.heading, out->StaticPlane(kLaneDirectionCos),
-                     out->StaticPlane(kLaneDirectionSin));
+  DrawLaneDirections(painter, map, input.ego.pose.heading,
+                     static_planes + kLaneDirectionCos * cells,
+                     static_planes + kLaneDirectionSin * cells);
   // Lines go on top of the direction bands so that every lane's own line is visible.
   for (const Lane& lane : map.lanes) {
     if (!painter.MayTouch(lane.centerline.points(), lane.width)) continue;

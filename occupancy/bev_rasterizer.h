@@ -98,8 +98,15 @@ class BevRasterizer {
   void Rasterize(const PlannerInput& input, BevRasters* out) const;
   void RasterizeDynamic(const PlannerInput& input, BevRasters* out) const;
   void RasterizeStatic(const PlannerInput& input, BevRasters* out) const;
+  // The same planes written in place: DynamicPlanes() dynamic planes, then kNumStaticChannels
+  // static ones, each grid.cells() floats (the U-Net's input layout, unet_model.h).
+  void RasterizeInto(const PlannerInput& input, float* planes) const;
 
  private:
+  // Into DynamicPlanes() planes at `dynamic`, kNumStaticChannels planes at `static_planes`.
+  void DynamicInto(const PlannerInput& input, float* dynamic) const;
+  void StaticInto(const PlannerInput& input, float* static_planes) const;
+
   BevRasterOptions options_;
 };
 

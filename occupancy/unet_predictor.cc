@@ -63,8 +63,7 @@ class UNetPredictor : public OccupancyPredictor {
   const OccupancyGridOptions& grid_options() const override { return grid_; }
 
   void Predict(const PlannerInput& input, std::vector<float>* occupancy) override {
-    rasterizer_->Rasterize(input, &rasters_);
-    RastersToInput(rasters_, input_.data());
+    rasterizer_->RasterizeInto(input, input_.data());
     const GridSpec& g = grid_.grid;
     if (cv_) {
       cv_->PredictInto(
@@ -83,7 +82,6 @@ class UNetPredictor : public OccupancyPredictor {
   UNet net_{nullptr};
   int64_t planes_ = 0;
   std::unique_ptr<ConstantVelocityPredictor> cv_;  // the cv_prior planes; null without cv_prior
-  BevRasters rasters_;
   std::vector<float> input_;
 };
 

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "occupancy/grid_painter.h"
 #include "occupancy/log_input.h"
@@ -196,6 +198,24 @@ TEST(BevRasterizerTest, LaneDirectionsEqualDrawingEachSegmentIntoBothPlanes) {
   }
   EXPECT_GT(drawn, 2000);
   EXPECT_GT(crossed, 300);
+}
+
+// RasterizeInto writes the planes of Rasterize in place, dynamic then static, over whatever the
+// buffer held.
+TEST(BevRasterizerTest, RasterizeIntoWritesTheSamePlanesInPlace) {
+  const Scenario scenario = occupancy_test::StraightRoadScenario();
+  PlannerInput input = LogPlannerInput(scenario, scenario.start_frame());
+  input.agents.push_back(Observed(3, AgentType::kVehicle, 12.0, 3.5, 0.1, 6.0, 0.5));
+  input.agents.push_back(Observed(4, AgentType::kPedestrian, 20.0, -4.0, 1.5, 0.0, 1.2, 0.6, 0.6));
+  const BevRasterizer rasterizer{BevRasterOptions{}};
+  BevRasters rasters;
+  rasterizer.Rasterize(input, &rasters);
+  std::vector<float> planes(rasters.dynamic_history.size() + rasters.static_map.size(), 7.0f);
+  rasterizer.RasterizeInto(input, planes.data());
+  std::vector<float> expected = rasters.dynamic_history;
+  expected.insert(expected.end(), rasters.static_map.begin(), rasters.static_map.end());
+  ASSERT_EQ(planes, expected);
+  EXPECT_GT(std::count(rasters.dynamic_history.begin(), rasters.dynamic_history.end(), 1.0f), 40);
 }
 
 TEST(BevRasterizerTest, PaperGridAndInvalidOptions) {
