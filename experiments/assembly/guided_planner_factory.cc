@@ -24,10 +24,17 @@ void RequireCheckpoint(const std::string& checkpoint, const std::string& model,
       fs::exists(fs::path(checkpoint) / "model.yaml")) {
     return;
   }
+  // A folder with a README but no weights is a training record whose weights are not committed
+  // (checkpoints/denoiser_dp_size); one without a README is still being written.
+  const fs::path dir(checkpoint);
+  const std::string why = !fs::exists(dir) ? ""
+                          : fs::exists(dir / "README.md")
+                              ? " (the folder holds the training record; its weights are not "
+                                "committed)"
+                              : " (training may still be running)";
   throw ConfigError(config.source() + ": denoiser checkpoint '" + checkpoint + "' (model '" +
-                    model + "') has no model.pt + model.yaml" +
-                    (fs::exists(checkpoint) ? " (training may still be running)" : "") +
-                    "; train it with `" + DenoiserTrainCommand(model, checkpoint) +
+                    model + "') has no model.pt + model.yaml" + why + "; train it with `" +
+                    DenoiserTrainCommand(model, checkpoint) +
                     "` or set planner.diffusion.checkpoint");
 }
 

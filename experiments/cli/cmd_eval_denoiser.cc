@@ -6,7 +6,6 @@
 #include <torch/torch.h>
 
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -63,7 +62,7 @@ void WriteFrameCsv(const std::string& path, const std::vector<OpenLoopModel>& mo
     for (size_t i = 0; i < frames.size(); ++i) {
       const std::vector<double>& row = m.displacements[i];
       for (double h : horizons_s) {
-        const int poses = static_cast<int>(std::lround(h / 0.1));
+        const int poses = HorizonPoses(h);
         if (poses > static_cast<int>(row.size())) continue;
         out << m.label << "," << scenarios[frames[i].scenario].id << "," << frames[i].frame << ","
             << h << "," << AverageDisplacement(row, poses) << "," << FinalDisplacement(row, poses)

@@ -7,18 +7,6 @@
 namespace g2dp {
 namespace {
 
-int HorizonPoses(double horizon_s, double pose_dt) {
-  const double poses = horizon_s / pose_dt;
-  const long rounded = std::lround(poses);
-  if (rounded < 1 || std::abs(poses - rounded) > 1e-6) {
-    std::ostringstream out;
-    out << "open-loop table: horizon " << horizon_s << " s is not a positive whole number of "
-        << pose_dt << " s poses";
-    throw std::invalid_argument(out.str());
-  }
-  return static_cast<int>(rounded);
-}
-
 // ADE_H (final = false) or FDE_H per frame, or empty when the model's plans are shorter than H.
 std::vector<double> PerFrame(const OpenLoopModel& model, int horizon, bool final) {
   std::vector<double> values;
@@ -41,6 +29,18 @@ std::string Header(const std::vector<double>& horizons_s, const std::string& fir
 }
 
 }  // namespace
+
+int HorizonPoses(double horizon_s, double pose_dt) {
+  const double poses = horizon_s / pose_dt;
+  const long rounded = std::lround(poses);
+  if (rounded < 1 || std::abs(poses - rounded) > 1e-6) {
+    std::ostringstream out;
+    out << "open-loop table: horizon " << horizon_s << " s is not a positive whole number of "
+        << pose_dt << " s poses";
+    throw std::invalid_argument(out.str());
+  }
+  return static_cast<int>(rounded);
+}
 
 std::string OpenLoopTable(const std::vector<OpenLoopModel>& models,
                           const std::vector<double>& horizons_s, double pose_dt,

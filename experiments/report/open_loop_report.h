@@ -18,6 +18,10 @@ struct OpenLoopModel {
   std::vector<std::vector<double>> displacements;
 };
 
+// The number of poses in a horizon of `horizon_s` seconds at `pose_dt` s per pose. Throws
+// std::invalid_argument naming the horizon when it is not a positive whole number of poses.
+int HorizonPoses(double horizon_s, double pose_dt = 0.1);
+
 // Horizons in seconds at `pose_dt` s per pose; each must be a whole number of poses. Throws
 // std::invalid_argument naming the model or horizon when the frames differ in number or a
 // horizon is not a positive whole number of poses.

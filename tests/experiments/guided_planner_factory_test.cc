@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "guidance/guidance_strategy.h"
 #include "tests/experiments/guided_test_util.h"
@@ -133,6 +134,29 @@ TEST_F(MissingCheckpointTest, ErrorNamesThePathAndTheCommand) {
   const std::string named = ErrorOf("sparse_predicted", elsewhere);
   EXPECT_NE(named.find("'/nonexistent/den'"), std::string::npos) << named;
   EXPECT_NE(named.find("output_dir=/nonexistent/den"), std::string::npos) << named;
+}
+
+// A checkpoint folder that holds only a training record (its README, no weights) is named as such;
+// one without a README may still be training.
+TEST_F(MissingCheckpointTest, ErrorTellsARecordWithoutWeightsFromATrainingInProgress) {
+  namespace fs = std::filesystem;
+  fs::create_directories("record");
+  std::ofstream("record/README.md") << "# a training record\n";
+  fs::create_directories("training");
+  std::ofstream("training/loss.csv") << "step,loss\n";
+  ConfigNode record;
+  record.ApplyOverride("diffusion.checkpoint=record");
+  const std::string record_error = ErrorOf("unguided", record);
+  EXPECT_NE(record_error.find("holds the training record; its weights are not committed"),
+            std::string::npos)
+      << record_error;
+  EXPECT_NE(record_error.find("output_dir=record"), std::string::npos) << record_error;
+  ConfigNode training;
+  training.ApplyOverride("diffusion.checkpoint=training");
+  const std::string training_error = ErrorOf("unguided", training);
+  EXPECT_NE(training_error.find("training may still be running"), std::string::npos)
+      << training_error;
+  EXPECT_EQ(training_error.find("training record"), std::string::npos) << training_error;
 }
 
 TEST_F(GuidedPlannerFactoryTest, DottedOverridesReachGuidanceOptions) {

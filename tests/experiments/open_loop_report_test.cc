@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <stdexcept>
 #include <string>
 
 namespace g2dp {
@@ -47,6 +48,25 @@ TEST(OpenLoopReportTest, BadInputIsNamed) {
     EXPECT_NE(std::string(e.what()).find("horizon 0.15 s"), std::string::npos) << e.what();
   }
   EXPECT_THROW(OpenLoopTable({}, {1.0}), std::invalid_argument);
+}
+
+// The poses of a horizon, as the table and `eval denoiser --out` count them: whole 0.1 s poses
+// only (0.3 / 0.1 is not exactly 3 in floating point, and still 3 poses).
+TEST(OpenLoopReportTest, HorizonPosesCountsWholePoses) {
+  EXPECT_EQ(HorizonPoses(0.1), 1);
+  EXPECT_EQ(HorizonPoses(0.3), 3);
+  EXPECT_EQ(HorizonPoses(3.0), 30);
+  EXPECT_EQ(HorizonPoses(8.0), 80);
+  EXPECT_EQ(HorizonPoses(1.0, 0.5), 2);
+  for (double bad : {0.0, -1.0, 0.15, 0.04}) {
+    try {
+      HorizonPoses(bad);
+      ADD_FAILURE() << bad << " s was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("not a positive whole number"), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace
