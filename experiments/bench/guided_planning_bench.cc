@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "core/blas_threads.h"
 #include "diffusion/diffusion_planner.h"
 #include "diffusion/network_denoiser.h"
 #include "experiments/assembly/planning_context.h"
@@ -47,6 +48,7 @@ struct PlanFixture {
 
   PlanFixture() {
     torch::set_num_threads(1);
+    ApplyDefaultBlasThreads();  // one BLAS thread, as in closed loop (OPENBLAS_NUM_THREADS wins)
     const char* file = std::getenv("G2DP_BENCH_SCENARIO");
     scenario = ReadScenario(
         file != nullptr ? file : "data/suites/val/val_near_multiple_vehicles_0000.json.gz");

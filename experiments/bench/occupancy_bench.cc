@@ -14,6 +14,7 @@
 #include <memory>
 #include <random>
 
+#include "core/blas_threads.h"
 #include "occupancy/bev_rasterizer.h"
 #include "occupancy/constant_velocity_predictor.h"
 #include "occupancy/cost_volume_builder.h"
@@ -221,6 +222,7 @@ BENCHMARK(BM_UNetForward)
 // 0: LibTorch's operators), sparse stem (occupancy/unet_stem.h; 0: LibTorch's conv).
 void BM_UNetCvPriorPredict(benchmark::State& state) {
   torch::set_num_threads(1);
+  ApplyDefaultBlasThreads();
   UNetImpl::SetFusedTail(state.range(1) != 0);
   UNetImpl::SetSparseStem(state.range(2) != 0);
   BevRasterOptions raster;
@@ -265,6 +267,7 @@ BENCHMARK(BM_UNetCvPriorPredict)
 // route map, fusion: CostVolumeBuilder::Build with refresh_calls 1).
 void BM_LoggedFramePart(benchmark::State& state) {
   torch::set_num_threads(1);
+  ApplyDefaultBlasThreads();  // one BLAS thread, as in closed loop (OPENBLAS_NUM_THREADS wins)
   static const Scenario scenario = [] {
     const char* file = std::getenv("G2DP_BENCH_SCENARIO");
     return ReadScenario(

@@ -71,7 +71,9 @@ TEST(RefineBudgetTest, BothSolversStopOnAThreadCpuBudget) {
     EXPECT_TRUE(status == RefineStatus::kBudgetExceeded || status == RefineStatus::kFailed)
         << result.summary.BriefReport();
     EXPECT_LT(result.summary.time_ms, 50.0) << result.summary.BriefReport();
-    if (status == RefineStatus::kFailed) EXPECT_TRUE(result.summary.returned_input);
+    if (status == RefineStatus::kFailed) {
+      EXPECT_TRUE(result.summary.returned_input);
+    }
   }
 }
 
