@@ -10,13 +10,6 @@
 namespace g2dp {
 namespace {
 
-bool AllFinite(const Trajectory& x) {
-  for (const Pose2& p : x.poses) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.heading)) return false;
-  }
-  return true;
-}
-
 double& Component(Pose2& pose, int c) { return c == 0 ? pose.x : (c == 1 ? pose.y : pose.heading); }
 
 }  // namespace

@@ -152,7 +152,9 @@ class ReaderFuzzTest : public ::testing::Test {
     EXPECT_EQ(c.read + c.rejected, c.cases);
     EXPECT_EQ(c.other + c.unnamed_file + c.unnamed_line, 0);
     EXPECT_GT(c.rejected, 0);
-    if (some_read) EXPECT_GT(c.read, 0);
+    if (some_read) {
+      EXPECT_GT(c.read, 0);
+    }
     EXPECT_LT(c.slowest_s, 30.0);
   }
 
