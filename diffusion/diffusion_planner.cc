@@ -9,6 +9,7 @@
 
 #include "core/rng.h"
 #include "diffusion/network_denoiser.h"
+#include "diffusion/plan_smoothing.h"
 
 namespace g2dp {
 namespace {
@@ -148,14 +149,16 @@ bool DiffusionPlannerOptions::IsValid(std::string* error) const {
     return false;
   };
   if (num_samples < 1) return fail("num_samples must be >= 1");
-  if (select != "first" && select != "lowest_energy" && select != "medoid") {
-    return fail("select must be first, lowest_energy or medoid, got '" + select + "'");
+  if (select != "first" && select != "lowest_energy" && select != "medoid" &&
+      select != "consistent") {
+    return fail("select must be first, lowest_energy, medoid or consistent, got '" + select + "'");
   }
   if (!checkpoint.empty() && !torchscript.empty()) {
     return fail("name either checkpoint or torchscript, not both");
   }
   if (threads < 0) return fail("threads must be >= 0");
   if (anchor_speed_poses < 0) return fail("anchor_speed_poses must be >= 0");
+  if (!(plan_smoothing >= 0.0)) return fail("plan_smoothing must be >= 0");
   if (noise != "per_call" && noise != "per_scenario") {
     return fail("noise must be per_call or per_scenario, got '" + noise + "'");
   }
@@ -235,7 +238,7 @@ Trajectory DiffusionPlanner::Plan(const PlannerInput& input, PlannerReport* repo
   start = std::chrono::steady_clock::now();
   Trajectory plan;
   if (result_.finite) {
-    selected_ = Select();
+    selected_ = Select(input);
     plan = Candidate(selected_, input);
   } else {
     // A non-finite sample: hold the current pose rather than pass NaNs to the controller.
@@ -264,6 +267,7 @@ Trajectory DiffusionPlanner::Candidate(int s, const PlannerInput& input) const {
       states(p, c) = x[p * 4 + c] * NormalisedState::kStd[c] + NormalisedState::kMean[c];
     }
   }
+  SmoothPlanPoses(&states, options_.plan_smoothing);
   if (!options_.allow_reverse) HoldInsteadOfReversing(&states);
   AnchorStartSpeed(&states, input.ego.speed(), options_.anchor_speed_poses, 0.1);
   if (options_.heading == "path") HeadingsAlongPath(&states, options_.path_heading, 0.1);
@@ -296,9 +300,12 @@ void DiffusionPlanner::ScoreFinalSamples(SamplerHook& hook, const SampleRequest&
   }
 }
 
-int DiffusionPlanner::Select() const {
+int DiffusionPlanner::Select(const PlannerInput& input) const {
   const int count = options_.num_samples;
   if (count == 1 || options_.select == "first") return 0;
+  if (options_.select == "consistent" && !previous_plan_.empty()) {
+    return ClosestToPrevious(input);
+  }
   if (options_.select == "lowest_energy") {
     if (result_.energies.size() != static_cast<size_t>(count)) return 0;
     int best = 0;
@@ -321,6 +328,33 @@ int DiffusionPlanner::Select() const {
     if (cost < best_cost) {
       best_cost = cost;
       best = a;
+    }
+  }
+  return best;
+}
+
+double DistanceToPlan(const Trajectory& candidate, const Trajectory& previous) {
+  const double end = previous.start_time + previous.duration();
+  double sum = 0.0;
+  int count = 0;
+  for (size_t k = 1; k < candidate.size(); ++k) {
+    const double t = candidate.start_time + static_cast<double>(k) * candidate.dt;
+    if (t < previous.start_time || t > end) continue;
+    const Pose2 a = candidate.poses[k], b = previous.PoseAtTime(t);
+    sum += std::hypot(a.x - b.x, a.y - b.y);
+    ++count;
+  }
+  return count == 0 ? 0.0 : sum / count;
+}
+
+int DiffusionPlanner::ClosestToPrevious(const PlannerInput& input) const {
+  int best = 0;
+  double best_distance = std::numeric_limits<double>::infinity();
+  for (int s = 0; s < options_.num_samples; ++s) {
+    const double distance = DistanceToPlan(Candidate(s, input), previous_plan_);
+    if (distance < best_distance) {
+      best_distance = distance;
+      best = s;
     }
   }
   return best;

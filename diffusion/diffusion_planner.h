@@ -80,6 +80,10 @@ struct DiffusionPlannerOptions {
   // > 0: the plan is re-timed along its path to start at the ego's speed, blended back to its own
   // speed profile over this many poses (AnchorStartSpeed); 0: the sampled timing.
   int anchor_speed_poses = 0;
+  // > 0: lambda of the second-difference penalty that smooths the sampled poses over time
+  // (SmoothPlanPoses, diffusion/plan_smoothing.h: the speed jumps at the DiT's token boundaries);
+  // 0: the sample as decoded.
+  double plan_smoothing = 0.0;
 
   template <typename V>
   void Visit(V& v) {
@@ -91,13 +95,17 @@ struct DiffusionPlannerOptions {
     v("seed", seed, "base seed; per call DeriveSeed(seed, scenario id, frame)");
     v("noise", noise, "initial noise: per_call (new every call) | per_scenario (shared)");
     v("warm_start", warm_start, "start from the previous plan noised to t");
-    v("select", select, "candidate choice: first | lowest_energy | medoid");
+    v("select", select,
+      "candidate choice: first | lowest_energy | medoid | consistent (closest to the previous "
+      "plan; medoid on a scenario's first call)");
     v("threads", threads, "LibTorch intra-op threads (0 = unchanged)");
     v("heading", heading, "output headings: model (sampled cos / sin) | path (from positions)");
     v("path_heading", path_heading, "heading=path: stencil and blend speeds");
     v("allow_reverse", allow_reverse, "false: backward steps of the sample hold position");
     v("anchor_speed_poses", anchor_speed_poses,
       "re-time the plan to start at the ego's speed, blending over this many poses (0 = off)");
+    v("plan_smoothing", plan_smoothing,
+      "lambda of the temporal smoothing of the sampled poses (0 = off)");
   }
   bool IsValid(std::string* error) const;
 };
@@ -131,6 +139,10 @@ void AnchorStartSpeed(EgoCentricStates* states, double ego_speed, int blend_pose
 // the frame `origin`, row-major. Empty when `time` is before the plan's start or past its end.
 std::vector<double> WarmStartPrior(const Trajectory& previous, const Pose2& origin, double time,
                                    int num_poses, double dt);
+
+// Mean distance between the positions of poses 1..T of `candidate` and `previous` at the same
+// times, over the times inside `previous` (0 when none are).
+double DistanceToPlan(const Trajectory& candidate, const Trajectory& previous);
 
 // Returns the hook for one planning call (owned by the caller; nullptr = unguided).
 using HookProvider = std::function<SamplerHook*(const PlannerInput& input)>;
@@ -168,7 +180,11 @@ class DiffusionPlanner : public Planner, public CandidateSource {
   std::vector<Trajectory> LastCandidates(const PlannerInput& input) const override;
 
  private:
-  int Select() const;
+  // The candidate to return: options_.select's rule over the last call's samples.
+  int Select(const PlannerInput& input) const;
+  // The sample whose positions lie closest to the previous plan's at the same times
+  // (DistanceToPlan).
+  int ClosestToPrevious(const PlannerInput& input) const;
   // The seed and warm-start prior of this call (request->prior points into prior_).
   void PrepareRequest(const PlannerInput& input, SampleRequest* request);
   // result_.energies <- the hook's energy of each final sample (kept as is when not finite).

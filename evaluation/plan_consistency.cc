@@ -37,4 +37,24 @@ PlanChange MeasurePlanChange(const SimulationLog& log, double lookahead_s) {
   return change;
 }
 
+PlanAcceleration MeasurePlanAcceleration(const SimulationLog& log) {
+  std::vector<double> peaks;
+  for (const SimulationStep& step : log.steps) {
+    const std::vector<Pose2>& p = step.plan.poses;
+    if (p.size() < 4 || !(step.plan.dt > 0.0)) continue;
+    double peak = 0.0;
+    for (size_t j = 2; j + 1 < p.size(); ++j) {
+      peak = std::max(peak, std::hypot(p[j + 1].x - 2.0 * p[j].x + p[j - 1].x,
+                                       p[j + 1].y - 2.0 * p[j].y + p[j - 1].y));
+    }
+    peaks.push_back(peak / (step.plan.dt * step.plan.dt));
+  }
+  PlanAcceleration out;
+  out.calls = static_cast<int>(peaks.size());
+  if (peaks.empty()) return out;
+  out.median_mps2 = OrderStatistic(peaks, 0.5);
+  out.p90_mps2 = OrderStatistic(peaks, 0.9);
+  return out;
+}
+
 }  // namespace g2dp

@@ -21,4 +21,17 @@ struct PlanChange {
 
 PlanChange MeasurePlanChange(const SimulationLog& log, double lookahead_s);
 
+// How smooth each plan is in time: the largest acceleration its positions imply,
+//   a_k = max_{j=2..T-1} | p_{j+1} - 2 p_j + p_{j-1} | / dt^2   (pose 0, the ego's, left out),
+// over the calls whose plan has at least 4 poses; median and p90 as in PlanChange. Plans that a
+// tracker can follow stay within a few m/s^2 (IDM); a plan whose speed jumps between two poses
+// shows the jump here (the DiT's token boundaries, diffusion/plan_smoothing.h).
+struct PlanAcceleration {
+  int calls = 0;
+  double median_mps2 = 0.0;
+  double p90_mps2 = 0.0;
+};
+
+PlanAcceleration MeasurePlanAcceleration(const SimulationLog& log);
+
 }  // namespace g2dp

@@ -67,9 +67,14 @@ ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const s
 }
 
 // The closed-loop diagnostics every variant gets with `diagnostics: true | closed_loop`: the
-// plan-to-plan change 1 s ahead (evaluation/plan_consistency.h), median and p90 over the scenario's
-// calls.
+// plan-to-plan change 1 s ahead and each plan's largest implied acceleration
+// (evaluation/plan_consistency.h), median and p90 over the scenario's calls.
 void AddClosedLoopDiagnostics(const SimulationLog& log, std::map<std::string, double>* out) {
+  const PlanAcceleration accel = MeasurePlanAcceleration(log);
+  if (accel.calls > 0) {
+    (*out)["plan_accel_max_mps2"] = accel.median_mps2;
+    (*out)["plan_accel_max_p90_mps2"] = accel.p90_mps2;
+  }
   const PlanChange change = MeasurePlanChange(log, 1.0);
   if (change.pairs == 0) return;
   (*out)["plan_change_1s_m"] = change.median_m;

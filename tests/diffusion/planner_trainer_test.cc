@@ -148,6 +148,50 @@ TEST(DiffusionPlannerTest, LowestEnergySelectsByTheFinalSamplesEnergy) {
   EXPECT_DOUBLE_EQ(planner.last_result().energies[best], -x0[best * per + per - 3]);
 }
 
+// consistent: a scenario's first call takes the medoid; a later call the sample closest to the
+// previous plan (DistanceToPlan); Reset forgets the plan.
+TEST(DiffusionPlannerTest, ConsistentSelectsTheSampleClosestToThePreviousPlan) {
+  const Scenario& s = Scenarios()[0];
+  DiffusionPlannerOptions options;
+  options.num_samples = 6;
+  options.select = "medoid";
+  PlannerInput input;
+  ExpertInputAt(s, s.start_frame() + 3, 21, &input);
+  auto medoid = RandomPlanner(options);
+  medoid->Reset(s);
+  medoid->Plan(input);
+  options.select = "consistent";
+  auto planner = RandomPlanner(options);
+  planner->Reset(s);
+  const Trajectory first = planner->Plan(input);
+  EXPECT_EQ(planner->last_selected(), medoid->last_selected());
+  ExpertInputAt(s, s.start_frame() + 4, 21, &input);
+  planner->Plan(input);
+  const std::vector<Trajectory> candidates = planner->LastCandidates(input);
+  ASSERT_EQ(candidates.size(), 6u);
+  int closest = 0;
+  for (int k = 1; k < 6; ++k) {
+    if (DistanceToPlan(candidates[k], first) < DistanceToPlan(candidates[closest], first)) {
+      closest = k;
+    }
+  }
+  EXPECT_NE(closest, 0) << "the seed should not make the first sample the closest";
+  EXPECT_EQ(planner->last_selected(), closest);
+}
+
+TEST(DistanceToPlanTest, MeanOffsetOverTheCommonTimes) {
+  Trajectory previous, candidate;
+  previous.start_time = 0.0;
+  candidate.start_time = 1.0;
+  for (int k = 0; k <= 30; ++k) {
+    previous.poses.push_back({1.0 * k, 0.0, 0.0});
+    candidate.poses.push_back({10.0 + 1.0 * k, 2.0, 0.0});  // 2 m to the left of previous
+  }
+  EXPECT_NEAR(DistanceToPlan(candidate, previous), 2.0, 1e-9);  // poses 1..20 overlap
+  candidate.start_time = 3.5;
+  EXPECT_EQ(DistanceToPlan(candidate, previous), 0.0);  // no common time
+}
+
 TEST(DiffusionPlannerTest, ConfigErrorsNameTheField) {
   DiffusionPlannerOptions options;
   options.select = "best";

@@ -55,5 +55,33 @@ TEST(PlanChangeTest, PairsThatDoNotReachTheLookAheadAreSkipped) {
   EXPECT_EQ(MeasurePlanChange(SimulationLog{}, 1.0).median_m, 0.0);
 }
 
+TEST(PlanAccelerationTest, ConstantVelocityPlansHaveNone) {
+  std::vector<Trajectory> plans;
+  for (int k = 0; k < 5; ++k) plans.push_back(StraightPlan(0.1 * k, 1.0 * k, 0.5 * k));
+  const PlanAcceleration accel = MeasurePlanAcceleration(LogOfPlans(plans));
+  EXPECT_EQ(accel.calls, 5);
+  EXPECT_NEAR(accel.median_mps2, 0.0, 1e-9);
+  EXPECT_NEAR(accel.p90_mps2, 0.0, 1e-9);
+}
+
+TEST(PlanAccelerationTest, ASpeedJumpBetweenTwoPosesGivesItsAcceleration) {
+  // Plan k steps 1 m per 0.1 s and then, from pose 11 on, 1 + 0.1 k m: a jump of 0.1 k m in one
+  // step, 10 k m/s^2. A jump at pose 1 (the ego's pose 0 to pose 1) is left out.
+  std::vector<Trajectory> plans;
+  for (int k = 1; k <= 10; ++k) {
+    Trajectory plan = StraightPlan(0.0, 0.0, 0.0);
+    for (size_t j = 11; j < plan.poses.size(); ++j) plan.poses[j].x += 0.1 * k * (j - 10.0);
+    plans.push_back(plan);
+  }
+  Trajectory first_step = StraightPlan(0.0, 0.0, 0.0);
+  for (size_t j = 1; j < first_step.poses.size(); ++j) first_step.poses[j].x += 5.0;
+  plans.push_back(first_step);
+  const PlanAcceleration accel = MeasurePlanAcceleration(LogOfPlans(plans));
+  ASSERT_EQ(accel.calls, 11);  // peaks 0, 10, 20, ..., 100 m/s^2
+  EXPECT_NEAR(accel.median_mps2, 50.0, 1e-6);
+  EXPECT_NEAR(accel.p90_mps2, 90.0, 1e-6);  // floor(0.9 * 10) = 9th of the sorted values
+  EXPECT_EQ(MeasurePlanAcceleration(LogOfPlans({Trajectory{}})).calls, 0);
+}
+
 }  // namespace
 }  // namespace g2dp

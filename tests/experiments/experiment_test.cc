@@ -130,8 +130,9 @@ TEST_F(ExperimentTest, ClosedLoopDiagnosticsRecordThePlanChangeOfEveryRow) {
   for (const ExperimentRow& row : rows) {
     const auto it = diagnostics.find(row.Key());
     ASSERT_NE(it, diagnostics.end()) << row.Key();
-    EXPECT_EQ(it->second.size(), 2u);
+    EXPECT_EQ(it->second.size(), 4u);
     EXPECT_GE(it->second.at("plan_change_1s_p90_m"), it->second.at("plan_change_1s_m"));
+    EXPECT_GE(it->second.at("plan_accel_max_p90_mps2"), it->second.at("plan_accel_max_mps2"));
     EXPECT_LT(it->second.at("plan_change_1s_m"), 0.5) << row.Key();  // IDM and CV keep their plan
   }
 }

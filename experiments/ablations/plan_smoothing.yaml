@@ -1,0 +1,27 @@
+# Zero-shot on recorded traffic (issue 21): the sampled plan smoothed in time. The DiT decodes the
+# 30 future poses in 6 tokens of 5, each by one linear read-out, and the plan's speed jumps at
+# every token boundary: the second difference of the positions there is ~15x its size inside a
+# token on `tune`, ~28x on `tafbw`, where plans often hold still for a token and then jump
+# (docs/recorded_data.md, "The DiT's token boundaries"). diffusion.plan_smoothing: lambda smooths
+# poses 1..30 over time with pose 0 fixed (a Whittaker smoother, diffusion/plan_smoothing.h).
+# The candidates 3 / 10 / 30 come from the filter's gain at the 5-pose token period (15 %, 5 %,
+# 2 %) against a 3 s manoeuvre (99 %, 98 %, 95 %), not from a reporting suite. The rule, fixed
+# before the run: the recommended lambda is the one with the highest mean of the `tune` NR and R
+# scores whose `tune` NR and R intervals against G2DP unguided both exclude a loss (upper bound of
+# neither below 0); `ngsim` and `tafbw` report it. The S = 4 variant (lambda 10, the middle
+# candidate, fixed before the run) tests selection by consistency with the previous plan
+# (diffusion.select: consistent) on top, at four times the sampling cost.
+name: plan_smoothing
+description: the unguided plan smoothed in time (the DiT's token boundaries), on tune, ngsim and tafbw, NR and R
+suites: [tune, ngsim, tafbw]
+modes: [nr, r]
+diagnostics: closed_loop
+failure_counts: true
+baseline: G2DP unguided
+variants:
+  - {label: IDM, planner: idm}
+  - {label: G2DP unguided, planner: unguided}
+  - {label: smoothed lambda 3, planner: unguided, overrides: {diffusion.plan_smoothing: 3.0}}
+  - {label: smoothed lambda 10, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0}}
+  - {label: smoothed lambda 30, planner: unguided, overrides: {diffusion.plan_smoothing: 30.0}}
+  - {label: smoothed lambda 10 + S=4 consistent, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0, diffusion.num_samples: 4, diffusion.select: consistent}}
