@@ -1,7 +1,7 @@
 # Zero-shot on recorded traffic (issue 21): the sampled plan smoothed in time. The DiT decodes the
 # 30 future poses in 6 tokens of 5, each by one linear read-out, and the plan's speed jumps at
 # every token boundary: the second difference of the positions there is ~15x its size inside a
-# token on `tune`, ~28x on `tafbw`, where plans often hold still for a token and then jump
+# token on `tune`, ~29x on `tafbw`, where plans often hold still for a token and then jump
 # (docs/recorded_data.md, "The DiT's token boundaries"). diffusion.plan_smoothing: lambda smooths
 # poses 1..30 over time with pose 0 fixed (a Whittaker smoother, diffusion/plan_smoothing.h).
 # The candidates 3 / 10 / 30 come from the filter's gain at the 5-pose token period (15 %, 5 %,
