@@ -86,22 +86,40 @@ Eigen::RowVector4d AtArcLength(const EgoCentricStates& path, const std::vector<d
   return row;
 }
 
+// s_0 = 0, s_k = s_{k-1} + |p_k - p_{k-1}|.
+std::vector<double> ArcLengths(const EgoCentricStates& states) {
+  std::vector<double> s(states.rows(), 0.0);
+  for (Eigen::Index k = 1; k < states.rows(); ++k) {
+    s[k] = s[k - 1] + std::hypot(states(k, 0) - states(k - 1, 0), states(k, 1) - states(k - 1, 1));
+  }
+  return s;
+}
+
 }  // namespace
 
 void AnchorStartSpeed(EgoCentricStates* states, double ego_speed, int blend_poses, double dt) {
   const Eigen::Index n = states->rows();
   if (blend_poses < 1 || n < 2) return;
-  std::vector<double> s(n, 0.0);
-  for (Eigen::Index k = 1; k < n; ++k) {
-    s[k] = s[k - 1] +
-           std::hypot((*states)(k, 0) - (*states)(k - 1, 0), (*states)(k, 1) - (*states)(k - 1, 1));
-  }
+  const std::vector<double> s = ArcLengths(*states);
   const double offset = ego_speed - s[1] / dt;
   const EgoCentricStates path = *states;
   double sigma = 0.0;
   for (Eigen::Index k = 1; k < n; ++k) {
     const double v = (s[k] - s[k - 1]) / dt;
     sigma += dt * std::max(0.0, v + offset * Fade(static_cast<double>(k - 1) / blend_poses));
+    states->row(k) = AtArcLength(path, s, sigma);
+  }
+}
+
+void CapSpeedUp(EgoCentricStates* states, double ego_speed, double max_acceleration, double dt) {
+  const Eigen::Index n = states->rows();
+  if (!(max_acceleration > 0.0) || n < 2) return;
+  const std::vector<double> s = ArcLengths(*states);
+  const EgoCentricStates path = *states;
+  double sigma = 0.0, speed = ego_speed;
+  for (Eigen::Index k = 1; k < n; ++k) {
+    speed = std::min((s[k] - s[k - 1]) / dt, std::max(speed, 0.0) + max_acceleration * dt);
+    sigma += dt * speed;
     states->row(k) = AtArcLength(path, s, sigma);
   }
 }
@@ -158,6 +176,7 @@ bool DiffusionPlannerOptions::IsValid(std::string* error) const {
   }
   if (threads < 0) return fail("threads must be >= 0");
   if (anchor_speed_poses < 0) return fail("anchor_speed_poses must be >= 0");
+  if (!(max_speed_up >= 0.0)) return fail("max_speed_up must be >= 0");
   if (!(plan_smoothing >= 0.0)) return fail("plan_smoothing must be >= 0");
   if (noise != "per_call" && noise != "per_scenario") {
     return fail("noise must be per_call or per_scenario, got '" + noise + "'");
@@ -270,6 +289,7 @@ Trajectory DiffusionPlanner::Candidate(int s, const PlannerInput& input) const {
   SmoothPlanPoses(&states, options_.plan_smoothing);
   if (!options_.allow_reverse) HoldInsteadOfReversing(&states);
   AnchorStartSpeed(&states, input.ego.speed(), options_.anchor_speed_poses, 0.1);
+  CapSpeedUp(&states, input.ego.speed(), options_.max_speed_up, 0.1);
   if (options_.heading == "path") HeadingsAlongPath(&states, options_.path_heading, 0.1);
   return Trajectory::FromEgoCentric(states, input.ego.pose, 0.1, input.time);
 }

@@ -84,6 +84,9 @@ struct DiffusionPlannerOptions {
   // (SmoothPlanPoses, diffusion/plan_smoothing.h: the speed jumps at the DiT's token boundaries);
   // 0: the sample as decoded.
   double plan_smoothing = 0.0;
+  // > 0: the plan is re-timed along its path so that its speed rises by at most this many m/s^2
+  // from the ego's (CapSpeedUp); slowing down is left as sampled. 0: the sampled timing.
+  double max_speed_up = 0.0;
 
   template <typename V>
   void Visit(V& v) {
@@ -106,6 +109,8 @@ struct DiffusionPlannerOptions {
       "re-time the plan to start at the ego's speed, blending over this many poses (0 = off)");
     v("plan_smoothing", plan_smoothing,
       "lambda of the temporal smoothing of the sampled poses (0 = off)");
+    v("max_speed_up", max_speed_up,
+      "largest rise of the plan's speed from the ego's, m/s^2; the plan is re-timed (0 = off)");
   }
   bool IsValid(std::string* error) const;
 };
@@ -133,6 +138,17 @@ void HoldInsteadOfReversing(EgoCentricStates* states);
 // u_j of the path (past its end, along its last segment), its (cos, sin) interpolated alike. The
 // path keeps its shape; only the timing changes. B = blend_poses < 1 leaves the plan as it is.
 void AnchorStartSpeed(EgoCentricStates* states, double ego_speed, int blend_poses, double dt);
+
+// Re-times poses 1..T along the plan's own path so that its speed never rises faster than
+// a_max = max_acceleration from the ego's speed v0: with the path's arc lengths s_k and speeds
+// v_k = (s_k - s_{k-1}) / dt,
+//   u_0 = v0,  u_k = min(v_k, max(u_{k-1}, 0) + a_max dt),
+// and pose k moves to arc length sigma_k = dt sum_{j<=k} u_j <= s_k (AnchorStartSpeed's
+// interpolation). Where the sample slows down, or speeds up gently, it is kept; where it asks for
+// more than a_max (the recorded suites: plans 3-4 m/s above the ego's speed, samples that jump
+// from standing to 20-30 m/s; docs/recorded_data.md) it lags behind along the same path.
+// a_max <= 0 leaves the plan as it is.
+void CapSpeedUp(EgoCentricStates* states, double ego_speed, double max_acceleration, double dt);
 
 // The previous plan as a warm-start prior: its poses at times `time` + k dt (k = 0 .. P - 1;
 // past its end extrapolated at its last step's velocity), as normalised (x, y, cos, sin) rows in

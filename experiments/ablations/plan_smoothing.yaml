@@ -11,8 +11,14 @@
 # neither below 0); `ngsim` and `tafbw` report it. The S = 4 variant (lambda 10, the middle
 # candidate, fixed before the run) tests selection by consistency with the previous plan
 # (diffusion.select: consistent) on top, at four times the sampling cost.
+# The two speed-up variants were added after that run, to test its reading of the comfort
+# failures that remained (plans that ask for more acceleration than the ego can take comfortably):
+# the smoothed plan re-timed so that its speed rises from the ego's by at most 1 or 2 m/s^2
+# (diffusion.max_speed_up, CapSpeedUp in diffusion/diffusion_planner.h; slowing down untouched).
+# 2 sits under nuPlan's 2.40 m/s^2 bound, 1 leaves the tracker a margin; both were fixed before
+# their run, and the same rule on `tune` decides between them.
 name: plan_smoothing
-description: the unguided plan smoothed in time (the DiT's token boundaries), on tune, ngsim and tafbw, NR and R
+description: the unguided plan smoothed in time (the DiT's token boundaries) and its speed-up capped, on tune, ngsim and tafbw, NR and R
 suites: [tune, ngsim, tafbw]
 modes: [nr, r]
 diagnostics: closed_loop
@@ -25,3 +31,5 @@ variants:
   - {label: smoothed lambda 10, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0}}
   - {label: smoothed lambda 30, planner: unguided, overrides: {diffusion.plan_smoothing: 30.0}}
   - {label: smoothed lambda 10 + S=4 consistent, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0, diffusion.num_samples: 4, diffusion.select: consistent}}
+  - {label: smoothed lambda 10 + speed-up <= 2 m/s^2, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0, diffusion.max_speed_up: 2.0}}
+  - {label: smoothed lambda 10 + speed-up <= 1 m/s^2, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0, diffusion.max_speed_up: 1.0}}

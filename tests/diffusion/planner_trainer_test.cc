@@ -448,6 +448,38 @@ TEST(AnchorStartSpeedTest, OffOrAtTheEgoSpeedLeavesThePlan) {
   EXPECT_NE(error.find("anchor_speed_poses"), std::string::npos);
 }
 
+TEST(CapSpeedUpTest, AFastPlanRisesFromTheEgoSpeedAtTheCap) {
+  // The plan drives 10 m/s, the ego 2 m/s: u_k = min(10, 2 + 2 * 0.1 k), reached at k = 40 (past
+  // the plan), so every pose lags on the same straight path.
+  EgoCentricStates states = StraightPlan(10.0);
+  CapSpeedUp(&states, 2.0, 2.0, 0.1);
+  double x = 0.0;
+  for (int k = 1; k <= 30; ++k) {
+    x += 0.1 * (2.0 + 0.2 * k);
+    EXPECT_NEAR(states(k, 0), x, 1e-12) << k;
+    EXPECT_EQ(states(k, 1), 0.0);
+    EXPECT_LE(states(k, 0), 1.0 * k);  // never ahead of the sample
+  }
+}
+
+TEST(CapSpeedUpTest, SlowingDownOrAGentleRiseStaysAsSampled) {
+  const EgoCentricStates plan = StraightPlan(5.0);
+  EgoCentricStates slower = plan;
+  CapSpeedUp(&slower, 9.0, 2.0, 0.1);  // the plan slows from 9 to 5 m/s in one step
+  EXPECT_LT((slower - plan).cwiseAbs().maxCoeff(), 1e-12);
+  EgoCentricStates gentle = plan;
+  CapSpeedUp(&gentle, 4.9, 2.0, 0.1);  // +0.1 m/s in 0.1 s: 1 m/s^2
+  EXPECT_LT((gentle - plan).cwiseAbs().maxCoeff(), 1e-12);
+  EgoCentricStates off = plan;
+  CapSpeedUp(&off, 0.0, 0.0, 0.1);
+  EXPECT_EQ(off, plan);
+  DiffusionPlannerOptions options;
+  options.max_speed_up = -1.0;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("max_speed_up must be >= 0"), std::string::npos) << error;
+}
+
 TEST(DenoiserTrainerTest, LossFallsOnARepeatedBatch) {
   DenoiserTrainerOptions options = TinyTraining("");
   options.lr_schedule = "constant";  // 30 steps are far past the end of the tiny run's cosine
