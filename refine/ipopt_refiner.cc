@@ -17,7 +17,8 @@
 namespace g2dp {
 namespace {
 
-// Debian's Ipopt uses sequential MUMPS, which is not thread-safe: one solve at a time per process.
+// Debian's Ipopt uses sequential MUMPS, which is not thread-safe: one solve at a time per process,
+// and no application built or destroyed (which frees its MUMPS instance) during another's solve.
 std::mutex& IpoptMutex() {
   static std::mutex mutex;
   return mutex;
@@ -258,8 +259,9 @@ bool IpoptRefinerOptions::IsValid(std::string* error) const {
 
 class IpoptRefiner::Impl {
  public:
-  explicit Impl(const IpoptRefinerOptions& o)
-      : app_(IpoptApplicationFactory()), analytic_(o.hessian == "analytic") {
+  explicit Impl(const IpoptRefinerOptions& o) : analytic_(o.hessian == "analytic") {
+    std::lock_guard<std::mutex> lock(IpoptMutex());
+    app_ = IpoptApplicationFactory();
     Ipopt::SmartPtr<Ipopt::OptionsList> options = app_->Options();
     options->SetIntegerValue("print_level", o.print_level);
     options->SetStringValue("sb", "yes");  // no banner
@@ -299,6 +301,13 @@ class IpoptRefiner::Impl {
       journal_ = new CaptureJournal();
       app_->Jnlst()->AddJournal(Ipopt::GetRawPtr(journal_));
     }
+  }
+
+  // The application owns the last solve's MUMPS instance, which is freed with it.
+  ~Impl() {
+    std::lock_guard<std::mutex> lock(IpoptMutex());
+    journal_ = nullptr;
+    app_ = nullptr;
   }
 
   // Solves; never throws.
