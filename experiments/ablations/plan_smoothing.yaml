@@ -17,6 +17,8 @@
 # (diffusion.max_speed_up, CapSpeedUp in diffusion/diffusion_planner.h; slowing down untouched).
 # 2 sits under nuPlan's 2.40 m/s^2 bound, 1 leaves the tracker a margin; both were fixed before
 # their run, and the same rule on `tune` decides between them.
+# The two grid variants (the shipped grid planner, without and with the lambda that the rule
+# recommended for unguided, 10) were added last, to report the grid planner on the same suites.
 name: plan_smoothing
 description: the unguided plan smoothed in time (the DiT's token boundaries) and its speed-up capped, on tune, ngsim and tafbw, NR and R
 suites: [tune, ngsim, tafbw]
@@ -33,3 +35,5 @@ variants:
   - {label: smoothed lambda 10 + S=4 consistent, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0, diffusion.num_samples: 4, diffusion.select: consistent}}
   - {label: smoothed lambda 10 + speed-up <= 2 m/s^2, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0, diffusion.max_speed_up: 2.0}}
   - {label: smoothed lambda 10 + speed-up <= 1 m/s^2, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0, diffusion.max_speed_up: 1.0}}
+  - {label: G2DP grid, planner: grid}
+  - {label: G2DP grid smoothed lambda 10, planner: grid, overrides: {diffusion.plan_smoothing: 10.0}}

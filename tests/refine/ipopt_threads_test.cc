@@ -1,8 +1,9 @@
 // Several threads, each building, using and destroying its own ipopt refiner: what the experiment
 // runner's workers do, one refiner per job. Debian's Ipopt 3.11 drives sequential MUMPS, which is
 // not thread-safe; its instances are freed when the IpoptApplication is, so construction and
-// destruction must be serialised with the solves (a `main_table` run died of "double free or
-// corruption" after about 100 `ipopt` jobs on two workers before they were).
+// destruction are serialised with the solves. (A `main_table` run died of "double free or
+// corruption" after about 100 `ipopt` jobs on two workers while they were not; that race is the
+// likely cause, but this test did not reproduce the crash without the lock.)
 #include <gtest/gtest.h>
 
 #include <thread>
