@@ -357,7 +357,7 @@ double DistanceToPlan(const Trajectory& candidate, const Trajectory& previous) {
   const double end = previous.start_time + previous.duration();
   double sum = 0.0;
   int count = 0;
-  for (size_t k = 1; k < candidate.size(); ++k) {
+  for (int k = 1; k < candidate.size(); ++k) {
     const double t = candidate.start_time + static_cast<double>(k) * candidate.dt;
     if (t < previous.start_time || t > end) continue;
     const Pose2 a = candidate.poses[k], b = previous.PoseAtTime(t);
