@@ -243,14 +243,19 @@ VehicleParameters EgoVehicle(const Track& track) {
   return v;
 }
 
-// Ego states from box states: positions and unwrapped headings smoothed by a Savitzky-Golay
-// filter (kEgoSmoothWindow samples, cubic), velocities / accelerations / yaw rate its first and
-// second derivatives, rotated into the body frame; the pose moved to the rear axle.
+// Ego states from box states: positions and unwrapped headings smoothed by a cubic
+// Savitzky-Golay filter over kEgoSmoothWindow samples (1 s), velocities and yaw rate its first
+// derivatives; accelerations the second derivative of a cubic fit over kEgoAccelWindow samples
+// (3 s), since a second derivative amplifies the position noise by 1 / (window^2.5 dt^2): over 1 s
+// the roadside-sensor jitter of TAF-BW started 15 of 58 egos at -8.4 .. 17.3 m/s^2, outside
+// nuPlan's comfort bounds (docs/recorded_data.md). Rotated into the body frame; the pose moved to
+// the rear axle. Runs shorter than a window keep that quantity as recorded (zero derivatives).
 std::vector<EgoState> EgoLog(const std::vector<AgentState>& states, const VehicleParameters& v,
                              const Scenario& s) {
   constexpr int kEgoSmoothWindow = 11;  // 1 s at 10 Hz
+  constexpr int kEgoAccelWindow = 31;   // 3 s at 10 Hz
   const int n = static_cast<int>(states.size());
-  const int window = std::min(kEgoSmoothWindow, n % 2 == 1 ? n : n - 1);
+  const int longest_odd = n % 2 == 1 ? n : n - 1;
   std::vector<double> x(n), y(n), heading(n);
   for (int k = 0; k < n; ++k) {
     x[k] = states[k].x;
@@ -258,13 +263,16 @@ std::vector<EgoState> EgoLog(const std::vector<AgentState>& states, const Vehicl
     heading[k] = states[k].heading;
   }
   heading = UnwrapAngles(heading);
-  auto smooth = [&](const std::vector<double>& f, int deriv) {
+  auto smooth = [&](const std::vector<double>& f, int deriv, int window) {
+    window = std::min(window, longest_odd);
     return window >= 5 ? SavitzkyGolayFilter(f, window, 3, deriv, s.dt)
                        : (deriv == 0 ? f : std::vector<double>(n, 0.0));
   };
-  const std::vector<double> sx = smooth(x, 0), sy = smooth(y, 0), sh = smooth(heading, 0);
-  const std::vector<double> vx = smooth(x, 1), vy = smooth(y, 1), yaw_rate = smooth(heading, 1);
-  const std::vector<double> ax = smooth(x, 2), ay = smooth(y, 2);
+  const int w = kEgoSmoothWindow;
+  const std::vector<double> sx = smooth(x, 0, w), sy = smooth(y, 0, w), sh = smooth(heading, 0, w);
+  const std::vector<double> vx = smooth(x, 1, w), vy = smooth(y, 1, w);
+  const std::vector<double> yaw_rate = smooth(heading, 1, w);
+  const std::vector<double> ax = smooth(x, 2, kEgoAccelWindow), ay = smooth(y, 2, kEgoAccelWindow);
   std::vector<EgoState> log(n);
   for (int k = 0; k < n; ++k) {
     EgoState& e = log[k];

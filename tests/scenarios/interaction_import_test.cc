@@ -92,6 +92,43 @@ TEST(InteractionImportTest, VelocityAndHeadingAgainstTheMotionAreRepaired) {
   EXPECT_NEAR(WrapAngle(scenes[0].ego_initial.pose.heading), 3.1 - kPi, 1e-9);
 }
 
+// One car on the fixture's map accelerating at 1 m/s^2 from 5 m/s (x = 1 + 5 t + t^2 / 2), its
+// positions exact or with a +-5 cm roadside-sensor jitter; the ego's log of that track.
+std::vector<EgoState> AcceleratingEgoLog(bool jitter) {
+  const Map map = ReadLanelet2Map(kFixture + "maps/.TestScenarioForScripts.osm", RecordingInfo{});
+  std::string csv = "track_id,frame_id,timestamp_ms,agent_type,x,y,vx,vy,psi_rad,length,width\n";
+  for (int k = 0; k < 60; ++k) {
+    const double t = 0.1 * k;
+    const double noise = jitter ? 0.05 * ((k * 7) % 3 == 0 ? 1 : -1) * ((k * 37) % 5) / 4.0 : 0.0;
+    csv += "1," + std::to_string(k + 1) + "," + std::to_string(100 * (k + 1)) + ",car," +
+           std::to_string(1.0 + 5.0 * t + 0.5 * t * t + noise) + ",2.5," + std::to_string(5.0 + t) +
+           ",0,0,4,1.8\n";
+  }
+  const fs::path path = fs::temp_directory_path() /
+                        ("g2dp_ia_accel_" + std::to_string(getpid()) + "_vehicle_tracks_000.csv");
+  std::ofstream(path) << csv;
+  InteractionImportOptions options;
+  options.history_frames = 10;
+  options.min_ego_future_s = 3.0;
+  const std::vector<Scenario> scenes =
+      ImportInteractionTracks(path.string(), map, RecordingInfo{}, "accel", options);
+  fs::remove(path);
+  return scenes.empty() ? std::vector<EgoState>{} : scenes[0].expert_log;
+}
+
+TEST(InteractionImportTest, EgoAccelerationIsTheSecondDerivativeOfTheRecordedPositions) {
+  // A cubic fit is exact for a quadratic: 1 m/s^2 at every frame, the ends included.
+  const std::vector<EgoState> exact = AcceleratingEgoLog(false);
+  ASSERT_EQ(exact.size(), 60u);
+  for (const EgoState& e : exact) EXPECT_NEAR(e.ax, 1.0, 1e-6) << e.time;
+  // With the jitter, a 3 s fit keeps it within 0.2 m/s^2 (a 1 s fit, as before 2026-12-23, is
+  // off by up to 0.97 m/s^2: the second derivative amplifies position noise).
+  const std::vector<EgoState> jittered = AcceleratingEgoLog(true);
+  ASSERT_EQ(jittered.size(), 60u);
+  for (const EgoState& e : jittered) EXPECT_NEAR(e.ax, 1.0, 0.2) << e.time;
+  EXPECT_NEAR(jittered[10].vx, 6.0, 0.1);
+}
+
 TEST(InteractionImportTest, TafBwScenesLineUpWithTheMap) {
   ImportReport report;
   const std::vector<Scenario> scenes = ImportInteractionDataset(kTafBw, {}, &report);
