@@ -2,6 +2,8 @@
 // their rows, and tables with confidence intervals (experiments/report).
 //
 //   g2dp experiment run experiments/ablations/guidance_modality.yaml [--threads 2] [--shard 1/4]
+//   g2dp experiment run FILE.yaml --resume-from experiments/results/<name>.csv.gz
+//       --rerun suite=tafbw              # go on from committed rows; the selected ones run again
 //   g2dp experiment merge runs/experiments/guidance_modality            # shards -> one file
 //                                                    (and their diagnostics -> one file beside it)
 //   g2dp experiment report experiments/ablations/guidance_modality.yaml [--failed exclude]
@@ -30,6 +32,7 @@
 #include "experiments/report/reproduce_cost.h"
 #include "experiments/sweep/experiment_runner.h"
 #include "experiments/sweep/progress.h"
+#include "experiments/sweep/run_seed.h"
 
 namespace g2dp {
 namespace {
@@ -46,9 +49,28 @@ std::string CommittedDiagnostics(const Experiment& e) {
 }
 
 struct RunArgs {
-  std::string file, out, shard = "1/1";
+  std::string file, out, shard = "1/1", resume_from;
+  std::vector<std::string> rerun;
   int threads = 0;
 };
+
+// --resume-from / --rerun: the run folder seeded from rows run elsewhere (run_seed.h).
+void SeedFromRows(const RunArgs& args, const RunOptions& options) {
+  if (args.resume_from.empty()) {
+    if (!args.rerun.empty()) throw std::invalid_argument("--rerun needs --resume-from");
+    return;
+  }
+  if (options.shard.count != 1) {
+    throw std::invalid_argument("--resume-from seeds an unsharded run (rows.csv); got --shard " +
+                                args.shard);
+  }
+  std::vector<RowSelector> rerun;
+  for (const std::string& text : args.rerun) rerun.push_back(RowSelector::Parse(text));
+  const SeedSummary s = SeedRunFolder(options.out_dir, args.resume_from, rerun);
+  std::cout << "seeded " << options.out_dir << " with " << s.copied << " rows of "
+            << args.resume_from << " (" << s.left_to_rerun << " left to rerun, " << s.already_there
+            << " already there" << (s.provenance_copied ? "; its provenance copied" : "") << ")\n";
+}
 
 void Run(const RunArgs& args) {
   const Experiment e = ReadExperiment(args.file);
@@ -56,6 +78,7 @@ void Run(const RunArgs& args) {
   options.out_dir = args.out.empty() ? DefaultRunDir(e) : args.out;
   options.threads = args.threads;
   options.shard = Shard::Parse(args.shard);
+  SeedFromRows(args, options);
   const RunSummary s = RunExperiment(e, options);
   std::cout << "experiment " << e.name << " shard " << options.shard.ToString() << ": " << s.jobs
             << " jobs, " << s.skipped << " already done, " << s.ran << " run (" << s.failed
@@ -222,6 +245,12 @@ void AddExperimentCommands(CLI::App& app) {
   cmd->add_option("--out", run->out, "rows folder (default runs/experiments/<name>)");
   cmd->add_option("--threads", run->threads, "parallel workers (0: all cores)");
   cmd->add_option("--shard", run->shard, "run only shard K of N (K/N)");
+  cmd->add_option("--resume-from", run->resume_from,
+                  "first copy the rows of this file (e.g. experiments/results/<name>.csv.gz) "
+                  "that the run folder lacks, with their diagnostics");
+  cmd->add_option("--rerun", run->rerun,
+                  "rows of --resume-from to leave out so they run again: FIELD=VALUE[,...] over "
+                  "variant, suite, mode, seed, scenario (repeatable)");
   cmd->callback([run] { Run(*run); });
 
   auto merge = std::make_shared<MergeArgs>();

@@ -19,6 +19,7 @@
 #include "experiments/report/experiment_report.h"
 #include "experiments/sweep/experiment_runner.h"
 #include "experiments/sweep/run_provenance.h"
+#include "experiments/sweep/run_seed.h"
 #include "scenarios/scenario_io.h"
 #include "tests/experiments/guided_test_util.h"
 
@@ -266,6 +267,75 @@ TEST_F(ExperimentTest, ProvenanceHashesCheckpointsAndReadsOldFiles) {
     FAIL() << "no throw";
   } catch (const std::runtime_error& error) {
     EXPECT_NE(std::string(error.what()).find("missing.pt"), std::string::npos);
+  }
+}
+
+// A run folder seeded from committed rows (run_seed.h) runs only what they lack and what
+// --rerun selects, and ends with the rows of a run from scratch; the seeded rows keep their
+// diagnostics and the provenance its history.
+TEST_F(ExperimentTest, SeededRunGoesOnFromCommittedRowsAndRerunsTheSelectedOnes) {
+  const RunSummary full = Run("full", 2);
+  std::vector<ExperimentRow> committed = ReadExperimentRows(full.rows_path);
+  std::string diagnostics = DiagnosticsCsvHeader() + "\n";
+  for (ExperimentRow& row : committed) {
+    row.diagnostics["plan_change_1s_m"] = row.row.scores.score;
+    for (const std::string& line : DiagnosticsCsvLines(row)) diagnostics += line + "\n";
+  }
+  const std::string source = (dir_ / "results" / "tiny.csv.gz").string();
+  WriteExperimentRows(source, committed);
+  WriteMaybeGzipped((dir_ / "results" / "tiny.diagnostics.csv.gz").string(), diagnostics);
+  fs::copy_file(dir_ / "full" / "provenance.json", dir_ / "results" / "tiny.provenance.json");
+
+  const std::string out = (dir_ / "seeded").string();
+  const SeedSummary seeded = SeedRunFolder(out, source, {RowSelector::Parse("variant=CV,mode=r")});
+  EXPECT_EQ(seeded.copied, 15u);
+  EXPECT_EQ(seeded.left_to_rerun, 3u);
+  EXPECT_TRUE(seeded.provenance_copied);
+  const DiagnosticsByKey copied = ReadDiagnosticsDir(out);
+  EXPECT_EQ(copied.size(), 15u);
+  for (const ExperimentRow& row : committed) {
+    EXPECT_EQ(copied.count(row.Key()), row.variant == "CV" && row.row.mode == "r" ? 0u : 1u);
+  }
+
+  const RunSummary resumed = Run("seeded", 2);
+  EXPECT_EQ(resumed.skipped, 15u);
+  EXPECT_EQ(resumed.ran, 3u);
+  EXPECT_EQ(Comparable(ReadExperimentRows(resumed.rows_path)), Comparable(committed));
+  EXPECT_EQ(ReadJson(dir_ / "seeded" / "provenance.json")["runs"].size(), 2u);
+
+  // Seeding again copies nothing: the folder's rows win, nothing is appended twice.
+  const SeedSummary again = SeedRunFolder(out, source, {});
+  EXPECT_EQ(again.copied, 0u);
+  EXPECT_EQ(again.already_there, 18u);
+  EXPECT_EQ(ReadExperimentRows(resumed.rows_path).size(), 18u);
+}
+
+TEST(RowSelectorTest, MatchesEveryFieldGivenAndNamesBadInput) {
+  ExperimentRow row{"IDM", "tafbw", 0, {}, {}};
+  row.row.mode = "nr";
+  row.row.scenario_id = "k729_000_ego1_0";
+  EXPECT_TRUE(RowSelector::Parse("suite=tafbw").Matches(row));
+  EXPECT_TRUE(RowSelector::Parse("suite=tafbw,mode=nr,seed=0").Matches(row));
+  EXPECT_FALSE(RowSelector::Parse("suite=tafbw,mode=r").Matches(row));
+  EXPECT_TRUE(RowSelector::Parse("scenario=k729_000_ego1_0,variant=IDM").Matches(row));
+  for (const char* bad : {"colour=red", "suite", "=tafbw", "suite=", ""}) {
+    try {
+      RowSelector::Parse(bad);
+      ADD_FAILURE() << "no throw for '" << bad << "'";
+    } catch (const std::invalid_argument& error) {
+      const std::string what = error.what();
+      EXPECT_NE(what.find("--rerun"), std::string::npos) << what;
+      if (std::string(bad) == "colour=red") {
+        EXPECT_NE(what.find("'colour'"), std::string::npos) << what;
+      }
+    }
+  }
+  try {
+    SeedRunFolder((fs::temp_directory_path() / "g2dp_seed_none").string(), "no/such/rows.csv.gz",
+                  {});
+    ADD_FAILURE() << "no throw";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("no/such/rows.csv.gz"), std::string::npos);
   }
 }
 
