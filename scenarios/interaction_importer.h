@@ -41,13 +41,13 @@
 //
 // Scenes. Every recorded vehicle of a known type whose track covers the history and at least
 // min_ego_future_s after it can be the ego: its track is the expert log (positions and headings
-// smoothed by a 1 s cubic Savitzky-Golay filter, velocities and accelerations its derivatives:
-// roadside-sensor tracks jitter by about 0.1 m per frame; box centre moved to the rear axle; the
-// ego box is the recorded box), the others are replayed. Windows of window_s (15 s) follow each
-// other along the ego's track. The route is the sequence of lanes the ego drove (map-matched poses,
-// gaps closed by a route search; where it changes lanes, a route to the same final roadblock with
-// fewer lane changes replaces it); the goal is the ego's last pose in the window. An agent whose
-// track ends is invalid from then on (it leaves the scene).
+// smoothed by a 1 s cubic Savitzky-Golay filter, velocities its derivatives, accelerations the
+// second derivative of a 3 s cubic fit: roadside-sensor tracks jitter by about 0.1 m per frame; box
+// centre moved to the rear axle; the ego box is the recorded box), the others are replayed. Windows
+// of window_s (15 s) follow each other along the ego's track. The route is the sequence of lanes
+// the ego drove (map-matched poses, gaps closed by a route search; where it changes lanes, a route
+// to the same final roadblock with fewer lane changes replaces it); the goal is the ego's last pose
+// in the window. An agent whose track ends is invalid from then on (it leaves the scene).
 #pragma once
 
 #include <string>
