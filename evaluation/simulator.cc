@@ -236,6 +236,16 @@ MetricScores EvaluateLog(const Scenario& scenario, const MapIndex& map, const Si
   return EvaluateMetrics(in, expert, options);
 }
 
+CollisionResult LogCollisions(const Scenario& scenario, const MapIndex& map,
+                              const SimulationLog& log, const MetricOptions& options) {
+  MetricInput in;
+  in.map = &map;
+  in.vehicle = scenario.ego_vehicle;
+  in.ego = log.EgoStates();
+  in.objects = log.Objects();
+  return NoAtFaultCollisions(in, ComputeEgoGeometry(map, in.vehicle, in.ego), options);
+}
+
 SimulationResult Simulator::RunAndEvaluate(const Scenario& scenario, Planner& planner,
                                            SimulationMode mode) const {
   SimulationResult result;

@@ -11,6 +11,7 @@
 #include "core/planner.h"
 #include "evaluation/controller.h"
 #include "evaluation/idm_agents.h"
+#include "evaluation/metrics.h"
 #include "evaluation/simulation_log.h"
 
 namespace g2dp {
@@ -76,5 +77,9 @@ std::vector<Vec2> RouteReferenceCenters(const Scenario& scenario, double spacing
 // All metrics of a log against the scenario (its map and expert).
 MetricScores EvaluateLog(const Scenario& scenario, const MapIndex& map, const SimulationLog& log,
                          const MetricOptions& options = {});
+// The first contacts of the log's ego with every track, classified as the no-at-fault-collisions
+// metric classifies them (evaluation/metrics.h 2.1): what `g2dp eval collisions` prints.
+CollisionResult LogCollisions(const Scenario& scenario, const MapIndex& map,
+                              const SimulationLog& log, const MetricOptions& options = {});
 
 }  // namespace g2dp

@@ -31,6 +31,7 @@ std::vector<CommandAdder> BuiltinCommands() {
       AddEvalOccupancyCommand,
       AddEvalDenoiserCommand,
       AddEvalCompareCommand,
+      AddEvalCollisionsCommand,
       AddRenderCostVolumeCommand,
       AddRenderGuidanceCommand,
       AddSimulateCommand,

@@ -27,6 +27,8 @@ void AddTrainOccupancyCommand(CLI::App& app);
 void AddEvalOccupancyCommand(CLI::App& app);
 // `eval compare`: ablation tables with deltas (cmd_eval_compare.cc).
 void AddEvalCompareCommand(CLI::App& app);
+// `eval collisions`: the collisions of simulation logs, classified (cmd_eval_collisions.cc).
+void AddEvalCollisionsCommand(CLI::App& app);
 // `render cost-volume` (cmd_render.cc).
 void AddRenderCostVolumeCommand(CLI::App& app);
 

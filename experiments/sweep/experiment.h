@@ -10,8 +10,9 @@
 //   limit: 0                    # only the first N scenarios of each suite (0: all)
 //   stride: 1                   # every k-th scenario (5: a stratified fifth of a suite)
 //   simulator: {}               # SimulatorOptions overrides
-//   diagnostics: false          # closed_loop: the plan-to-plan change of every variant
-//                               # (evaluation/plan_consistency.h); true: that and the open-loop
+//   diagnostics: false          # closed_loop: the plan-to-plan change, the plans' largest
+//                               # acceleration (evaluation/plan_consistency.h) and the at-fault
+//                               # collisions by type of every variant; true: that and the open-loop
 //                               # diagnostics of every guided-planner variant (experiments/
 //                               # assembly/open_loop_diagnostics.h: a second, unguided sampling
 //                               # and an occupancy prediction per call); to diagnostics.csv
@@ -59,8 +60,9 @@ struct Experiment {
   int limit = 0;
   int stride = 1;
   std::vector<std::string> simulator_overrides;
-  // What diagnostics.csv records: nothing, the plan-to-plan change, or that and the open-loop
-  // diagnostics of the guided-planner variants.
+  // What diagnostics.csv records: nothing, the closed-loop diagnostics (plan change, plan
+  // acceleration, at-fault collisions by type), or those and the open-loop diagnostics of the
+  // guided-planner variants.
   enum class Diagnostics { kNone, kClosedLoop, kAll };
   Diagnostics diagnostics = Diagnostics::kNone;
   bool records_diagnostics() const { return diagnostics != Diagnostics::kNone; }

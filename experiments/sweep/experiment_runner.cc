@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "evaluation/map_index.h"
 #include "evaluation/plan_consistency.h"
 #include "evaluation/simulator.h"
 #include "experiments/assembly/guided_planner_factory.h"
@@ -66,10 +67,32 @@ ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const s
   return row;
 }
 
+// The at-fault first contacts of the run by how nuPlan classifies them (evaluation/metrics.h 2.1):
+// at_fault_active_front (the ego's front into a moving track), at_fault_stopped_track,
+// at_fault_active_lateral, and at_fault_vru (those with a pedestrian or bicycle, any type).
+void AddAtFaultCollisions(const Scenario& scenario, const SimulationLog& log,
+                          std::map<std::string, double>* out) {
+  double front = 0, stopped = 0, lateral = 0, vru = 0;
+  for (const Collision& c : LogCollisions(scenario, MapIndex(scenario.map), log).collisions) {
+    if (!c.at_fault) continue;
+    front += c.type == CollisionType::kActiveFront;
+    stopped += c.type == CollisionType::kStoppedTrack;
+    lateral += c.type == CollisionType::kActiveLateral;
+    vru += IsVulnerable(c.track_type);
+  }
+  (*out)["at_fault_active_front"] = front;
+  (*out)["at_fault_stopped_track"] = stopped;
+  (*out)["at_fault_active_lateral"] = lateral;
+  (*out)["at_fault_vru"] = vru;
+}
+
 // The closed-loop diagnostics every variant gets with `diagnostics: true | closed_loop`: the
 // plan-to-plan change 1 s ahead and each plan's largest implied acceleration
-// (evaluation/plan_consistency.h), median and p90 over the scenario's calls.
-void AddClosedLoopDiagnostics(const SimulationLog& log, std::map<std::string, double>* out) {
+// (evaluation/plan_consistency.h), median and p90 over the scenario's calls, and the at-fault
+// collisions by type (AddAtFaultCollisions).
+void AddClosedLoopDiagnostics(const Scenario& scenario, const SimulationLog& log,
+                              std::map<std::string, double>* out) {
+  AddAtFaultCollisions(scenario, log, out);
   const PlanAcceleration accel = MeasurePlanAcceleration(log);
   if (accel.calls > 0) {
     (*out)["plan_accel_max_mps2"] = accel.median_mps2;
@@ -140,7 +163,9 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
     row.row.scores = result.scores;
     row.row.planner_ms = 1e3 * result.log.MeanPlannerSeconds();
     row.diagnostics = DiagnosticsOf(*planner);
-    if (experiment.records_diagnostics()) AddClosedLoopDiagnostics(result.log, &row.diagnostics);
+    if (experiment.records_diagnostics()) {
+      AddClosedLoopDiagnostics(scenario, result.log, &row.diagnostics);
+    }
     row.row.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return row;

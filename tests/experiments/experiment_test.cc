@@ -117,8 +117,14 @@ TEST_F(ExperimentTest, FileErrorsNameTheField) {
   EXPECT_EQ(e.variants[0].overrides[1], "guidance.window=[6, 9]");
 }
 
-// diagnostics: closed_loop records the plan-to-plan change of every row, and nothing else.
+// diagnostics: closed_loop records the plan-to-plan change, the plans' largest acceleration and
+// the at-fault collisions by type of every row, and nothing else.
 TEST_F(ExperimentTest, ClosedLoopDiagnosticsRecordThePlanChangeOfEveryRow) {
+  // road_hit: a stopped car 16 m ahead of the ego's start, in its lane.
+  Scenario hit = guided_testing::StraightRoadScenario("road_hit");
+  hit.agents[0].type = AgentType::kVehicle;
+  for (AgentState& state : hit.agents[0].states) state.x = 30.0;
+  WriteScenario(hit, (dir_ / "suite" / "road_hit.json").string());
   Experiment e = Tiny();
   e.diagnostics = Experiment::Diagnostics::kClosedLoop;
   RunOptions options;
@@ -127,14 +133,28 @@ TEST_F(ExperimentTest, ClosedLoopDiagnosticsRecordThePlanChangeOfEveryRow) {
   const RunSummary s = RunExperiment(e, options);
   const auto rows = ReadExperimentRows(s.rows_path);
   const DiagnosticsByKey diagnostics = ReadDiagnosticsDir(options.out_dir);
-  ASSERT_EQ(rows.size(), 18u);
+  ASSERT_EQ(rows.size(), 24u);
   for (const ExperimentRow& row : rows) {
     const auto it = diagnostics.find(row.Key());
     ASSERT_NE(it, diagnostics.end()) << row.Key();
-    EXPECT_EQ(it->second.size(), 4u);
-    EXPECT_GE(it->second.at("plan_change_1s_p90_m"), it->second.at("plan_change_1s_m"));
-    EXPECT_GE(it->second.at("plan_accel_max_p90_mps2"), it->second.at("plan_accel_max_mps2"));
-    EXPECT_LT(it->second.at("plan_change_1s_m"), 0.5) << row.Key();  // IDM and CV keep their plan
+    const std::map<std::string, double>& d = it->second;
+    EXPECT_EQ(d.size(), 8u);
+    EXPECT_GE(d.at("plan_change_1s_p90_m"), d.at("plan_change_1s_m"));
+    EXPECT_GE(d.at("plan_accel_max_p90_mps2"), d.at("plan_accel_max_mps2"));
+    EXPECT_LT(d.at("plan_change_1s_m"), 0.5) << row.Key();  // IDM and CV keep their plan
+    // In NR, constant velocity drives into the stopped car of road_hit (a stopped track, at
+    // fault); IDM stops behind it.
+    const double at_fault = d.at("at_fault_active_front") + d.at("at_fault_stopped_track") +
+                            d.at("at_fault_active_lateral");
+    EXPECT_EQ(at_fault, row.row.scores.at_fault_collisions) << row.Key();
+    const bool hit_nr = row.row.scenario_id == "road_hit" && row.row.mode == "nr";
+    if (row.variant == "CV" && hit_nr) {
+      EXPECT_EQ(d.at("at_fault_stopped_track"), 1.0);
+    }
+    if (row.variant == "IDM") {
+      EXPECT_EQ(at_fault, 0.0) << row.Key();
+    }
+    EXPECT_EQ(d.at("at_fault_vru"), 0.0) << row.Key();
   }
 }
 
