@@ -66,6 +66,22 @@ TEST(InteractionImportTest, FixtureMapAndTracks) {
   EXPECT_EQ(ValidateScenario(s), std::vector<std::string>{});
 }
 
+// The scenes of a track file with `text` on `map` (1 s history, egos with >= 3 s after it).
+std::vector<Scenario> ImportTracksText(const std::string& text, const Map& map,
+                                       const std::string& prefix) {
+  const fs::path path =
+      fs::temp_directory_path() /
+      ("g2dp_ia_" + prefix + "_" + std::to_string(getpid()) + "_vehicle_tracks_000.csv");
+  std::ofstream(path) << text;
+  InteractionImportOptions options;
+  options.history_frames = 10;
+  options.min_ego_future_s = 3.0;
+  const std::vector<Scenario> scenes =
+      ImportInteractionTracks(path.string(), map, RecordingInfo{}, prefix, options);
+  fs::remove(path);
+  return scenes;
+}
+
 TEST(InteractionImportTest, VelocityAndHeadingAgainstTheMotionAreRepaired) {
   // Track 1 of the fixture drives +x at 10 m/s; record its velocity and heading backwards, as
   // k733_2018-05-02 records its velocities.
@@ -76,15 +92,7 @@ TEST(InteractionImportTest, VelocityAndHeadingAgainstTheMotionAreRepaired) {
        at = text.find(",2.5,10,0,0,", at)) {
     text.replace(at, 12, ",2.5,-10,0,3.1,");
   }
-  const fs::path path = fs::temp_directory_path() /
-                        ("g2dp_ia_flip_" + std::to_string(getpid()) + "_vehicle_tracks_000.csv");
-  std::ofstream(path) << text;
-  InteractionImportOptions options;
-  options.history_frames = 10;
-  options.min_ego_future_s = 3.0;
-  const std::vector<Scenario> scenes =
-      ImportInteractionTracks(path.string(), map, RecordingInfo{}, "flip", options);
-  fs::remove(path);
+  const std::vector<Scenario> scenes = ImportTracksText(text, map, "flip");
   ASSERT_FALSE(scenes.empty());
   EXPECT_EQ(scenes[0].id, "flip_000_ego1_0");
   // Velocity = position differences (10 m/s along +x), heading turned by pi: 3.1 - pi.
@@ -104,15 +112,7 @@ std::vector<EgoState> AcceleratingEgoLog(bool jitter) {
            std::to_string(1.0 + 5.0 * t + 0.5 * t * t + noise) + ",2.5," + std::to_string(5.0 + t) +
            ",0,0,4,1.8\n";
   }
-  const fs::path path = fs::temp_directory_path() /
-                        ("g2dp_ia_accel_" + std::to_string(getpid()) + "_vehicle_tracks_000.csv");
-  std::ofstream(path) << csv;
-  InteractionImportOptions options;
-  options.history_frames = 10;
-  options.min_ego_future_s = 3.0;
-  const std::vector<Scenario> scenes =
-      ImportInteractionTracks(path.string(), map, RecordingInfo{}, "accel", options);
-  fs::remove(path);
+  const std::vector<Scenario> scenes = ImportTracksText(csv, map, "accel");
   return scenes.empty() ? std::vector<EgoState>{} : scenes[0].expert_log;
 }
 
