@@ -55,7 +55,7 @@ struct RunArgs {
 };
 
 // --resume-from / --rerun: the run folder seeded from rows run elsewhere (run_seed.h).
-void SeedFromRows(const RunArgs& args, const RunOptions& options) {
+void SeedFromRows(const RunArgs& args, const Experiment& e, const RunOptions& options) {
   if (args.resume_from.empty()) {
     if (!args.rerun.empty()) throw std::invalid_argument("--rerun needs --resume-from");
     return;
@@ -66,10 +66,18 @@ void SeedFromRows(const RunArgs& args, const RunOptions& options) {
   }
   std::vector<RowSelector> rerun;
   for (const std::string& text : args.rerun) rerun.push_back(RowSelector::Parse(text));
-  const SeedSummary s = SeedRunFolder(options.out_dir, args.resume_from, rerun);
+  const std::vector<std::string> labels = e.Labels();
+  const auto has = [](const std::vector<std::string>& v, const std::string& x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  const RowBelongs belongs = [&](const ExperimentRow& row) {
+    return has(labels, row.variant) && has(e.suites, row.suite) && has(e.modes, row.row.mode);
+  };
+  const SeedSummary s = SeedRunFolder(options.out_dir, args.resume_from, rerun, belongs);
   std::cout << "seeded " << options.out_dir << " with " << s.copied << " rows of "
             << args.resume_from << " (" << s.left_to_rerun << " left to rerun, " << s.already_there
-            << " already there" << (s.provenance_copied ? "; its provenance copied" : "") << ")\n";
+            << " already there, " << s.foreign << " of variants, suites or modes that " << e.name
+            << " lacks" << (s.provenance_copied ? "; its provenance copied" : "") << ")\n";
 }
 
 void Run(const RunArgs& args) {
@@ -78,7 +86,7 @@ void Run(const RunArgs& args) {
   options.out_dir = args.out.empty() ? DefaultRunDir(e) : args.out;
   options.threads = args.threads;
   options.shard = Shard::Parse(args.shard);
-  SeedFromRows(args, options);
+  SeedFromRows(args, e, options);
   const RunSummary s = RunExperiment(e, options);
   std::cout << "experiment " << e.name << " shard " << options.shard.ToString() << ": " << s.jobs
             << " jobs, " << s.skipped << " already done, " << s.ran << " run (" << s.failed

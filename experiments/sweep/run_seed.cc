@@ -91,7 +91,7 @@ bool RowSelector::Matches(const ExperimentRow& row) const {
 }
 
 SeedSummary SeedRunFolder(const std::string& out_dir, const std::string& source,
-                          const std::vector<RowSelector>& rerun) {
+                          const std::vector<RowSelector>& rerun, const RowBelongs& belongs) {
   if (!fs::exists(source)) {
     throw std::runtime_error("--resume-from: no rows file at " + source);
   }
@@ -107,7 +107,9 @@ SeedSummary SeedRunFolder(const std::string& out_dir, const std::string& source,
   for (ExperimentRow& row : ReadExperimentRows(source)) {
     bool selected = false;
     for (const RowSelector& s : rerun) selected = selected || s.Matches(row);
-    if (selected) {
+    if (belongs && !belongs(row)) {
+      ++summary.foreign;
+    } else if (selected) {
       ++summary.left_to_rerun;
     } else if (!present.insert(row.Key()).second) {
       ++summary.already_there;

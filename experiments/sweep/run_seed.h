@@ -4,13 +4,16 @@
 // where it stopped instead of starting over. `--rerun` selects rows that are left out of the
 // seed, so that they run again (e.g. `suite=tafbw` after that suite was re-imported).
 //
-// What is copied: the rows not yet in the run folder's rows.csv (the folder's own rows win), their
-// diagnostics (from the file beside the source, diagnostics_rows.h), and the source's provenance
-// (<stem>.provenance.json beside it) when the folder has none, so the provenance keeps the history
-// of every invocation that ran the rows. Nothing in the run folder is removed or rewritten: rows
-// are appended whole, as the runner appends them.
+// What is copied: the rows of the experiment's variants, suites and modes (so that another
+// experiment's rows can seed the runs the two share) not yet in the run folder's rows.csv (the
+// folder's own rows win), their diagnostics (from the file beside the source,
+// diagnostics_rows.h), and the source's provenance (<stem>.provenance.json beside it) when the
+// folder has none, so the provenance keeps the history of every invocation that ran the rows.
+// Nothing in the run folder is removed or rewritten: rows are appended whole, as the runner
+// appends them.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,13 +39,18 @@ struct SeedSummary {
   size_t copied = 0;         // rows appended to the run folder
   size_t left_to_rerun = 0;  // rows of the source that a selector left out
   size_t already_there = 0;  // rows of the source the folder holds already
+  size_t foreign = 0;        // rows of the source that are no job of the experiment
   bool provenance_copied = false;
 };
 
-// Appends the rows of `source` (plain or .gz) that no selector of `rerun` matches and that
-// `out_dir`/rows.csv lacks, with their diagnostics; see the file comment. Throws
-// std::runtime_error naming `source` when it does not exist.
+// Whether a row is one of the experiment's jobs (its variant, suite and mode are the
+// experiment's); empty: every row is.
+using RowBelongs = std::function<bool(const ExperimentRow&)>;
+
+// Appends the rows of `source` (plain or .gz) that belong to the experiment, that no selector of
+// `rerun` matches and that `out_dir`/rows.csv lacks, with their diagnostics; see the file
+// comment. Throws std::runtime_error naming `source` when it does not exist.
 SeedSummary SeedRunFolder(const std::string& out_dir, const std::string& source,
-                          const std::vector<RowSelector>& rerun);
+                          const std::vector<RowSelector>& rerun, const RowBelongs& belongs = {});
 
 }  // namespace g2dp

@@ -328,6 +328,16 @@ TEST_F(ExperimentTest, SeededRunGoesOnFromCommittedRowsAndRerunsTheSelectedOnes)
   EXPECT_EQ(again.copied, 0u);
   EXPECT_EQ(again.already_there, 18u);
   EXPECT_EQ(ReadExperimentRows(resumed.rows_path).size(), 18u);
+
+  // Rows of variants the experiment lacks (another experiment's rows) are not copied.
+  const SeedSummary other =
+      SeedRunFolder((dir_ / "other").string(), source, {},
+                    [](const ExperimentRow& row) { return row.variant != "IDM gentle"; });
+  EXPECT_EQ(other.copied, 12u);
+  EXPECT_EQ(other.foreign, 6u);
+  for (const ExperimentRow& row : ReadExperimentRows((dir_ / "other" / "rows.csv").string())) {
+    EXPECT_NE(row.variant, "IDM gentle");
+  }
 }
 
 TEST(RowSelectorTest, MatchesEveryFieldGivenAndNamesBadInput) {
