@@ -1,0 +1,22 @@
+# Zero-shot on recorded traffic (issue 21): does post-hoc refinement close the learned planner's
+# gap to IDM on the recorded suites, as it does part of it on `hard` (refinement_dependency.yaml)?
+# The shipped refiners at their defaults (experiments/configs/refine_pdm.yaml, refine_ipopt.yaml)
+# after the shipped unguided and grid planners, and pdm after the smoothed, speed-capped plan
+# (plan_smoothing.yaml; not shipped), on both recorded suites, NR and R, against IDM, with the
+# at-fault collisions by type (diagnostics: closed_loop). Nothing here is chosen: the refiners'
+# weights were set on the procedural suites; this reports them zero-shot. The IDM and G2DP
+# unguided rows are the same runs as recorded_collisions.yaml's.
+name: recorded_refinement
+description: the shipped refiners after the learned planners on the recorded suites, against IDM
+suites: [ngsim, tafbw]
+modes: [nr, r]
+diagnostics: closed_loop
+failure_counts: true
+baseline: IDM
+variants:
+  - {label: IDM, planner: idm}
+  - {label: G2DP unguided, planner: unguided}
+  - {label: G2DP unguided + pdm, planner: unguided, refiner: pdm}
+  - {label: G2DP unguided + ipopt, planner: unguided, refiner: ipopt}
+  - {label: G2DP grid + pdm, planner: grid, refiner: pdm}
+  - {label: smoothed lambda 10 + speed-up <= 1 m/s^2 + pdm, planner: unguided, refiner: pdm, overrides: {diffusion.plan_smoothing: 10.0, diffusion.max_speed_up: 1.0}}
