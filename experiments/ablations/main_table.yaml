@@ -3,9 +3,13 @@
 # refiners, on every reporting suite, NR and R. grid_dagger needs checkpoints/denoiser_dagger
 # (`g2dp train denoiser --config experiments/configs/denoiser_dagger.yaml`); without it its rows
 # are failed rows that say so, shown as such, never dropped.
+# It takes about 9 h on two workers here (ipopt rows are two thirds of it), more than one
+# sitting: the rows so far are committed in experiments/results/partial/main_table.csv.gz (read by
+# no table), and `g2dp experiment run experiments/ablations/main_table.yaml --resume-from
+# experiments/results/partial/main_table.csv.gz` goes on from them.
 name: main_table
-description: Every planner x refiner on val, hard, interplan (NR, R)
-suites: [val, hard, interplan]
+description: Every planner x refiner on val, hard, interplan, ngsim and tafbw (NR, R)
+suites: [val, hard, interplan, ngsim, tafbw]
 modes: [nr, r]
 baseline: G2DP unguided
 variants:
