@@ -56,7 +56,7 @@ double ScenarioScore(const MetricScores& s) {
 }
 
 MetricScores EvaluateMetrics(const MetricInput& in, const ExpertRoute& expert,
-                             const MetricOptions& options) {
+                             const MetricOptions& options, CollisionResult* collisions_out) {
   MetricScores s;
   if (in.ego.empty()) return s;
   const MapIndex& map = *in.map;
@@ -66,6 +66,7 @@ MetricScores EvaluateMetrics(const MetricInput& in, const ExpertRoute& expert,
   s.collisions = static_cast<int>(collisions.collisions.size());
   s.at_fault_collisions =
       collisions.at_fault_vehicle + collisions.at_fault_vru + collisions.at_fault_object;
+  if (collisions_out != nullptr) *collisions_out = collisions;
   s.drivable_area_compliance = DrivableAreaCompliance(map, geo, options);
   const DrivingDirectionResult direction = DrivingDirectionCompliance(map, geo, in.ego, options);
   s.driving_direction_compliance = direction.score;

@@ -205,7 +205,9 @@ inline constexpr std::array<MetricField, 8> kMetricFields = {{
 
 // Product of the four multipliers x (5 progress + 5 ttc + 4 speed + 2 comfort) / 16.
 double ScenarioScore(const MetricScores& s);
+// `collisions`, when given, receives the no-at-fault-collisions metric's contacts (2.1).
 MetricScores EvaluateMetrics(const MetricInput& in, const ExpertRoute& expert,
-                             const MetricOptions& options = {});
+                             const MetricOptions& options = {},
+                             CollisionResult* collisions = nullptr);
 
 }  // namespace g2dp

@@ -225,7 +225,7 @@ std::vector<Vec2> ExpertCenters(const Scenario& scenario, int iterations) {
 }
 
 MetricScores EvaluateLog(const Scenario& scenario, const MapIndex& map, const SimulationLog& log,
-                         const MetricOptions& options) {
+                         const MetricOptions& options, CollisionResult* collisions) {
   MetricInput in;
   in.map = &map;
   in.vehicle = scenario.ego_vehicle;
@@ -233,17 +233,7 @@ MetricScores EvaluateLog(const Scenario& scenario, const MapIndex& map, const Si
   in.objects = log.Objects();
   const ExpertRoute expert =
       BuildExpertRoute(map, ExpertCenters(scenario, static_cast<int>(log.steps.size()) + 1));
-  return EvaluateMetrics(in, expert, options);
-}
-
-CollisionResult LogCollisions(const Scenario& scenario, const MapIndex& map,
-                              const SimulationLog& log, const MetricOptions& options) {
-  MetricInput in;
-  in.map = &map;
-  in.vehicle = scenario.ego_vehicle;
-  in.ego = log.EgoStates();
-  in.objects = log.Objects();
-  return NoAtFaultCollisions(in, ComputeEgoGeometry(map, in.vehicle, in.ego), options);
+  return EvaluateMetrics(in, expert, options, collisions);
 }
 
 SimulationResult Simulator::RunAndEvaluate(const Scenario& scenario, Planner& planner,
@@ -251,7 +241,7 @@ SimulationResult Simulator::RunAndEvaluate(const Scenario& scenario, Planner& pl
   SimulationResult result;
   result.log = Run(scenario, planner, mode);
   const MapIndex map(scenario.map);
-  result.scores = EvaluateLog(scenario, map, result.log, options_.metrics);
+  result.scores = EvaluateLog(scenario, map, result.log, options_.metrics, &result.collisions);
   return result;
 }
 

@@ -41,6 +41,7 @@ struct SimulatorOptions {
 struct SimulationResult {
   SimulationLog log;
   MetricScores scores;
+  CollisionResult collisions;  // the contacts behind scores.no_at_fault_collisions
 };
 
 class Simulator {
@@ -74,12 +75,10 @@ std::vector<Vec2> ExpertCenters(const Scenario& scenario, int iterations);
 // last one; the expert progress along them is the route distance from the start to the goal.
 // Empty when the route has no lanes; just the start point when the goal is not ahead of it.
 std::vector<Vec2> RouteReferenceCenters(const Scenario& scenario, double spacing = 0.5);
-// All metrics of a log against the scenario (its map and expert).
+// All metrics of a log against the scenario (its map and expert); `collisions`, when given,
+// receives the first contacts of the ego with every track, classified as the
+// no-at-fault-collisions metric classifies them (evaluation/metrics.h 2.1).
 MetricScores EvaluateLog(const Scenario& scenario, const MapIndex& map, const SimulationLog& log,
-                         const MetricOptions& options = {});
-// The first contacts of the log's ego with every track, classified as the no-at-fault-collisions
-// metric classifies them (evaluation/metrics.h 2.1): what `g2dp eval collisions` prints.
-CollisionResult LogCollisions(const Scenario& scenario, const MapIndex& map,
-                              const SimulationLog& log, const MetricOptions& options = {});
+                         const MetricOptions& options = {}, CollisionResult* collisions = nullptr);
 
 }  // namespace g2dp

@@ -77,7 +77,8 @@ void RunCollisions(const CollisionsArgs& args) {
     }
     const Scenario scenario = ReadScenario(found->second);
     const MapIndex map(scenario.map);
-    const CollisionResult result = LogCollisions(scenario, map, log);
+    CollisionResult result;
+    EvaluateLog(scenario, map, log, {}, &result);
     const std::vector<EgoState> ego = log.EgoStates();
     const std::vector<std::vector<TrackedObject>> objects = log.Objects();
     ++logs;

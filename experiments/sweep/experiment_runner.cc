@@ -14,7 +14,6 @@
 #include <stdexcept>
 #include <thread>
 
-#include "evaluation/map_index.h"
 #include "evaluation/plan_consistency.h"
 #include "evaluation/simulator.h"
 #include "experiments/assembly/guided_planner_factory.h"
@@ -70,10 +69,9 @@ ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const s
 // The at-fault first contacts of the run by how nuPlan classifies them (evaluation/metrics.h 2.1):
 // at_fault_active_front (the ego's front into a moving track), at_fault_stopped_track,
 // at_fault_active_lateral, and at_fault_vru (those with a pedestrian or bicycle, any type).
-void AddAtFaultCollisions(const Scenario& scenario, const SimulationLog& log,
-                          std::map<std::string, double>* out) {
+void AddAtFaultCollisions(const CollisionResult& collisions, std::map<std::string, double>* out) {
   double front = 0, stopped = 0, lateral = 0, vru = 0;
-  for (const Collision& c : LogCollisions(scenario, MapIndex(scenario.map), log).collisions) {
+  for (const Collision& c : collisions.collisions) {
     if (!c.at_fault) continue;
     front += c.type == CollisionType::kActiveFront;
     stopped += c.type == CollisionType::kStoppedTrack;
@@ -90,9 +88,9 @@ void AddAtFaultCollisions(const Scenario& scenario, const SimulationLog& log,
 // plan-to-plan change 1 s ahead and each plan's largest implied acceleration
 // (evaluation/plan_consistency.h), median and p90 over the scenario's calls, and the at-fault
 // collisions by type (AddAtFaultCollisions).
-void AddClosedLoopDiagnostics(const Scenario& scenario, const SimulationLog& log,
-                              std::map<std::string, double>* out) {
-  AddAtFaultCollisions(scenario, log, out);
+void AddClosedLoopDiagnostics(const SimulationResult& result, std::map<std::string, double>* out) {
+  AddAtFaultCollisions(result.collisions, out);
+  const SimulationLog& log = result.log;
   const PlanAcceleration accel = MeasurePlanAcceleration(log);
   if (accel.calls > 0) {
     (*out)["plan_accel_max_mps2"] = accel.median_mps2;
@@ -164,7 +162,7 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
     row.row.planner_ms = 1e3 * result.log.MeanPlannerSeconds();
     row.diagnostics = DiagnosticsOf(*planner);
     if (experiment.records_diagnostics()) {
-      AddClosedLoopDiagnostics(scenario, result.log, &row.diagnostics);
+      AddClosedLoopDiagnostics(result, &row.diagnostics);
     }
     row.row.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
