@@ -1,5 +1,6 @@
 #include "occupancy/cost_volume.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -44,7 +45,7 @@ CostVolume::CostVolume(const CostVolume& other)
     : spec_(other.spec_),
       num_slices_(other.num_slices_),
       slice_dt_(other.slice_dt_),
-      data_(std::make_shared<std::vector<float>>(*other.data_)),
+      data_((other.ComputeAll(), std::make_shared<std::vector<float>>(*other.data_))),
       frame_(other.frame_),
       tau_offset_(other.tau_offset_) {}
 
@@ -52,7 +53,66 @@ CostVolume::CostVolume(const CostVolume& owner, ShareData)
     : spec_(owner.spec_),
       num_slices_(owner.num_slices_),
       slice_dt_(owner.slice_dt_),
-      data_(owner.data_) {}
+      data_(owner.data_),
+      deferred_(owner.deferred_) {}
+
+void CostVolume::Defer(std::shared_ptr<DeferredSlices> source) {
+  if (source == nullptr) {
+    deferred_.reset();
+    return;
+  }
+  auto d = std::make_shared<Deferred>();
+  d->source = std::move(source);
+  d->tiles_x = (spec_.size_x + kDeferredTile - 1) / kDeferredTile;
+  d->tiles_y = (spec_.size_y + kDeferredTile - 1) / kDeferredTile;
+  d->groups = (num_slices_ + kDeferredSlices - 1) / kDeferredSlices;
+  d->done =
+      std::vector<std::atomic<bool>>(static_cast<size_t>(d->groups) * d->tiles_y * d->tiles_x);
+  deferred_ = std::move(d);
+}
+
+void CostVolume::ComputeBlock(Deferred& d, int group, int tile_i, int tile_j) const {
+  std::atomic<bool>& done =
+      d.done[(static_cast<size_t>(group) * d.tiles_y + tile_j) * d.tiles_x + tile_i];
+  if (done.load(std::memory_order_acquire)) return;
+  std::lock_guard<std::mutex> lock(d.mutex);
+  if (done.load(std::memory_order_relaxed)) return;
+  const CellBlock block{
+      group * kDeferredSlices + 1, std::min((group + 1) * kDeferredSlices, num_slices_) + 1,
+      tile_i * kDeferredTile,      std::min((tile_i + 1) * kDeferredTile, spec_.size_x),
+      tile_j * kDeferredTile,      std::min((tile_j + 1) * kDeferredTile, spec_.size_y)};
+  d.source->Compute(block, data_->data());
+  ++d.computed;
+  done.store(true, std::memory_order_release);
+}
+
+void CostVolume::Prepare(int tau_first, int tau_last, int i_first, int i_last, int j_first,
+                         int j_last) const {
+  if (deferred_ == nullptr || deferred_->complete.load(std::memory_order_acquire)) return;
+  Deferred& d = *deferred_;
+  const int g0 = std::max(tau_first, 1) - 1, g1 = std::min(tau_last, num_slices_) - 1;
+  const int i0 = std::max(i_first, 0), i1 = std::min(i_last, spec_.size_x - 1);
+  const int j0 = std::max(j_first, 0), j1 = std::min(j_last, spec_.size_y - 1);
+  if (g0 > g1 || i0 > i1 || j0 > j1) return;
+  for (int g = g0 / kDeferredSlices; g <= g1 / kDeferredSlices; ++g) {
+    for (int tj = j0 / kDeferredTile; tj <= j1 / kDeferredTile; ++tj) {
+      for (int ti = i0 / kDeferredTile; ti <= i1 / kDeferredTile; ++ti) ComputeBlock(d, g, ti, tj);
+    }
+  }
+}
+
+void CostVolume::ComputeAll() const {
+  if (deferred_ == nullptr || deferred_->complete.load(std::memory_order_acquire)) return;
+  Deferred& d = *deferred_;
+  for (int g = 0; g < d.groups; ++g) {
+    for (int tj = 0; tj < d.tiles_y; ++tj) {
+      for (int ti = 0; ti < d.tiles_x; ++ti) ComputeBlock(d, g, ti, tj);
+    }
+  }
+  std::lock_guard<std::mutex> lock(d.mutex);
+  d.complete.store(true, std::memory_order_release);
+  d.source.reset();  // its buffers are no longer needed
+}
 
 CostVolume& CostVolume::operator=(const CostVolume& other) {
   if (this != &other) *this = CostVolume(other);
@@ -85,7 +145,8 @@ CostSample CostVolume::QuerySlice(int tau, double x, double y) const {
   const int j0 = std::min(static_cast<int>(fy), spec_.size_y - 2);
   const double a = fx - i0;
   const double b = fy - j0;
-  const float* row0 = slice(tau) + static_cast<size_t>(j0) * spec_.size_x + i0;
+  Prepare(tau, tau, i0, i0 + 1, j0, j0 + 1);
+  const float* row0 = prepared_slice(tau) + static_cast<size_t>(j0) * spec_.size_x + i0;
   const float* row1 = row0 + spec_.size_x;
   const double v00 = row0[0], v10 = row0[1], v01 = row1[0], v11 = row1[1];
   CostSample s;
@@ -144,15 +205,17 @@ void FuseCostVolumeInto(const std::vector<float>& occupancy, const std::vector<f
     throw std::invalid_argument("FuseCostVolume: gamma must be in [0, 1], got " +
                                 std::to_string(gamma));
   }
-  const float g = static_cast<float>(gamma);
-  const float h = static_cast<float>(1.0 - gamma);
   const float* o = occupancy.data();
   const float* r = route_map.data();
   for (size_t tau = 1; tau <= slices; ++tau) {
-    float* out = volume->slice(static_cast<int>(tau));
-    const float* o_tau = o + (tau - 1) * cells;
-    for (size_t c = 0; c < cells; ++c) out[c] = g * o_tau[c] + h * r[c];
+    FuseCells(o + (tau - 1) * cells, r, gamma, cells, volume->slice(static_cast<int>(tau)));
   }
+}
+
+void FuseCells(const float* occupancy, const float* route_map, double gamma, size_t n, float* out) {
+  const float g = static_cast<float>(gamma);
+  const float h = static_cast<float>(1.0 - gamma);
+  for (size_t c = 0; c < n; ++c) out[c] = g * occupancy[c] + h * route_map[c];
 }
 
 std::shared_ptr<const CostVolume> FuseCostVolume(const GridSpec& spec,

@@ -26,9 +26,21 @@
 // and its gradient is rotated back, grad_B psi = R(f_theta)^T grad_A psi (exact for the stored
 // field; the approximation is that the field predicted at A is the one of B). A volume built in
 // its own frame has F = 0 and d = 0 and answers queries as described above.
+//
+// Deferred values (Defer): a volume may leave its values to a DeferredSlices source that computes
+// them block by block on first read - blocks of kDeferredTile x kDeferredTile cells and
+// kDeferredSlices consecutive slices - so that a call computes only the part of the volume its
+// plans read (guidance reads a few of its 676 blocks). Every read computes what it needs first:
+// slice() and At() the whole volume, Query() its stencil's blocks, Prepare() the blocks of a cell
+// box; prepared_slice() reads without computing, for callers that ran Prepare(). A source's value
+// of a cell may not depend on which block asked for it, so a deferred volume reads as the same
+// field as one computed in full. Computing is guarded by a mutex; reads of computed blocks take
+// no lock.
 #pragma once
 
+#include <atomic>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -65,8 +77,25 @@ struct CostSample {
   double d_dy = 0.0;
 };
 
+// A box of a volume: slices [tau_begin, tau_end) (1-based) and cells i in [i_begin, i_end),
+// j in [j_begin, j_end).
+struct CellBlock {
+  int tau_begin, tau_end, i_begin, i_end, j_begin, j_end;
+};
+
+// The source of a deferred volume's values (see above).
+class DeferredSlices {
+ public:
+  virtual ~DeferredSlices() = default;
+  // Writes the block's values into `data` (the volume's layout; nothing outside the block).
+  virtual void Compute(const CellBlock& block, float* data) = 0;
+};
+
 class CostVolume {
  public:
+  static constexpr int kDeferredTile = 16;   // cells per side of a deferred block
+  static constexpr int kDeferredSlices = 8;  // slices per deferred block
+
   // T slices spaced slice_dt seconds apart; slice tau is at time tau * slice_dt after the call.
   CostVolume(GridSpec spec, int num_slices, double slice_dt);
   // Copies own their slices (deep copy); only Reframed() shares them.
@@ -78,14 +107,37 @@ class CostVolume {
   const GridSpec& spec() const { return spec_; }
   int num_slices() const { return num_slices_; }
   double slice_dt() const { return slice_dt_; }
-  // Mutable / read-only access to slice tau (1-based).
-  // Slices are in the data's frame (see frame()); a view from Reframed() writes through to the
-  // shared data.
-  float* slice(int tau) { return data_->data() + static_cast<size_t>(tau - 1) * spec_.cells(); }
+  // Mutable / read-only access to slice tau (1-based), the whole volume computed first when its
+  // values are deferred. Slices are in the data's frame (see frame()); a view from Reframed()
+  // writes through to the shared data.
+  float* slice(int tau) {
+    ComputeAll();
+    return prepared_slice(tau);
+  }
   const float* slice(int tau) const {
-    return data_->data() + static_cast<size_t>(tau - 1) * spec_.cells();
+    ComputeAll();
+    return prepared_slice(tau);
   }
   float At(int tau, int i, int j) const { return slice(tau)[j * spec_.size_x + i]; }
+
+  // Values computed by `source` on first read (above), replacing the current ones; null drops a
+  // pending source without computing it. Views from Reframed() share the source.
+  void Defer(std::shared_ptr<DeferredSlices> source);
+  // Whether some values are still left to a source.
+  bool deferred() const { return deferred_ != nullptr && !deferred_->complete.load(); }
+  // Computes the blocks of slices [tau_first, tau_last] over cells [i_first, i_last] x
+  // [j_first, j_last] (clamped to the volume) that are not yet computed.
+  void Prepare(int tau_first, int tau_last, int i_first, int i_last, int j_first, int j_last) const;
+  void ComputeAll() const;
+  // Blocks computed so far by the source (0 without one).
+  int computed_blocks() const { return deferred_ ? deferred_->computed.load() : 0; }
+  // Slice tau without computing anything: valid where Prepare() or ComputeAll() ran.
+  const float* prepared_slice(int tau) const {
+    return data_->data() + static_cast<size_t>(tau - 1) * spec_.cells();
+  }
+  float* prepared_slice(int tau) {
+    return data_->data() + static_cast<size_t>(tau - 1) * spec_.cells();
+  }
 
   // The query frame in the data's frame, F above (identity for a fresh volume), and the slice
   // offset d >= 0 (0 for a fresh volume).
@@ -115,7 +167,17 @@ class CostVolume {
   GridSpec spec_;
   int num_slices_;
   double slice_dt_;
+  struct Deferred {
+    std::shared_ptr<DeferredSlices> source;
+    int tiles_x = 0, tiles_y = 0, groups = 0;
+    std::vector<std::atomic<bool>> done;  // per block: (group * tiles_y + tile_j) * tiles_x + i
+    std::atomic<bool> complete{false};
+    std::atomic<int> computed{0};
+    std::mutex mutex;
+  };
+  void ComputeBlock(Deferred& d, int group, int tile_i, int tile_j) const;
   std::shared_ptr<std::vector<float>> data_;
+  std::shared_ptr<Deferred> deferred_;  // null: every value is computed
   Pose2 frame_;
   double tau_offset_ = 0.0;
 };
@@ -125,6 +187,10 @@ class CostVolume {
 // 1].
 void FuseCostVolumeInto(const std::vector<float>& occupancy, const std::vector<float>& route_map,
                         double gamma, CostVolume* volume);
+
+// out[c] = gamma O[c] + (1 - gamma) R[c] for n cells, in float: the arithmetic of every fusion, so
+// that a volume fused block by block holds the same values as one fused at once.
+void FuseCells(const float* occupancy, const float* route_map, double gamma, size_t n, float* out);
 
 // psi_tau = gamma O_tau + (1 - gamma) R for every slice. `occupancy` holds T slices laid out as
 // CostVolume's data, `route_map` one slice; both on `spec`.

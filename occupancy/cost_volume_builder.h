@@ -12,6 +12,11 @@
 // deviate from the prediction made at A or the route-progress map's reference point s_ego moved
 // (R is fused at A). A call predicts anew after k calls, when the time goes backwards or past the
 // horizon, when the map or route changes, and after Reset().
+//
+// Deferred values (`deferred`, on by default): with a predictor that can defer (the U-Net: its
+// full-resolution stage, OccupancyPredictor::PredictDeferred) and no margin, the volume's blocks
+// are predicted and fused when first read (CostVolume::Defer), so a call pays for the blocks its
+// plans touch. The values are the ones computed at once, bit for bit.
 #pragma once
 
 #include <memory>
@@ -33,6 +38,8 @@ struct CostVolumeOptions {
   int refresh_calls = 5;
   // m; > 0 replaces O by max_c' (O(c') - d(c, c') / margin)_+ before the fusion (0: off).
   double margin = 0.0;
+  // Predict and fuse each block of the volume when it is first read (exact; see above).
+  bool deferred = true;
 
   template <typename V>
   void Visit(V& v) {
@@ -44,6 +51,9 @@ struct CostVolumeOptions {
     v("margin", margin,
       "m of linear fall-off added around occupancy before the fusion, O' = max(O - d / margin) "
       "(0: off)");
+    v("deferred", deferred,
+      "predict and fuse each block of the volume when first read (same values; U-Net only, "
+      "without margin)");
   }
   bool IsValid(std::string* error) const;
 };
@@ -64,17 +74,19 @@ class CostVolumeBuilder {
   double last_predict_ms() const { return predict_ms_; }
   double last_route_ms() const { return route_ms_; }
   double last_fuse_ms() const { return fuse_ms_; }
-  // The O and R of the last Build(), for rendering and diagnostics.
-  const std::vector<float>& last_occupancy() const { return occupancy_; }
-  const std::vector<float>& last_route_map() const { return route_map_; }
+  // The O and R of the last prediction, for rendering and diagnostics (a deferred volume is
+  // computed in full first).
+  const std::vector<float>& last_occupancy() const;
+  const std::vector<float>& last_route_map() const { return *route_map_; }
   OccupancyPredictor& predictor() { return *predictor_; }
 
  private:
   OccupancyPredictor* predictor_;
   CostVolumeOptions options_;
   RouteProgressMap route_progress_;
-  std::vector<float> occupancy_;
-  std::vector<float> route_map_;
+  // Shared with a deferred volume's source until it is computed; replaced when still held.
+  std::shared_ptr<std::vector<float>> occupancy_;
+  std::shared_ptr<std::vector<float>> route_map_;
   // Whether the prediction of the last fresh Build() may serve `input`.
   bool CanReuse(const PlannerInput& input) const;
 

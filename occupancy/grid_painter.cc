@@ -125,21 +125,47 @@ int GridPainter::ThicknessPixels(double thickness_m) const {
   return std::max(1, static_cast<int>(std::lround(thickness_m / grid_.resolution)));
 }
 
+bool GridPainter::SegmentMayTouch(const cv::Point& a, const cv::Point& b, int thickness) const {
+  // OpenCV's thick line is a band of half-width thickness / 2 with round caps of that radius at
+  // both ends (integer centres), so it paints nothing farther than thickness / 2 + 1 pixel from
+  // the segment; two more pixels absorb the rounding of the fixed-point coordinates.
+  const double reach = (0.5 * thickness + 3.0) * scale_;
+  const double lo_x = -reach, hi_x = (grid_.size_x - 1) * scale_ + reach;
+  const double lo_y = -reach, hi_y = (grid_.size_y - 1) * scale_ + reach;
+  return !(std::max(a.x, b.x) < lo_x || std::min(a.x, b.x) > hi_x || std::max(a.y, b.y) < lo_y ||
+           std::min(a.y, b.y) > hi_y);
+}
+
 void GridPainter::DrawPolyline(cv::Mat& image, const std::vector<Vec2>& global, double value,
                                double thickness_m) {
   if (global.size() < 2) return;
   points_.clear();
   for (const Vec2& p : global) points_.push_back(ToFixed(p));
-  const cv::Point* pts = points_.data();
-  const int n = static_cast<int>(points_.size());
-  cv::polylines(image, &pts, &n, 1, false, cv::Scalar(value), ThicknessPixels(thickness_m),
-                cv::LINE_8, shift_bits_);
+  const int thickness = ThicknessPixels(thickness_m);
+  // Drawn as the runs of segments that may touch the grid: a run's first point gets the cap the
+  // segment before it (left out, painting nothing in the grid) would have drawn there, so the
+  // cells are those of the whole polyline.
+  const int count = static_cast<int>(points_.size());
+  for (int first = 0; first + 1 < count;) {
+    if (!SegmentMayTouch(points_[first], points_[first + 1], thickness)) {
+      ++first;
+      continue;
+    }
+    int last = first + 1;  // the run's last point
+    while (last + 1 < count && SegmentMayTouch(points_[last], points_[last + 1], thickness)) ++last;
+    const cv::Point* pts = points_.data() + first;
+    const int n = last - first + 1;
+    cv::polylines(image, &pts, &n, 1, false, cv::Scalar(value), thickness, cv::LINE_8, shift_bits_);
+    first = last;
+  }
 }
 
 void GridPainter::DrawSegment(cv::Mat& image, const Vec2& a, const Vec2& b, double value,
                               double thickness_m) {
-  cv::line(image, ToFixed(a), ToFixed(b), cv::Scalar(value), ThicknessPixels(thickness_m),
-           cv::LINE_8, shift_bits_);
+  const cv::Point pa = ToFixed(a), pb = ToFixed(b);
+  const int thickness = ThicknessPixels(thickness_m);
+  if (!SegmentMayTouch(pa, pb, thickness)) return;  // it would paint no cell
+  cv::line(image, pa, pb, cv::Scalar(value), thickness, cv::LINE_8, shift_bits_);
 }
 
 }  // namespace g2dp

@@ -13,7 +13,7 @@
 // not used for areas because it also paints the rounded outline, inflating every footprint by up to
 // a cell, which would bias the occupancy labels. Lines (DrawPolyline, DrawSegment) are drawn by
 // cv::polylines / cv::line with `shift_bits` fractional bits (vertices rounded to 1 / 2^shift_bits
-// of a cell).
+// of a cell), leaving out the segments that lie too far outside the grid to paint a cell.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -52,6 +52,8 @@ class GridPainter {
 
  private:
   int ThicknessPixels(double thickness_m) const;
+  // False when a line of `thickness` pixels between fixed-point a and b paints no cell.
+  bool SegmentMayTouch(const cv::Point& a, const cv::Point& b, int thickness) const;
   GridSpec grid_;
   Pose2 ego_;
   int shift_bits_;

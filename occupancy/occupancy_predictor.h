@@ -36,6 +36,16 @@ struct OccupancyGridOptions {
   bool IsValid(std::string* error) const;
 };
 
+// A prediction computed block by block when read (OccupancyPredictor::PredictDeferred): O of the
+// block's slices and cells, each value the one Predict() would give.
+class DeferredOccupancy {
+ public:
+  virtual ~DeferredOccupancy() = default;
+  // Writes O of `block` into `occupancy` (num_slices * cells values, CostVolume layout); nothing
+  // outside the block.
+  virtual void Compute(const CellBlock& block, float* occupancy) = 0;
+};
+
 class OccupancyPredictor {
  public:
   virtual ~OccupancyPredictor() = default;
@@ -49,6 +59,13 @@ class OccupancyPredictor {
   // CostVolume data, each in [0, 1]). The buffer is resized on first use and reused afterwards.
   // A predictor keeps scratch state: use one instance per worker thread.
   virtual void Predict(const PlannerInput& input, std::vector<float>* occupancy) = 0;
+  // The same prediction, its values left to be computed where they are read (a deferred cost
+  // volume, occupancy/cost_volume.h); null where this predictor computes everything at once (the
+  // default). The result stays valid after later calls of Predict or PredictDeferred.
+  virtual std::unique_ptr<DeferredOccupancy> PredictDeferred(const PlannerInput& input) {
+    (void)input;
+    return nullptr;
+  }
 };
 
 using OccupancyPredictorRegistry = Registry<OccupancyPredictor, const ConfigNode&>;

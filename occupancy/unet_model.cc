@@ -141,7 +141,7 @@ torch::Tensor UNetImpl::StemOfFrame(const torch::Tensor& x) {
   return out;
 }
 
-UNetTail& UNetImpl::Tail() {
+std::shared_ptr<UNetTail> UNetImpl::Tail() {
   const ParameterStamp now = skip_ ? StampOf(skip_) : ParameterStamp{nullptr, 0};
   if (!tail_ || !(now == tail_stamp_)) {
     std::vector<float> weight, bias;
@@ -152,12 +152,12 @@ UNetTail& UNetImpl::Tail() {
       bias.assign(b.data_ptr<float>(), b.data_ptr<float>() + b.numel());
     }
     const int in_channels = static_cast<int>(stem_->weight.size(1));
-    tail_ = std::make_unique<UNetTail>(out_channels_, in_channels, weight, bias,
+    tail_ = std::make_shared<UNetTail>(out_channels_, in_channels, weight, bias,
                                        cv_prior_ ? in_channels - out_channels_ : -1,
                                        static_cast<float>(kCvPriorEps));
     tail_stamp_ = now;
   }
-  return *tail_;
+  return tail_;
 }
 
 void UNetImpl::Probabilities(const torch::Tensor& x, float* out) {
@@ -172,9 +172,19 @@ void UNetImpl::Probabilities(const torch::Tensor& x, float* out) {
   if (!fused_tail_enabled || !UNetTail::Supported(static_cast<int>(x.size(1)))) {
     return copy_out(FullResolutionLogits(head, input));
   }
-  Tail().Run(head.data_ptr<float>(), static_cast<int>(head.size(2)), static_cast<int>(head.size(3)),
-             input.data_ptr<float>(), static_cast<int>(input.size(2)),
-             static_cast<int>(input.size(3)), out);
+  Tail()->Run(head.data_ptr<float>(), static_cast<int>(head.size(2)),
+              static_cast<int>(head.size(3)), input.data_ptr<float>(),
+              static_cast<int>(input.size(2)), static_cast<int>(input.size(3)), out);
+}
+
+std::shared_ptr<const UNetTail> UNetImpl::HeadForRegions(const torch::Tensor& x,
+                                                         torch::Tensor* head) {
+  if (x.size(0) != 1 || !fused_tail_enabled || !UNetTail::Supported(static_cast<int>(x.size(1)))) {
+    return nullptr;
+  }
+  torch::InferenceMode guard;
+  *head = HeadLogits(StemOfFrame(x.contiguous())).contiguous();
+  return Tail();
 }
 
 void RastersToInput(const BevRasters& rasters, float* out) {

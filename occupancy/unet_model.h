@@ -47,6 +47,10 @@ class UNetImpl : public torch::nn::Module {
   // input cells only (occupancy/unet_stem.h) where the CPU supports them and SetFusedTail(true),
   // SetSparseStem(true) (the defaults); otherwise LibTorch's operators. Equal within 1e-5.
   void Probabilities(const torch::Tensor& x, float* out);
+  // Probabilities in two parts, for values computed region by region: the head's logits of one
+  // frame x [1, C_in, H, W] at half resolution into *head, and the fused stage that finishes them
+  // (UNetTail::RunRegion, with x and *head). Null where the fused stage is disabled or unsupported.
+  std::shared_ptr<const UNetTail> HeadForRegions(const torch::Tensor& x, torch::Tensor* head);
   // Process-wide switches of the fused stage and the sparse stem, for benchmarks and tests.
   static void SetFusedTail(bool enabled);
   static void SetSparseStem(bool enabled);
@@ -62,7 +66,7 @@ class UNetImpl : public torch::nn::Module {
   torch::Tensor StemOfFrame(const torch::Tensor& x);
   // The fused stage for the current skip weights (rebuilt when they change, e.g. after a load:
   // keyed by the weight's storage and the weight's and bias's version counters).
-  UNetTail& Tail();
+  std::shared_ptr<UNetTail> Tail();
   // The sparse stem for the current stem weights (rebuilt when they change, as Tail()).
   UNetStem& Stem();
   // A convolution's parameters as they are now: the weight's storage and the weight's and bias's
@@ -81,7 +85,7 @@ class UNetImpl : public torch::nn::Module {
   std::vector<torch::nn::Conv2d> encoders_, decoders_;
   int out_channels_ = 0;
   bool cv_prior_ = false;
-  std::unique_ptr<UNetTail> tail_;
+  std::shared_ptr<UNetTail> tail_;  // shared with deferred predictions made with it
   ParameterStamp tail_stamp_;
   std::unique_ptr<UNetStem> sparse_stem_;
   ParameterStamp stem_stamp_;

@@ -24,6 +24,41 @@ bool UNetPredictorOptions::IsValid(std::string* error) const {
 
 namespace {
 
+// The U-Net's prediction of one frame with its full-resolution stage left to the regions read: the
+// frame's input planes and head logits, and the fused stage they were made with.
+class DeferredUNetOccupancy : public DeferredOccupancy {
+ public:
+  DeferredUNetOccupancy(std::shared_ptr<const std::vector<float>> input, torch::Tensor head,
+                        std::shared_ptr<const UNetTail> tail, const GridSpec& grid,
+                        std::shared_ptr<UNetTail::Scratch> scratch)
+      : input_(std::move(input)),
+        head_(std::move(head)),
+        tail_(std::move(tail)),
+        scratch_(std::move(scratch)) {
+    frame_ = {head_.data_ptr<float>(),
+              static_cast<int>(head_.size(2)),
+              static_cast<int>(head_.size(3)),
+              input_->data(),
+              grid.size_y,
+              grid.size_x};
+    tail_->InitScratch(frame_, scratch_.get());
+  }
+
+  void Compute(const CellBlock& block, float* occupancy) override {
+    tail_->RunRegion(frame_,
+                     {block.tau_begin - 1, block.tau_end - 1, block.j_begin, block.j_end,
+                      block.i_begin, block.i_end},
+                     scratch_.get(), occupancy);
+  }
+
+ private:
+  std::shared_ptr<const std::vector<float>> input_;
+  torch::Tensor head_;
+  std::shared_ptr<const UNetTail> tail_;
+  UNetTail::Frame frame_;
+  std::shared_ptr<UNetTail::Scratch> scratch_;
+};
+
 class UNetPredictor : public OccupancyPredictor {
  public:
   explicit UNetPredictor(const UNetPredictorOptions& options) {
@@ -56,23 +91,28 @@ class UNetPredictor : public OccupancyPredictor {
     }
     net_->eval();
     if (options.threads > 0) torch::set_num_threads(options.threads);
-    input_.resize(static_cast<size_t>(planes_) * grid_.grid.cells());
   }
 
   std::string_view name() const override { return "unet"; }
   const OccupancyGridOptions& grid_options() const override { return grid_; }
 
   void Predict(const PlannerInput& input, std::vector<float>* occupancy) override {
-    rasterizer_->RasterizeInto(input, input_.data());
-    const GridSpec& g = grid_.grid;
-    if (cv_) {
-      cv_->PredictInto(
-          input,
-          input_.data() + static_cast<size_t>(UNetInputChannels(model_config_.raster)) * g.cells());
-    }
-    const torch::Tensor x = torch::from_blob(input_.data(), {1, planes_, g.size_y, g.size_x});
-    occupancy->resize(static_cast<size_t>(grid_.num_slices) * g.cells());
+    const torch::Tensor x = InputPlanes(input);
+    occupancy->resize(static_cast<size_t>(grid_.num_slices) * grid_.grid.cells());
     net_->Probabilities(x, occupancy->data());
+  }
+
+  std::unique_ptr<DeferredOccupancy> PredictDeferred(const PlannerInput& input) override {
+    if (!UNetTail::Supported(static_cast<int>(planes_))) return nullptr;
+    const torch::Tensor x = InputPlanes(input);
+    torch::Tensor head;
+    std::shared_ptr<const UNetTail> tail = net_->HeadForRegions(x, &head);
+    if (tail == nullptr) return nullptr;
+    if (scratch_ == nullptr || scratch_.use_count() > 1) {
+      scratch_ = std::make_shared<UNetTail::Scratch>();
+    }
+    return std::make_unique<DeferredUNetOccupancy>(input_, std::move(head), std::move(tail),
+                                                   grid_.grid, scratch_);
   }
 
  private:
@@ -81,8 +121,25 @@ class UNetPredictor : public OccupancyPredictor {
   std::unique_ptr<BevRasterizer> rasterizer_;
   UNet net_{nullptr};
   int64_t planes_ = 0;
+  // The network's input planes of `input` (rasters, then the p_cv planes), in input_: a fresh
+  // buffer when a deferred prediction still holds the last one.
+  torch::Tensor InputPlanes(const PlannerInput& input) {
+    const GridSpec& g = grid_.grid;
+    if (input_ == nullptr || input_.use_count() > 1) {
+      input_ = std::make_shared<std::vector<float>>(static_cast<size_t>(planes_) * g.cells());
+    }
+    rasterizer_->RasterizeInto(input, input_->data());
+    if (cv_) {
+      cv_->PredictInto(
+          input, input_->data() +
+                     static_cast<size_t>(UNetInputChannels(model_config_.raster)) * g.cells());
+    }
+    return torch::from_blob(input_->data(), {1, planes_, g.size_y, g.size_x});
+  }
+
   std::unique_ptr<ConstantVelocityPredictor> cv_;  // the cv_prior planes; null without cv_prior
-  std::vector<float> input_;
+  std::shared_ptr<std::vector<float>> input_;
+  std::shared_ptr<UNetTail::Scratch> scratch_;  // the deferred predictions', reused when free
 };
 
 }  // namespace

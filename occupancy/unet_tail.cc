@@ -151,7 +151,6 @@ UNetTail::UNetTail(int out_channels, int in_channels, const std::vector<float>& 
     }
     bias_ = skip_bias;
   }
-  nonzero_.resize(in_channels);
 }
 
 bool UNetTail::Supported(int in_channels) {
@@ -159,76 +158,142 @@ bool UNetTail::Supported(int in_channels) {
   return supported && in_channels >= 1 && in_channels <= kMaxInputs;
 }
 
-__attribute__((target("avx2,fma"))) void UNetTail::Run(const float* head, int head_h, int head_w,
-                                                       const float* x, int h, int w, float* out) {
-  const long cells = static_cast<long>(h) * w;
-  const int T = out_channels_;
-  // Resize along x once per head row: head_rows_[o, r, :] = l0 h[o, r, i0] + l1 h[o, r, i1].
-  head_rows_.resize(static_cast<size_t>(T) * head_h * w);
-  x_index_.resize(2 * w);
-  x_weight_.resize(2 * w);
+void UNetTail::Run(const float* head, int head_h, int head_w, const float* x, int h, int w,
+                   float* out) {
+  const Frame frame{head, head_h, head_w, x, h, w};
+  InitScratch(frame, &scratch_);
+  RunRegion(frame, {0, out_channels_, 0, h, 0, w}, &scratch_, out);
+}
+
+void UNetTail::InitScratch(const Frame& frame, Scratch* scratch) const {
+  const int w = frame.w;
+  const int column_blocks = (w + kLanes - 1) / kLanes;
+  scratch->head_rows.resize(static_cast<size_t>(out_channels_) * frame.head_h * w);
+  scratch->head_rows_done.assign(static_cast<size_t>(out_channels_) * frame.head_h * column_blocks,
+                                 0);
+  scratch->block_planes.assign(static_cast<size_t>(frame.h) * column_blocks, 0);
+  scratch->block_planes_done.assign(static_cast<size_t>(frame.h) * column_blocks, 0);
+  scratch->row_sums.resize(static_cast<size_t>(padded_outputs_) * w);
+  scratch->nonzero.resize(in_channels_);
+  scratch->x_index.resize(2 * w);
+  scratch->x_weight.resize(2 * w);
   for (int c = 0; c < w; ++c) {
-    const Tap t = SourceTap(c, head_w, w);
-    x_index_[2 * c] = t.i0;
-    x_index_[2 * c + 1] = t.i1;
-    x_weight_[2 * c] = t.l0;
-    x_weight_[2 * c + 1] = t.l1;
+    const Tap t = SourceTap(c, frame.head_w, w);
+    scratch->x_index[2 * c] = t.i0;
+    scratch->x_index[2 * c + 1] = t.i1;
+    scratch->x_weight[2 * c] = t.l0;
+    scratch->x_weight[2 * c + 1] = t.l1;
   }
-  for (long row = 0; row < static_cast<long>(T) * head_h; ++row) {
-    const float* src = head + row * head_w;
-    float* dst = head_rows_.data() + row * w;
-    for (int c = 0; c < w; ++c) {
-      dst[c] =
-          x_weight_[2 * c] * src[x_index_[2 * c]] + x_weight_[2 * c + 1] * src[x_index_[2 * c + 1]];
+}
+
+// head_rows[o, r, c] = l0 h[o, r, i0] + l1 h[o, r, i1] for the head rows r the region's rows read.
+__attribute__((target("avx2,fma"))) void UNetTail::HeadRows(const Frame& frame,
+                                                            const Region& region,
+                                                            Scratch* scratch) const {
+  const int w = frame.w, head_h = frame.head_h;
+  const int column_blocks = (w + kLanes - 1) / kLanes;
+  const int r_first = SourceTap(region.y_begin, head_h, frame.h).i0;
+  const int r_last = SourceTap(region.y_end - 1, head_h, frame.h).i1;
+  const int* x_index = scratch->x_index.data();
+  const float* x_weight = scratch->x_weight.data();
+  for (int o = region.o_begin; o < region.o_end; ++o) {
+    for (int r = r_first; r <= r_last; ++r) {
+      const long row = static_cast<long>(o) * head_h + r;
+      const float* src = frame.head + row * frame.head_w;
+      float* dst = scratch->head_rows.data() + row * w;
+      uint8_t* done = scratch->head_rows_done.data() + row * column_blocks;
+      for (int b = region.x_begin / kLanes; b * kLanes < region.x_end; ++b) {
+        if (done[b]) continue;
+        done[b] = 1;
+        for (int c = b * kLanes; c < std::min((b + 1) * kLanes, w); ++c) {
+          dst[c] =
+              x_weight[2 * c] * src[x_index[2 * c]] + x_weight[2 * c + 1] * src[x_index[2 * c + 1]];
+        }
+      }
     }
   }
+}
+
+// Which input planes are nonzero in block b of row y.
+__attribute__((target("avx2,fma"))) void UNetTail::BlockPlanes(const Frame& frame, int y, int b,
+                                                               Scratch* scratch) const {
+  const int column_blocks = (frame.w + kLanes - 1) / kLanes;
+  const size_t at = static_cast<size_t>(y) * column_blocks + b;
+  if (scratch->block_planes_done[at]) return;
+  scratch->block_planes_done[at] = 1;
+  uint64_t mask = 0;
+  if (has_skip_) {
+    const long cells = static_cast<long>(frame.h) * frame.w;
+    const float* xb = frame.x + static_cast<long>(y) * frame.w + b * kLanes;
+    for (int c = 0; c < in_channels_; ++c) {
+      if (!AllZero(_mm256_loadu_ps(xb + c * cells))) mask |= uint64_t{1} << c;
+    }
+  }
+  scratch->block_planes[at] = mask;
+}
+
+__attribute__((target("avx2,fma"))) void UNetTail::RunRegion(const Frame& frame,
+                                                             const Region& region, Scratch* scratch,
+                                                             float* out) const {
+  const int h = frame.h, w = frame.w, head_h = frame.head_h;
+  if (region.o_begin < 0 || region.o_end > out_channels_ || region.o_begin >= region.o_end ||
+      region.y_begin < 0 || region.y_end > h || region.y_begin >= region.y_end ||
+      region.x_begin < 0 || region.x_end > w || region.x_begin >= region.x_end ||
+      region.x_begin % kLanes != 0 || (region.x_end % kLanes != 0 && region.x_end != w)) {
+    throw std::invalid_argument(
+        "UNetTail::RunRegion: region slices [" + std::to_string(region.o_begin) + ", " +
+        std::to_string(region.o_end) + "), rows [" + std::to_string(region.y_begin) + ", " +
+        std::to_string(region.y_end) + "), columns [" + std::to_string(region.x_begin) + ", " +
+        std::to_string(region.x_end) + ") is not an aligned box of the " +
+        std::to_string(out_channels_) + " x " + std::to_string(h) + " x " + std::to_string(w) +
+        " output");
+  }
+  const long cells = static_cast<long>(h) * w;
+  const float* x = frame.x;
+  HeadRows(frame, region, scratch);
   const float logit_floor = Logit(0.0f, cv_eps_);
   const __m256 floor_v = _mm256_set1_ps(logit_floor);
   const __m256 eps_v = _mm256_set1_ps(cv_eps_);
   const __m256 one_minus_eps_v = _mm256_set1_ps(1.0f - cv_eps_);
   const __m256 one = _mm256_set1_ps(1.0f);
-  const int blocks = w / kLanes;
-  row_sums_.resize(static_cast<size_t>(padded_outputs_) * w);
-  block_planes_.resize(blocks);
-  for (int y = 0; y < h; ++y) {
+  const int column_blocks = (w + kLanes - 1) / kLanes;
+  const int b_first = region.x_begin / kLanes;
+  const int b_end = std::min(region.x_end / kLanes, w / kLanes);  // full blocks only
+  const int ob_first = region.o_begin / kBlock * kBlock;
+  const int ob_end = std::min((region.o_end + kBlock - 1) / kBlock * kBlock, padded_outputs_);
+  float* row_sums = scratch->row_sums.data();
+  int* nonzero = scratch->nonzero.data();
+  for (int y = region.y_begin; y < region.y_end; ++y) {
     const long row = static_cast<long>(y) * w;
-    // 1. Which input planes are nonzero in each block of the row (one contiguous pass per plane).
-    std::fill(block_planes_.begin(), block_planes_.end(), 0);
-    if (has_skip_) {
-      for (int c = 0; c < in_channels_; ++c) {
-        const float* xc = x + c * cells + row;
-        for (int b = 0; b < blocks; ++b) {
-          if (!AllZero(_mm256_loadu_ps(xc + b * kLanes))) block_planes_[b] |= uint64_t{1} << c;
-        }
-      }
-    }
-    // 2. The skip's sums of each block over its nonzero planes, into the row buffer.
-    for (int b = 0; b < blocks; ++b) {
+    // The skip's sums of each block over its nonzero planes, into the row buffer.
+    for (int b = b_first; b < b_end; ++b) {
+      BlockPlanes(frame, y, b, scratch);
       int num_nonzero = 0;
-      for (uint64_t m = block_planes_[b]; m != 0; m &= m - 1) {
-        nonzero_[num_nonzero++] = __builtin_ctzll(m);
+      for (uint64_t m = scratch->block_planes[static_cast<size_t>(y) * column_blocks + b]; m != 0;
+           m &= m - 1) {
+        nonzero[num_nonzero++] = __builtin_ctzll(m);
       }
-      for (int ob = 0; ob < padded_outputs_; ob += kBlock) {
+      for (int ob = ob_first; ob < ob_end; ob += kBlock) {
         __m256 acc[kBlock];
         for (int j = 0; j < kBlock; ++j) acc[j] = _mm256_setzero_ps();
-        SkipBlock(x + row + b * kLanes, cells, nonzero_.data(), num_nonzero,
-                  weight_by_input_.data() + ob, padded_outputs_, acc);
+        SkipBlock(x + row + b * kLanes, cells, nonzero, num_nonzero, weight_by_input_.data() + ob,
+                  padded_outputs_, acc);
         for (int j = 0; j < kBlock; ++j) {
-          _mm256_storeu_ps(row_sums_.data() + (ob + j) * w + b * kLanes, acc[j]);
+          _mm256_storeu_ps(row_sums + (ob + j) * w + b * kLanes, acc[j]);
         }
       }
     }
-    // 3. Per slice along the row: + bias + up(h) + logit_eps(p_cv), sigmoid, store.
+    // Per slice along the row: + bias + up(h) + logit_eps(p_cv), sigmoid, store.
     const Tap ty = SourceTap(y, head_h, h);
     const __m256 l0y = _mm256_set1_ps(ty.l0), l1y = _mm256_set1_ps(ty.l1);
-    for (int o = 0; o < T; ++o) {
-      const float* r0 = head_rows_.data() + (static_cast<long>(o) * head_h + ty.i0) * w;
-      const float* r1 = head_rows_.data() + (static_cast<long>(o) * head_h + ty.i1) * w;
-      const float* sums = row_sums_.data() + o * w;
+    for (int o = region.o_begin; o < region.o_end; ++o) {
+      const float* r0 = scratch->head_rows.data() + (static_cast<long>(o) * head_h + ty.i0) * w;
+      const float* r1 = scratch->head_rows.data() + (static_cast<long>(o) * head_h + ty.i1) * w;
+      const float* sums = row_sums + o * w;
       const float* q_row = cv_channel_ >= 0 ? x + (cv_channel_ + o) * cells + row : nullptr;
       float* out_row = out + o * cells + row;
       const __m256 bias = _mm256_set1_ps(bias_[o]);
-      for (int b = 0; b < blocks; ++b) {
+      for (int b = b_first; b < b_end; ++b) {
         const int col = b * kLanes;
         const __m256 up = _mm256_fmadd_ps(l0y, _mm256_loadu_ps(r0 + col),
                                           _mm256_mul_ps(l1y, _mm256_loadu_ps(r1 + col)));
@@ -245,7 +310,8 @@ __attribute__((target("avx2,fma"))) void UNetTail::Run(const float* head, int he
         const __m256 e = Exp8(_mm256_sub_ps(_mm256_setzero_ps(), v));
         _mm256_storeu_ps(out_row + col, _mm256_div_ps(one, _mm256_add_ps(one, e)));
       }
-      for (int col = blocks * kLanes; col < w; ++col) {  // cells past the last full block
+      // Cells past the last full block of the row.
+      for (int col = std::max(b_end * kLanes, region.x_begin); col < region.x_end; ++col) {
         float v = bias_[o] + ty.l0 * r0[col] + ty.l1 * r1[col];
         if (has_skip_) {
           for (int c = 0; c < in_channels_; ++c) {

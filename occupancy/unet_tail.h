@@ -13,6 +13,11 @@
 // full-resolution temporaries of T H W floats. Blocks of 8 cells whose input plane is all zero are
 // skipped in the skip's sum (exact: they add 0), and a p_cv block at or below eps takes the
 // constant logit_eps(eps); the BEV planes are mostly empty, so this is where the time goes.
+//
+// RunRegion computes the same values for a box of slices and cells only (a deferred cost volume's
+// block, occupancy/cost_volume.h), each value by the same operations as Run: the values of a cell
+// do not depend on the region that computed them. Its Scratch remembers what a frame's earlier
+// regions computed that a later one shares (head rows resized along x, the blocks' plane masks).
 #pragma once
 
 #include <cstdint>
@@ -27,8 +32,37 @@ class UNetTail {
   UNetTail(int out_channels, int in_channels, const std::vector<float>& skip_weight,
            const std::vector<float>& skip_bias, int cv_channel, float cv_eps);
 
-  // head [T, head_h, head_w], x [C, h, w] and out [T, h, w], all contiguous floats.
+  // One frame's inputs: head [T, head_h, head_w] and x [C, h, w], contiguous floats.
+  struct Frame {
+    const float* head;
+    int head_h, head_w;
+    const float* x;
+    int h, w;
+  };
+  // Per-frame state of RunRegion: create one per frame (Run makes its own).
+  struct Scratch {
+    std::vector<float> head_rows;         // [T, head_h, w]: h resized along x only
+    std::vector<uint8_t> head_rows_done;  // [T, head_h, column blocks]
+    std::vector<uint64_t> block_planes;   // [h, column blocks]: bit c set if plane c is nonzero
+    std::vector<uint8_t> block_planes_done;
+    std::vector<float> row_sums;  // [padded outputs, w]: the skip's sums of one row
+    std::vector<int> nonzero;     // the set bits of one block's mask
+    std::vector<int> x_index;     // [w, 2]: the two head columns of each output column
+    std::vector<float> x_weight;  // [w, 2]: their weights
+  };
+  // A box of the output: slices [o_begin, o_end), rows [y_begin, y_end), columns
+  // [x_begin, x_end); x_begin a multiple of 8, x_end a multiple of 8 or w.
+  struct Region {
+    int o_begin, o_end, y_begin, y_end, x_begin, x_end;
+  };
+
+  // out [T, h, w] for the whole frame.
   void Run(const float* head, int head_h, int head_w, const float* x, int h, int w, float* out);
+  // Readies `scratch` for the regions of `frame` (nothing computed yet).
+  void InitScratch(const Frame& frame, Scratch* scratch) const;
+  // The region's values of out [T, h, w], nothing else written; `scratch` readied for the frame.
+  // Throws std::invalid_argument on a region outside the frame or misaligned columns.
+  void RunRegion(const Frame& frame, const Region& region, Scratch* scratch, float* out) const;
 
   // Whether this CPU runs the fused kernel (AVX2 and FMA) for in_channels input planes (<= 64).
   static bool Supported(int in_channels);
@@ -38,14 +72,11 @@ class UNetTail {
   bool has_skip_;
   int cv_channel_;
   float cv_eps_;
+  void HeadRows(const Frame& frame, const Region& region, Scratch* scratch) const;
+  void BlockPlanes(const Frame& frame, int y, int b, Scratch* scratch) const;
   std::vector<float> weight_by_input_;  // [C, padded_outputs_]: W transposed, zero-padded
   std::vector<float> bias_;             // [T]
-  std::vector<float> head_rows_;        // [T, head_h, w]: h resized along x only
-  std::vector<int> x_index_;            // [w, 2]: the two head columns of each output column
-  std::vector<float> x_weight_;         // [w, 2]: their weights
-  std::vector<float> row_sums_;         // [padded_outputs_, w]: the skip's sums of one row
-  std::vector<uint64_t> block_planes_;  // per block of the row: bit c set if plane c is nonzero
-  std::vector<int> nonzero_;            // the set bits of one block's mask
+  Scratch scratch_;                     // Run's
 };
 
 }  // namespace g2dp

@@ -148,14 +148,14 @@ GridEnergy::PoseSlices GridEnergy::SlicesAt(double tau) const {
   const CostVolume& volume = *cost_volume_;
   PoseSlices slices;
   if (tau <= 1.0) {
-    slices.slice0 = volume.slice(1);
+    slices.slice0 = volume.prepared_slice(1);
   } else if (tau >= volume.num_slices()) {
-    slices.slice0 = volume.slice(volume.num_slices());
+    slices.slice0 = volume.prepared_slice(volume.num_slices());
   } else {
     const int t0 = static_cast<int>(tau);
-    slices.slice0 = volume.slice(t0);
+    slices.slice0 = volume.prepared_slice(t0);
     slices.w = tau - t0;
-    if (slices.w != 0.0) slices.slice1 = volume.slice(t0 + 1);
+    if (slices.w != 0.0) slices.slice1 = volume.prepared_slice(t0 + 1);
   }
   return slices;
 }
@@ -248,11 +248,24 @@ double GridEnergy::PoseCost(double tau, const Pose2& pose, double* grad_row) con
   // margin absorbs rounding between the corner and interior coordinates.
   constexpr double kMargin = 1e-6;
   bool interior = true;
+  double lo_x = fx0, hi_x = fx0, lo_y = fy0, hi_y = fy0;
   for (const int i : corners_) {
     const double x = fx0 + (c * cell_u_[i] - s * cell_v_[i]);
     const double y = fy0 + (s * cell_u_[i] + c * cell_v_[i]);
     interior = interior && x >= kMargin && x <= spec.size_x - 1 - kMargin && y >= kMargin &&
                y <= spec.size_y - 1 - kMargin;
+    lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x);
+    lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+  }
+  // A deferred volume computes the blocks the footprint's bilinear stencils read (a cell of
+  // slack on each side for rounding); the corners bound the lattice.
+  if (cost_volume_->deferred() && std::isfinite(tau) && hi_x >= -2.0 && lo_x <= spec.size_x + 1 &&
+      hi_y >= -2.0 && lo_y <= spec.size_y + 1) {
+    const int t0 =
+        static_cast<int>(std::clamp(std::floor(tau), 1.0, 1.0 * cost_volume_->num_slices()));
+    cost_volume_->Prepare(
+        t0, t0 + 1, static_cast<int>(std::floor(lo_x)) - 1, static_cast<int>(std::floor(hi_x)) + 2,
+        static_cast<int>(std::floor(lo_y)) - 1, static_cast<int>(std::floor(hi_y)) + 2);
   }
   const PoseSlices slices = SlicesAt(tau);
   const bool blend = slices.slice1 != nullptr;

@@ -221,6 +221,62 @@ TEST(GridEnergyTest, ReframedVolumeEqualsReferenceAndFiniteDifferences) {
   }
 }
 
+// A deferred volume's source copying the values of a computed one, block by block.
+class CopySource : public DeferredSlices {
+ public:
+  explicit CopySource(std::shared_ptr<const CostVolume> from) : from_(std::move(from)) {}
+  void Compute(const CellBlock& b, float* data) override {
+    const GridSpec& g = from_->spec();
+    for (int tau = b.tau_begin; tau < b.tau_end; ++tau) {
+      for (int j = b.j_begin; j < b.j_end; ++j) {
+        for (int i = b.i_begin; i < b.i_end; ++i) {
+          data[(tau - 1) * g.cells() + j * g.size_x + i] = from_->At(tau, i, j);
+        }
+      }
+    }
+  }
+
+ private:
+  std::shared_ptr<const CostVolume> from_;
+};
+
+// The energy on a deferred volume (in its own frame and reframed) equals the energy on the
+// computed one bit for bit, value and gradient, for trajectories inside, across and outside the
+// grid, after computing only the blocks their footprints read.
+TEST(GridEnergyTest, DeferredVolumeGivesTheComputedVolumesEnergyFromTheBlocksRead) {
+  const auto computed = testing::MakeVolume(30, [](int tau, double x, double y) {
+    return 0.5 + 0.3 * std::sin(0.35 * x + 0.05 * tau) * std::cos(0.3 * y) + 0.002 * x;
+  });
+  const int all_blocks = 25 * 25 * 4;  // 400 x 400 cells in blocks of 16, 30 slices in 4 groups
+  for (const bool reframe : {false, true}) {
+    auto deferred = std::make_shared<CostVolume>(computed->spec(), 30, 0.1);
+    deferred->Defer(std::make_shared<CopySource>(computed));
+    std::shared_ptr<const CostVolume> a = computed, b = deferred;
+    if (reframe) {
+      a = computed->Reframed(Pose2{2.3, -1.1, 0.35}, 0.25);
+      b = deferred->Reframed(Pose2{2.3, -1.1, 0.35}, 0.25);
+    }
+    GridEnergy on_computed(a, VehicleParameters{}, GridEnergy::Options{});
+    GridEnergy on_deferred(b, VehicleParameters{}, GridEnergy::Options{});
+    for (int trial = 0; trial < 8; ++trial) {
+      Trajectory x = testing::RandomTrajectory(90 + trial);
+      if (trial >= 6) {  // across the grid's edge, and outside it
+        for (Pose2& p : x.poses) p.x += trial == 6 ? 45.0 : 80.0;
+      }
+      double va = 0.0, vb = 0.0;
+      TrajectoryGradient ga, gb;
+      ASSERT_EQ(on_computed.Evaluate(x, &va, &ga), on_deferred.Evaluate(x, &vb, &gb));
+      EXPECT_EQ(va, vb) << reframe << " " << trial;
+      ASSERT_EQ(ga.rows(), gb.rows());
+      for (int k = 0; k < x.size(); ++k) {
+        for (int c = 0; c < 3; ++c) EXPECT_EQ(ga(k, c), gb(k, c)) << k << " " << c;
+      }
+    }
+    EXPECT_GT(deferred->computed_blocks(), 0);
+    EXPECT_LT(deferred->computed_blocks(), all_blocks / 4) << reframe;
+  }
+}
+
 // How far from an agent the gradient reaches, at the shipped grid (0.5 m cells, lattice at the
 // resolution, top-10): an occupied half-plane y > 3 m (binary, as oracle occupancy), the ego
 // (2 m wide) beside it with a gap g between its left side and the first occupied cell's edge.

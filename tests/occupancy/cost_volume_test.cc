@@ -308,5 +308,106 @@ TEST(CostVolumeReuseTest, CopiesOwnTheirSlicesAndViewsShareThem) {
   EXPECT_FALSE(v.SharesData());
 }
 
+// A deferred source of a known field, psi = 0.01 tau + 0.001 i + 0.0001 j, counting its blocks.
+class FieldSource : public DeferredSlices {
+ public:
+  explicit FieldSource(const GridSpec& g) : g_(g) {}
+  static float Value(int tau, int i, int j) { return 0.01f * tau + 0.001f * i + 0.0001f * j; }
+  void Compute(const CellBlock& b, float* data) override {
+    blocks.push_back(b);
+    for (int tau = b.tau_begin; tau < b.tau_end; ++tau) {
+      for (int j = b.j_begin; j < b.j_end; ++j) {
+        for (int i = b.i_begin; i < b.i_end; ++i) {
+          data[(tau - 1) * g_.cells() + j * g_.size_x + i] = Value(tau, i, j);
+        }
+      }
+    }
+  }
+  std::vector<CellBlock> blocks;
+
+ private:
+  GridSpec g_;
+};
+
+GridSpec DeferredGrid() {  // 3 x 2 blocks of 16 cells, the last ones partial
+  GridSpec g;
+  g.size_x = 40;
+  g.size_y = 20;
+  g.resolution = 0.5;
+  g.origin_x = -10.0;
+  g.origin_y = -5.0;
+  return g;
+}
+
+TEST(CostVolumeDeferredTest, AQueryComputesOnlyItsBlocksAndReadsTheField) {
+  const GridSpec g = DeferredGrid();
+  CostVolume v(g, 10, 0.1);  // two slice groups: 1-8, 9-10
+  auto source = std::make_shared<FieldSource>(g);
+  v.Defer(source);
+  EXPECT_TRUE(v.deferred());
+  // Cell (3, 2) at slice 4: block (0, 0) of group 0 only.
+  const CostSample s = v.Query(4.0, g.CellCenterX(3), g.CellCenterY(2));
+  EXPECT_FLOAT_EQ(s.value, FieldSource::Value(4, 3, 2));
+  EXPECT_NEAR(s.d_dx, 0.001 / g.resolution, 1e-6);
+  ASSERT_EQ(source->blocks.size(), 1u);
+  EXPECT_EQ(v.computed_blocks(), 1);
+  const CellBlock& b = source->blocks[0];
+  EXPECT_EQ(b.tau_begin, 1);
+  EXPECT_EQ(b.tau_end, 9);
+  EXPECT_EQ(b.i_end, 16);
+  EXPECT_EQ(b.j_end, 16);
+  // Between slices 8 and 9 at the last column: the partial blocks of both groups.
+  v.Query(8.5, g.CellCenterX(38) + 0.1, g.CellCenterY(17));
+  ASSERT_EQ(source->blocks.size(), 3u);
+  EXPECT_EQ(source->blocks[1].i_begin, 32);
+  EXPECT_EQ(source->blocks[1].i_end, 40);
+  EXPECT_EQ(source->blocks[1].j_end, 20);
+  EXPECT_EQ(source->blocks[2].tau_begin, 9);
+  EXPECT_EQ(source->blocks[2].tau_end, 11);
+  // Computed blocks are not computed again; Prepare clamps to the grid.
+  v.Query(4.0, g.CellCenterX(3), g.CellCenterY(2));
+  v.Prepare(-5, 2, -3, 1, -3, 1);
+  EXPECT_EQ(source->blocks.size(), 3u);
+  v.Prepare(1, 1, 20, 20, 0, 0);
+  EXPECT_EQ(source->blocks.size(), 4u);
+  // slice() computes the rest: 3 x 2 blocks x 2 groups in all.
+  EXPECT_FLOAT_EQ(v.slice(10)[19 * g.size_x + 39], FieldSource::Value(10, 39, 19));
+  EXPECT_EQ(source->blocks.size(), 12u);
+  EXPECT_FALSE(v.deferred());
+  for (int tau = 1; tau <= 10; ++tau) {
+    for (int j = 0; j < g.size_y; ++j) {
+      for (int i = 0; i < g.size_x; ++i) ASSERT_EQ(v.At(tau, i, j), FieldSource::Value(tau, i, j));
+    }
+  }
+}
+
+TEST(CostVolumeDeferredTest, ViewsShareTheSourceCopiesComputeAndNullDrops) {
+  const GridSpec g = DeferredGrid();
+  CostVolume v(g, 10, 0.1);
+  auto source = std::make_shared<FieldSource>(g);
+  v.Defer(source);
+  const auto view = v.Reframed(Pose2{1.0, 0.0, 0.0}, 0.2);
+  EXPECT_TRUE(view->deferred());
+  // The view reads (tau 2 + 2, x + 1) of the data: computed once, for both.
+  const CostSample s = view->Query(2.0, g.CellCenterX(3) - 1.0, g.CellCenterY(2));
+  EXPECT_FLOAT_EQ(s.value, FieldSource::Value(4, 3, 2));
+  EXPECT_EQ(v.computed_blocks(), 1);
+  v.Query(4.0, g.CellCenterX(3), g.CellCenterY(2));
+  EXPECT_EQ(source->blocks.size(), 1u);
+  // A copy owns computed values and no source.
+  const CostVolume copy = v;
+  EXPECT_FALSE(copy.deferred());
+  EXPECT_EQ(source->blocks.size(), 12u);
+  EXPECT_EQ(copy.At(10, 39, 19), FieldSource::Value(10, 39, 19));
+  // Defer(nullptr) leaves the values as they are and computes nothing more.
+  CostVolume w(g, 10, 0.1);
+  auto other = std::make_shared<FieldSource>(g);
+  w.Defer(other);
+  w.Defer(nullptr);
+  EXPECT_FALSE(w.deferred());
+  EXPECT_EQ(w.At(1, 0, 0), 0.0f);
+  EXPECT_TRUE(other->blocks.empty());
+}
+
 }  // namespace
 }  // namespace g2dp

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <random>
 #include <vector>
 
@@ -81,6 +82,51 @@ TEST(GridPainterTest, PolygonOutsideOrDegenerateFillsNothing) {
   painter.FillPixelPolygon(image, {{10, 10.5}, {20, 10.5}, {30, 10.5}}, 1.0f);  // no area
   painter.FillPixelPolygon(image, {{10, 10}, {20, 20}}, 1.0f);                  // two vertices
   EXPECT_EQ(cv::countNonZero(image), 0);
+}
+
+// Lines leave out the segments too far outside the grid to paint a cell: the cells equal those of
+// drawing every segment with OpenCV, for random polylines that wander in and out of the grid at
+// thicknesses of 1 to 9 cells, a rotated ego and values that differ per segment.
+TEST(GridPainterTest, LinesEqualOpenCvsDrawingOfEverySegmentCellForCell) {
+  GridSpec grid;
+  grid.size_x = 60;
+  grid.size_y = 50;
+  grid.resolution = 0.5;
+  grid.origin_x = -10.0;
+  grid.origin_y = -12.5;
+  const Pose2 ego{3.0, -2.0, 0.7};
+  GridPainter painter(grid, ego, 3);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coordinate(-60.0, 60.0);
+  std::uniform_real_distribution<double> step(-6.0, 6.0);
+  std::uniform_int_distribution<int> length(2, 60);
+  std::uniform_real_distribution<double> thickness(0.3, 4.5);
+  int painted = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<Vec2> line(length(rng));
+    line[0] = Vec2(coordinate(rng), coordinate(rng));
+    for (size_t k = 1; k < line.size(); ++k) line[k] = line[k - 1] + Vec2(step(rng), step(rng));
+    const double width = thickness(rng);
+    const int pixels = std::max(1, static_cast<int>(std::lround(width / grid.resolution)));
+    std::vector<cv::Point> fixed;
+    for (const Vec2& p : line) fixed.push_back(painter.ToFixed(p));
+    cv::Mat expected(grid.size_y, grid.size_x, CV_32F, cv::Scalar(0.0));
+    cv::Mat actual = expected.clone();
+    const cv::Point* pts = fixed.data();
+    const int n = static_cast<int>(fixed.size());
+    cv::polylines(expected, &pts, &n, 1, false, cv::Scalar(1.0), pixels, cv::LINE_8, 3);
+    painter.DrawPolyline(actual, line, 1.0, width);
+    ASSERT_EQ(cv::countNonZero(expected != actual), 0) << "polyline, trial " << trial;
+    painted += cv::countNonZero(expected);
+    expected.setTo(0.0);
+    actual.setTo(0.0);
+    for (size_t k = 0; k + 1 < line.size(); ++k) {
+      cv::line(expected, fixed[k], fixed[k + 1], cv::Scalar(k + 1.0), pixels, cv::LINE_8, 3);
+      painter.DrawSegment(actual, line[k], line[k + 1], k + 1.0, width);
+    }
+    ASSERT_EQ(cv::countNonZero(expected != actual), 0) << "segments, trial " << trial;
+  }
+  EXPECT_GT(painted, 5000);  // the lines crossed the grid
 }
 
 }  // namespace

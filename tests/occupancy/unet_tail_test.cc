@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+#include <random>
 #include <tuple>
 #include <vector>
 
@@ -93,6 +96,95 @@ TEST(UNetTailTest, ProbabilitiesAreSigmoidOfForward) {
   for (int64_t i = 0; i < p_cv.numel(); i += 37) {
     EXPECT_NEAR(out[i], p_cv[i].item<float>(), 1e-6) << "at " << i;
   }
+}
+
+// Random tail weights and a frame: head [T, ceil(h / 2), ceil(w / 2)], x [C, h, w] sparse.
+struct TailFrame {
+  std::vector<float> head, x;
+  UNetTail::Frame frame;
+};
+
+TailFrame RandomFrame(int slices, int planes, int h, int w, uint64_t seed) {
+  TailFrame f;
+  const torch::Tensor x = SparseInput(planes, h, w, seed).contiguous();
+  f.x.assign(x.data_ptr<float>(), x.data_ptr<float>() + x.numel());
+  const int hh = (h + 1) / 2, hw = (w + 1) / 2;
+  const torch::Tensor head = torch::randn({slices, hh, hw}) * 3.0;
+  f.head.assign(head.data_ptr<float>(), head.data_ptr<float>() + head.numel());
+  f.frame = {f.head.data(), hh, hw, f.x.data(), h, w};
+  return f;
+}
+
+// Regions computed in any order and any tiling give Run's values bit for bit, and write nothing
+// outside themselves.
+TEST(UNetTailTest, RegionsInAnyOrderEqualTheWholeFrameBitForBit) {
+  if (!UNetTail::Supported(22)) GTEST_SKIP() << "no AVX2/FMA: the fused stage does not run";
+  constexpr int kSlices = 10, kPlanes = 22, kH = 37, kW = 51;
+  torch::manual_seed(4);
+  const torch::Tensor weight = torch::randn({kSlices, kPlanes}) * 0.3;
+  const torch::Tensor bias = torch::randn({kSlices});
+  UNetTail tail(
+      kSlices, kPlanes,
+      std::vector<float>(weight.data_ptr<float>(), weight.data_ptr<float>() + weight.numel()),
+      std::vector<float>(bias.data_ptr<float>(), bias.data_ptr<float>() + bias.numel()),
+      kPlanes - kSlices, 1e-3f);
+  const TailFrame f = RandomFrame(kSlices, kPlanes, kH, kW, 21);
+  std::vector<float> whole(kSlices * kH * kW);
+  tail.Run(f.head.data(), f.frame.head_h, f.frame.head_w, f.x.data(), kH, kW, whole.data());
+
+  for (const int tile : {8, 16, 24}) {
+    std::vector<UNetTail::Region> regions;
+    for (int o = 0; o < kSlices; o += 8) {
+      for (int y = 0; y < kH; y += tile) {
+        for (int x = 0; x < kW; x += tile) {
+          regions.push_back(
+              {o, std::min(o + 8, kSlices), y, std::min(y + tile, kH), x, std::min(x + tile, kW)});
+        }
+      }
+    }
+    std::mt19937 rng(tile);
+    std::shuffle(regions.begin(), regions.end(), rng);
+    const float kUnwritten = -7.0f;
+    std::vector<float> pieces(whole.size(), kUnwritten);
+    UNetTail::Scratch scratch;
+    tail.InitScratch(f.frame, &scratch);
+    for (size_t r = 0; r < regions.size(); ++r) {
+      tail.RunRegion(f.frame, regions[r], &scratch, pieces.data());
+      if (r == 0) {  // only the first region is written
+        const UNetTail::Region& g = regions[0];
+        for (int o = 0; o < kSlices; ++o) {
+          for (int y = 0; y < kH; ++y) {
+            for (int x = 0; x < kW; ++x) {
+              const bool inside = o >= g.o_begin && o < g.o_end && y >= g.y_begin && y < g.y_end &&
+                                  x >= g.x_begin && x < g.x_end;
+              const float v = pieces[(o * kH + y) * kW + x];
+              ASSERT_EQ(v != kUnwritten, inside) << o << " " << y << " " << x;
+            }
+          }
+        }
+      }
+    }
+    ASSERT_EQ(std::memcmp(pieces.data(), whole.data(), whole.size() * sizeof(float)), 0)
+        << "tile " << tile;
+  }
+}
+
+TEST(UNetTailTest, RegionsOutsideTheFrameOrMisalignedAreRejected) {
+  if (!UNetTail::Supported(12)) GTEST_SKIP() << "no AVX2/FMA: the fused stage does not run";
+  UNetTail tail(10, 12, {}, {}, -1, 1e-3f);
+  const TailFrame f = RandomFrame(10, 12, 20, 30, 3);
+  UNetTail::Scratch scratch;
+  tail.InitScratch(f.frame, &scratch);
+  std::vector<float> out(10 * 20 * 30);
+  EXPECT_NO_THROW(tail.RunRegion(f.frame, {0, 10, 0, 20, 24, 30}, &scratch, out.data()));
+  EXPECT_THROW(tail.RunRegion(f.frame, {0, 10, 0, 20, 4, 16}, &scratch, out.data()),
+               std::invalid_argument);  // starts inside a block of 8 columns
+  EXPECT_THROW(tail.RunRegion(f.frame, {0, 10, 0, 20, 0, 12}, &scratch, out.data()),
+               std::invalid_argument);  // ends inside one
+  EXPECT_THROW(tail.RunRegion(f.frame, {0, 11, 0, 20, 0, 8}, &scratch, out.data()),
+               std::invalid_argument);  // an eleventh slice
+  EXPECT_THROW(tail.RunRegion(f.frame, {0, 10, 5, 5, 0, 8}, &scratch, out.data()),
+               std::invalid_argument);  // empty
 }
 
 TEST(UNetTailTest, RejectsMismatchedShapes) {

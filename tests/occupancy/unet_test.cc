@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "occupancy/constant_velocity_predictor.h"
+#include "occupancy/cost_volume_builder.h"
 #include "occupancy/log_input.h"
 #include "occupancy/occupancy_predictor.h"
 #include "occupancy/occupancy_training.h"
@@ -240,6 +243,83 @@ TEST(UNetTest, CvPriorTrainingImprovesOnThePrior) {
   EXPECT_LT(r.last_train_loss, r.first_train_loss) << log.str();
   EXPECT_LT(r.last_val_loss, r.first_train_loss) << log.str();
   fs::remove_all(config.train.output);
+}
+
+// A `unet` predictor's deferred prediction, computed block by block in any order, equals its full
+// prediction bit for bit, and stays valid after the predictor's next predictions; a cost volume
+// built with `deferred` equals one built at once, cell for cell, after computing only the blocks
+// read. The model has the shipped checkpoint's kind (input skip, cv_prior), random weights and a
+// grid that 16-cell blocks do not tile.
+TEST(UNetTest, DeferredPredictionEqualsTheFullOneBitForBit) {
+  if (!UNetTail::Supported(28 + 10)) GTEST_SKIP() << "no AVX2/FMA: no deferred prediction";
+  OccupancyTrainConfig config;
+  config.model = SmallModel();  // 48 x 40 cells, 10 slices
+  config.model.unet.cv_prior = true;
+  config.model.unet.input_skip = true;
+  const OccupancyModelConfig& m = config.model;
+  UNet net(UNetInputChannels(m.raster, m.unet, m.num_slices), m.num_slices, m.unet);
+  {
+    torch::NoGradGuard no_grad;
+    torch::manual_seed(8);
+    for (auto& p : net->parameters()) p.copy_(torch::randn_like(p) * 0.1);
+  }
+  const fs::path dir = fs::temp_directory_path() / "g2dp_occ_deferred_test";
+  fs::create_directories(dir);
+  std::ofstream(dir / "config.yaml") << YAML::Dump(WriteOptions(config)) << "\n";
+  torch::save(net, (dir / "model.pt").string());
+  OccupancyPredictorRegistry registry("occupancy predictor");
+  RegisterBuiltinOccupancyPredictors(registry);
+  const ConfigNode node = ConfigNode::FromString("checkpoint: " + dir.string());
+  auto unet = registry.Create("unet", node);
+  const std::vector<Scenario> scenarios = TrafficScenarios(1);
+  const PlannerInput input = LogPlannerInput(scenarios[0], 30);
+  const PlannerInput later = LogPlannerInput(scenarios[0], 40);
+
+  std::vector<float> full, other;
+  unet->Predict(input, &full);
+  std::unique_ptr<DeferredOccupancy> deferred = unet->PredictDeferred(input);
+  ASSERT_NE(deferred, nullptr);
+  unet->Predict(later, &other);  // the next frames' predictions leave it as it was
+  std::unique_ptr<DeferredOccupancy> next = unet->PredictDeferred(later);
+  const GridSpec& g = unet->grid();
+  std::vector<CellBlock> blocks;
+  for (int tau = 1; tau <= m.num_slices; tau += 8) {
+    for (int j = 0; j < g.size_y; j += 16) {
+      for (int i = 0; i < g.size_x; i += 16) {
+        blocks.push_back({tau, std::min(tau + 8, m.num_slices + 1), i, std::min(i + 16, g.size_x),
+                          j, std::min(j + 16, g.size_y)});
+      }
+    }
+  }
+  std::mt19937 rng(2);
+  std::shuffle(blocks.begin(), blocks.end(), rng);
+  std::vector<float> pieces(full.size(), -1.0f);
+  for (const CellBlock& b : blocks) deferred->Compute(b, pieces.data());
+  ASSERT_EQ(std::memcmp(pieces.data(), full.data(), full.size() * sizeof(float)), 0);
+  std::vector<float> next_pieces(full.size(), -1.0f);
+  for (const CellBlock& b : blocks) next->Compute(b, next_pieces.data());
+  ASSERT_EQ(std::memcmp(next_pieces.data(), other.data(), other.size() * sizeof(float)), 0);
+
+  // Through the cost-volume builder: deferred against at once.
+  auto unet_deferred = registry.Create("unet", node);
+  CostVolumeOptions at_once;
+  at_once.deferred = false;
+  CostVolumeBuilder eager(unet.get(), at_once);
+  CostVolumeBuilder lazy(unet_deferred.get(), CostVolumeOptions{});
+  const auto a = eager.Build(input);
+  const auto b = lazy.Build(input);
+  EXPECT_FALSE(a->deferred());
+  ASSERT_TRUE(b->deferred());
+  const CostSample qa = a->Query(3.0, 2.0, 1.0), qb = b->Query(3.0, 2.0, 1.0);
+  EXPECT_EQ(qa.value, qb.value);
+  EXPECT_EQ(qa.d_dx, qb.d_dx);
+  EXPECT_EQ(b->computed_blocks(), 1);
+  for (int tau = 1; tau <= m.num_slices; ++tau) {
+    ASSERT_EQ(std::memcmp(a->slice(tau), b->slice(tau), g.cells() * sizeof(float)), 0) << tau;
+  }
+  EXPECT_EQ(b->computed_blocks(), 18);  // 3 x 3 blocks (the last partial) x 2 slice groups
+  EXPECT_EQ(lazy.last_occupancy(), eager.last_occupancy());
+  fs::remove_all(dir);
 }
 
 }  // namespace
