@@ -170,9 +170,10 @@ BENCHMARK(BM_GuidanceCostRatio)->Iterations(40)->Unit(benchmark::kMillisecond);
 // `refresh_calls` (the Arg) calls and reusing the prediction in between; the calls walk 30
 // consecutive logged frames (0.1 s apart) of the fixture's scenario, each frame planned by the
 // unguided planner and the grid planner in turn. Counters: mean and median thread-CPU ms per call
-// of both and their ratios (the mean counts the predicting calls in proportion). Second Arg: the
-// U-Net's fused full-resolution stage and sparse stem (occupancy/unet_tail.h, unet_stem.h; 0:
-// LibTorch's operators).
+// of both and their ratios (the mean counts the predicting calls in proportion). Second Arg: 2 the
+// shipped path (the U-Net's fused full-resolution stage and sparse stem, occupancy/unet_tail.h,
+// unet_stem.h, and the deferred volume, cost_volume.deferred), 1 the same with the volume computed
+// at once, 0 LibTorch's operators (at once).
 void BM_GridEndToEnd(benchmark::State& state) {
   PlanFixture& f = SharedPlan();
   UNetImpl::SetFusedTail(state.range(1) != 0);
@@ -181,6 +182,7 @@ void BM_GridEndToEnd(benchmark::State& state) {
   options.occupancy = "unet";
   options.occupancy_options["checkpoint"] = "checkpoints/occupancy_unet";
   options.cost_volume.refresh_calls = static_cast<int>(state.range(0));
+  options.cost_volume.deferred = state.range(1) == 2;
   PlanningContext context(options, ConfigNode());
   const GuidanceBuilder& builder = *f.guidance[1];  // grid
   context.Require(builder.needs(), "grid guidance");
@@ -225,7 +227,7 @@ void BM_GridEndToEnd(benchmark::State& state) {
   UNetImpl::SetSparseStem(true);
 }
 BENCHMARK(BM_GridEndToEnd)
-    ->ArgsProduct({{1, 3, 5, 10}, {1, 0}})
+    ->ArgsProduct({{1, 3, 5, 10}, {2, 1, 0}})
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond);
 

@@ -264,7 +264,8 @@ BENCHMARK(BM_UNetCvPriorPredict)
 // scenario, at the shipped U-Net's grid (200 x 200 at 0.5 m, 30 slices), one LibTorch thread.
 // Arg: 0 BEV rasters, 1 constant-velocity slices, 2 route-progress map, 3 the U-Net predictor
 // (rasters, p_cv slices, network: UNetPredictor::Predict), 4 the whole cost volume (predictor,
-// route map, fusion: CostVolumeBuilder::Build with refresh_calls 1).
+// route map, fusion: CostVolumeBuilder::Build with refresh_calls 1), computed at once (a deferred
+// volume costs what its readers read: guided_planning_bench's BM_GridEndToEnd times that).
 void BM_LoggedFramePart(benchmark::State& state) {
   torch::set_num_threads(1);
   ApplyDefaultBlasThreads();  // one BLAS thread, as in closed loop (OPENBLAS_NUM_THREADS wins)
@@ -289,6 +290,7 @@ void BM_LoggedFramePart(benchmark::State& state) {
   RouteProgressMap route(model.raster.grid, RouteProgressOptions{});
   CostVolumeOptions volume_options;
   volume_options.refresh_calls = 1;
+  volume_options.deferred = false;
   CostVolumeBuilder builder(unet.get(), volume_options);
   std::vector<float> out;
   size_t k = 0;
