@@ -103,12 +103,18 @@ void RefinedPlanner::Reset(const Scenario& scenario) {
   planner_->Reset(scenario);
   if (energies_.context) energies_.context->Reset();
   previous_ = Trajectory{};
+  refines_ = ScenarioRefines{};
 }
 
 Trajectory RefinedPlanner::Plan(const PlannerInput& input, PlannerReport* report) {
   const Trajectory sample = planner_->Plan(input, report);
   RefineResult result = RefineOrFallBack(sample, input);
   last_summary_ = result.summary;
+  const std::string& winner = result.summary.winner_name;
+  ++refines_.calls;
+  refines_.kept_sample += result.summary.returned_input;
+  refines_.from_sample += winner.rfind("sample", 0) == 0 || winner.rfind("candidate", 0) == 0;
+  refines_.emergency_brake += winner.rfind("emergency_brake", 0) == 0;
   if (report) {
     if (!report->summary.empty()) report->summary += "; ";
     report->summary += "refine: " + result.summary.BriefReport();

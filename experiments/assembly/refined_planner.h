@@ -59,6 +59,15 @@ class RefinedPlanner : public Planner {
   const RefineSummary& last_summary() const { return last_summary_; }
   Planner& base() { return *planner_; }
 
+  // What the refiner returned over the calls since Reset: the planner's own trajectory
+  // (RefineSummary::returned_input: pdm's sample won, or an NLP refiner fell back), a pdm
+  // proposal derived from the planner's trajectories (winner named sample..., candidate...,
+  // the raw sample included), or pdm's emergency brake.
+  struct ScenarioRefines {
+    int calls = 0, kept_sample = 0, from_sample = 0, emergency_brake = 0;
+  };
+  const ScenarioRefines& scenario_refines() const { return refines_; }
+
  private:
   // The candidates of the last base Plan call, or null when the planner exposes none.
   const std::vector<Trajectory>* Candidates(const PlannerInput& input);
@@ -71,6 +80,7 @@ class RefinedPlanner : public Planner {
   RefineSummary last_summary_;
   Trajectory previous_;  // what the last Plan call returned; empty after Reset
   std::vector<Trajectory> candidates_;
+  ScenarioRefines refines_;
 };
 
 // The composition root's `--refiner` step: `planner` wrapped in a RefinedPlanner with the refiner

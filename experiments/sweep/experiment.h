@@ -12,7 +12,8 @@
 //   simulator: {}               # SimulatorOptions overrides
 //   diagnostics: false          # closed_loop: the plan-to-plan change, the plans' largest
 //                               # acceleration (evaluation/plan_consistency.h) and the at-fault
-//                               # collisions by type of every variant; true: that and the open-loop
+//                               # collisions by type of every variant, and with a refiner how often
+//                               # it kept the sample (refine_*); true: that and the open-loop
 //                               # diagnostics of every guided-planner variant (experiments/
 //                               # assembly/open_loop_diagnostics.h: a second, unguided sampling
 //                               # and an occupancy prediction per call); to diagnostics.csv

@@ -102,6 +102,19 @@ void AddClosedLoopDiagnostics(const SimulationResult& result, std::map<std::stri
   (*out)["plan_change_1s_p90_m"] = change.p90_m;
 }
 
+// With a refiner, the share of the calls whose output was the planner's own trajectory
+// (refine_kept_sample), came from the planner's trajectories (refine_from_sample: pdm proposals
+// on the sampled paths, the raw sample included) and was pdm's emergency brake
+// (refine_emergency_brake); RefinedPlanner::ScenarioRefines.
+void AddRefineDiagnostics(Planner& planner, std::map<std::string, double>* out) {
+  const auto* refined = dynamic_cast<const RefinedPlanner*>(&planner);
+  if (refined == nullptr || refined->scenario_refines().calls == 0) return;
+  const RefinedPlanner::ScenarioRefines& r = refined->scenario_refines();
+  (*out)["refine_kept_sample"] = static_cast<double>(r.kept_sample) / r.calls;
+  (*out)["refine_from_sample"] = static_cast<double>(r.from_sample) / r.calls;
+  (*out)["refine_emergency_brake"] = static_cast<double>(r.emergency_brake) / r.calls;
+}
+
 // True when `planner` names a guided planner file (the planners that record diagnostics).
 bool IsGuidedPlanner(const std::string& planner) {
   return fs::exists(fs::path(GuidanceConfigDir()) / (planner + ".yaml"));
@@ -163,6 +176,7 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
     row.diagnostics = DiagnosticsOf(*planner);
     if (experiment.records_diagnostics()) {
       AddClosedLoopDiagnostics(result, &row.diagnostics);
+      AddRefineDiagnostics(*planner, &row.diagnostics);
     }
     row.row.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

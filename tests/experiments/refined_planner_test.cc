@@ -158,6 +158,38 @@ TEST(RefinedPlannerTest, AFailingRefinerFallsBackToThePlannersTrajectory) {
   }
 }
 
+// The counts of what the refiner returned: a fallback keeps the planner's trajectory; a pdm
+// winner is named by its proposal, counted from the sample when it is the sample or on its path;
+// Reset starts the count again.
+TEST(RefinedPlannerTest, CountsWhatTheRefinerReturnedOverAScenario) {
+  Fixture f;
+  RefinedPlanner failing(std::make_unique<ConstantVelocityPlanner>(),
+                         std::make_unique<ScriptedRefiner>(ScriptedRefiner::Mode::kFail));
+  RefinedPlanner shifting(std::make_unique<ConstantVelocityPlanner>(),
+                          std::make_unique<ScriptedRefiner>(ScriptedRefiner::Mode::kShift));
+  for (int call = 0; call < 3; ++call) {
+    failing.Plan(f.input, nullptr);
+    shifting.Plan(f.input, nullptr);
+  }
+  EXPECT_EQ(failing.scenario_refines().calls, 3);
+  EXPECT_EQ(failing.scenario_refines().kept_sample, 3);
+  EXPECT_EQ(shifting.scenario_refines().calls, 3);
+  EXPECT_EQ(shifting.scenario_refines().kept_sample, 0);
+  EXPECT_EQ(shifting.scenario_refines().from_sample, 0);
+
+  auto pdm = WrapWithRefiner(std::make_unique<ConstantVelocityPlanner>(), PdmNode());
+  auto& refined = dynamic_cast<RefinedPlanner&>(*pdm);
+  pdm->Plan(f.input, nullptr);
+  const std::string winner = refined.last_summary().winner_name;
+  const RefinedPlanner::ScenarioRefines& r = refined.scenario_refines();
+  EXPECT_EQ(r.calls, 1);
+  EXPECT_EQ(r.kept_sample, refined.last_summary().returned_input ? 1 : 0) << winner;
+  EXPECT_EQ(r.from_sample, winner.rfind("sample", 0) == 0 ? 1 : 0) << winner;
+  EXPECT_LE(r.kept_sample, r.from_sample) << winner;  // a kept sample is the raw "sample"
+  pdm->Reset(Scenario{});
+  EXPECT_EQ(refined.scenario_refines().calls, 0);
+}
+
 TEST(RefinedPlannerTest, PassesCandidatesAndConfiguredEnergies) {
   Fixture f;
   const ConfigNode energy = ConfigNode::FromString(
