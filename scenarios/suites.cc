@@ -16,8 +16,8 @@
 namespace g2dp {
 
 const std::vector<std::string>& BuiltinSuiteNames() {
-  static const std::vector<std::string> names = {"train",     "val",  "hard",
-                                                 "interplan", "tune", "train_dr"};
+  static const std::vector<std::string> names = {"train", "val",      "hard",      "interplan",
+                                                 "tune",  "train_dr", "hard_large"};
   return names;
 }
 
@@ -61,6 +61,15 @@ SuiteSpec BuiltinSuite(const std::string& name) {
     // reporting suites (hard, interplan, val, the recorded ones).
     spec.seed = 20260005;
     for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 12});
+    spec.generator.difficulty = 1.0;
+    spec.generator.imperfect_expert_share = 0.03;
+    spec.generator.imperfect_agent_share = 0.2;
+    spec.pool_factor = 3;
+  } else if (name == "hard_large") {
+    // The hard recipe, three times the size, with its own seed: a reporting suite on which a
+    // 3-point score difference is measurable (docs/benchmark.md).
+    spec.seed = 20260007;
+    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 36});
     spec.generator.difficulty = 1.0;
     spec.generator.imperfect_expert_share = 0.03;
     spec.generator.imperfect_agent_share = 0.2;
