@@ -21,6 +21,21 @@ const std::vector<std::string>& BuiltinSuiteNames() {
   return names;
 }
 
+namespace {
+
+// The hard suites' recipe: `per_type` scenes of every nuPlan type at difficulty 1, the
+// lowest-scoring of three candidates each (suites.h), 3 % imperfect experts, 20 % imperfect agents.
+void HardRecipe(std::uint64_t seed, int per_type, SuiteSpec* spec) {
+  spec->seed = seed;
+  for (const std::string& t : NuplanScenarioTypes()) spec->counts.push_back({t, per_type});
+  spec->generator.difficulty = 1.0;
+  spec->generator.imperfect_expert_share = 0.03;
+  spec->generator.imperfect_agent_share = 0.2;
+  spec->pool_factor = 3;
+}
+
+}  // namespace
+
 SuiteSpec BuiltinSuite(const std::string& name) {
   SuiteSpec spec;
   spec.name = name;
@@ -50,30 +65,15 @@ SuiteSpec BuiltinSuite(const std::string& name) {
     for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 20});
     spec.generator.imperfect_expert_share = 0.03;
   } else if (name == "hard") {
-    spec.seed = 20260003;
-    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 12});
-    spec.generator.difficulty = 1.0;
-    spec.generator.imperfect_expert_share = 0.03;
-    spec.generator.imperfect_agent_share = 0.2;
-    spec.pool_factor = 3;
+    HardRecipe(20260003, 12, &spec);
   } else if (name == "tune") {
     // The hard suite's recipe with its own seed: hyperparameters are chosen here, never on the
     // reporting suites (hard, interplan, val, the recorded ones).
-    spec.seed = 20260005;
-    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 12});
-    spec.generator.difficulty = 1.0;
-    spec.generator.imperfect_expert_share = 0.03;
-    spec.generator.imperfect_agent_share = 0.2;
-    spec.pool_factor = 3;
+    HardRecipe(20260005, 12, &spec);
   } else if (name == "hard_large") {
     // The hard recipe, three times the size, with its own seed: a reporting suite on which a
     // 3-point score difference is measurable (docs/benchmark.md).
-    spec.seed = 20260007;
-    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 36});
-    spec.generator.difficulty = 1.0;
-    spec.generator.imperfect_expert_share = 0.03;
-    spec.generator.imperfect_agent_share = 0.2;
-    spec.pool_factor = 3;
+    HardRecipe(20260007, 36, &spec);
   } else if (name == "interplan") {
     spec.seed = 20260004;
     for (const std::string& t : InterplanScenarioTypes()) spec.counts.push_back({t, 30});

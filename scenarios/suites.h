@@ -11,6 +11,8 @@
 //   train_dr   the train recipe (4010) with procedural domain randomisation (lane widths,
 //              traffic density, coarse map polylines, agent tracking noise;
 //              domain_randomization.h), seed 20260006
+//   hard_large the hard recipe with 36 per nuPlan type (504), seed 20260007: a reporting suite
+//              sized for 3-point effects
 //
 // Scenario i of type T is named "<suite>_<T>_<i:04d>" and generated from
 // DeriveSeed(suite seed, name, attempt), so the suite is bit-identical for any thread count.
