@@ -155,6 +155,44 @@ void FailureCountTable(std::ostream& out, const std::vector<ExperimentRow>& rows
 
 // Each run's mean planner time per call over the variant's ok runs: median, p90 and the median's
 // ratio to the baseline's.
+// with - without on the units both share.
+UnitValues DifferenceOf(const UnitValues& without, const UnitValues& with) {
+  std::map<std::string, double> in_with;
+  for (size_t i = 0; i < with.units.size(); ++i) in_with[with.units[i]] = with.values[i];
+  UnitValues out;
+  for (size_t i = 0; i < without.units.size(); ++i) {
+    const auto it = in_with.find(without.units[i]);
+    if (it == in_with.end()) continue;
+    out.units.push_back(without.units[i]);
+    out.values.push_back(it->second - without.values[i]);
+  }
+  return out;
+}
+
+void DependencyTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
+                     const std::string& suite, const std::string& mode,
+                     const ReportOptions& options) {
+  const auto& pairs = options.dependency;
+  out << "| without -> with | with - without [paired 95 % CI] | minus " << pairs[0].first << " -> "
+      << pairs[0].second << " [paired 95 % CI] |\n|---|---:|---:|\n";
+  UnitValues first;
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const UnitValues without =
+        ValuesOf(rows, pairs[k].first, suite, mode, "score", options.failures);
+    const UnitValues with = ValuesOf(rows, pairs[k].second, suite, mode, "score", options.failures);
+    const UnitValues d = DifferenceOf(without, with);
+    out << "| " << pairs[k].first << " -> " << pairs[k].second << " | ";
+    if (d.values.empty()) {
+      out << "missing | - |\n";
+      continue;
+    }
+    out << Cell(PairedDelta(without, with, options.bootstrap), true) << " | ";
+    if (k == 0) first = d;
+    const bool compared = k > 0 && !first.values.empty();
+    out << (compared ? Cell(PairedDelta(first, d, options.bootstrap), true) : "-") << " |\n";
+  }
+}
+
 void LatencyTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
                   const std::vector<std::string>& order, const std::string& baseline,
                   const std::string& suite, const std::string& mode) {
@@ -296,6 +334,10 @@ std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
     }
     if (options.latency) {
       LatencyTable(out, rows, order, baseline, suite, mode);
+      out << "\n";
+    }
+    if (!options.dependency.empty()) {
+      DependencyTable(out, rows, suite, mode, options);
       out << "\n";
     }
   }

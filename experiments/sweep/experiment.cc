@@ -64,6 +64,31 @@ ExperimentVariant ParseVariant(const ConfigNode& node) {
   return variant;
 }
 
+// `dependency`: a list of [without, with] pairs of variant labels (absent: none).
+std::vector<std::pair<std::string, std::string>> ReadDependency(
+    const ConfigNode& node, const std::set<std::string>& labels) {
+  std::vector<std::pair<std::string, std::string>> pairs;
+  if (!node.Has("dependency")) return pairs;
+  const YAML::Node list = node.yaml()["dependency"];
+  if (!list.IsSequence()) throw ConfigError(node.Where("dependency") + " must be a list of pairs");
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string where = node.Where("dependency." + std::to_string(i));
+    if (!list[i].IsSequence() || list[i].size() != 2) {
+      throw ConfigError(where + " must be a pair [without, with] of variant labels");
+    }
+    const std::string without = list[i][0].as<std::string>(), with = list[i][1].as<std::string>();
+    for (const std::string& label : {without, with}) {
+      if (!labels.count(label)) {
+        throw ConfigError(
+            where + ": no variant labelled '" + label + "'" +
+            DidYouMean(label, std::vector<std::string>(labels.begin(), labels.end())));
+      }
+    }
+    pairs.emplace_back(without, with);
+  }
+  return pairs;
+}
+
 }  // namespace
 
 const ExperimentVariant& Experiment::Variant(const std::string& label) const {
@@ -84,13 +109,14 @@ ReportOptions ReportOptionsOf(const Experiment& e) {
   options.failure_counts = e.failure_counts;
   options.by_type = e.by_type;
   options.latency = e.latency;
+  options.dependency = e.dependency;
   return options;
 }
 
 Experiment ParseExperiment(const ConfigNode& node) {
-  RequireKnownKeys(
-      node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit", "stride",
-             "simulator", "diagnostics", "failure_counts", "by_type", "latency", "variants"});
+  RequireKnownKeys(node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit",
+                          "stride", "simulator", "diagnostics", "failure_counts", "by_type",
+                          "latency", "dependency", "variants"});
   Experiment e;
   e.source = node.source();
   if (!node.Has("name")) throw ConfigError(node.Where("name") + " is missing");
@@ -149,6 +175,7 @@ Experiment ParseExperiment(const ConfigNode& node) {
         node.Where("baseline") + ": no variant labelled '" + e.baseline + "'" +
         DidYouMean(e.baseline, std::vector<std::string>(labels.begin(), labels.end())));
   }
+  e.dependency = ReadDependency(node, labels);
   return e;
 }
 
