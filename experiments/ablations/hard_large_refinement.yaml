@@ -13,4 +13,4 @@ variants:
   - {label: None + pdm, planner: unguided, refiner: pdm}
   - {label: Grid, planner: grid}
   - {label: Grid + pdm, planner: grid, refiner: pdm}
-dependency: [[None, None + pdm], [Grid, Grid + pdm]]
+dependency: [[None, None + pdm, Grid, Grid + pdm]]

@@ -19,4 +19,4 @@ variants:
   - {label: Grid, planner: grid}
   - {label: Grid + pdm, planner: grid, refiner: pdm}
   - {label: Grid + ipopt, planner: grid, refiner: ipopt}
-dependency: [[None, None + pdm], [Grid, Grid + pdm], [None, None + ipopt], [Grid, Grid + ipopt]]
+dependency: [[None, None + pdm, Grid, Grid + pdm], [None, None + ipopt, Grid, Grid + ipopt]]

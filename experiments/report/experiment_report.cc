@@ -172,24 +172,22 @@ UnitValues DifferenceOf(const UnitValues& without, const UnitValues& with) {
 void DependencyTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
                      const std::string& suite, const std::string& mode,
                      const ReportOptions& options) {
-  const auto& pairs = options.dependency;
-  out << "| without -> with | with - without [paired 95 % CI] | minus " << pairs[0].first << " -> "
-      << pairs[0].second << " [paired 95 % CI] |\n|---|---:|---:|\n";
-  UnitValues first;
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    const UnitValues without =
-        ValuesOf(rows, pairs[k].first, suite, mode, "score", options.failures);
-    const UnitValues with = ValuesOf(rows, pairs[k].second, suite, mode, "score", options.failures);
-    const UnitValues d = DifferenceOf(without, with);
-    out << "| " << pairs[k].first << " -> " << pairs[k].second << " | ";
-    if (d.values.empty()) {
-      out << "missing | - |\n";
-      continue;
+  out << "| first: without -> with | with - without | second: without -> with | with - without | "
+         "second's minus first's [paired 95 % CI] |\n|---|---:|---|---:|---:|\n";
+  for (const std::array<std::string, 4>& c : options.dependency) {
+    UnitValues delta[2];
+    for (int k = 0; k < 2; ++k) {
+      const UnitValues without = ValuesOf(rows, c[2 * k], suite, mode, "score", options.failures);
+      const UnitValues with = ValuesOf(rows, c[2 * k + 1], suite, mode, "score", options.failures);
+      delta[k] = DifferenceOf(without, with);
+      out << "| " << c[2 * k] << " -> " << c[2 * k + 1] << " | "
+          << (delta[k].values.empty() ? "missing"
+                                      : Cell(PairedDelta(without, with, options.bootstrap), true))
+          << " ";
     }
-    out << Cell(PairedDelta(without, with, options.bootstrap), true) << " | ";
-    if (k == 0) first = d;
-    const bool compared = k > 0 && !first.values.empty();
-    out << (compared ? Cell(PairedDelta(first, d, options.bootstrap), true) : "-") << " |\n";
+    const bool both = !delta[0].values.empty() && !delta[1].values.empty();
+    out << "| " << (both ? Cell(PairedDelta(delta[0], delta[1], options.bootstrap), true) : "-")
+        << " |\n";
   }
 }
 

@@ -21,6 +21,7 @@
 // (from both sides of a pair), as nuPlan's aggregator, which never sees a failed simulation.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -43,10 +44,11 @@ struct ReportOptions {
   bool failure_counts = false;  // add the failure-count table of each (suite, mode)
   bool by_type = false;         // add the score table by scenario type of each (suite, mode)
   bool latency = false;         // add the planner-time table of each (suite, mode)
-  // Pairs {without, with} of variant labels: add each pair's paired score delta (with - without)
-  // and its difference to the first pair's, paired by scenario (the mean over shared scenarios of
-  // (with_k - without_k) - (with_1 - without_1)), e.g. the refinement dependency of two planners.
-  std::vector<std::pair<std::string, std::string>> dependency;
+  // Comparisons {without_1, with_1, without_2, with_2} of variant labels: add each pair's paired
+  // score delta (with - without) and the difference of the two, paired by scenario (the mean over
+  // shared scenarios of (with_2 - without_2) - (with_1 - without_1)), e.g. the refinement
+  // dependency of two planners.
+  std::vector<std::array<std::string, 4>> dependency;
 };
 
 // One variant's value of `column` (score or a metric) on each unit, and the units' keys.

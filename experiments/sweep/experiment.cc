@@ -64,29 +64,31 @@ ExperimentVariant ParseVariant(const ConfigNode& node) {
   return variant;
 }
 
-// `dependency`: a list of [without, with] pairs of variant labels (absent: none).
-std::vector<std::pair<std::string, std::string>> ReadDependency(
-    const ConfigNode& node, const std::set<std::string>& labels) {
-  std::vector<std::pair<std::string, std::string>> pairs;
-  if (!node.Has("dependency")) return pairs;
+// `dependency`: a list of [without_1, with_1, without_2, with_2] variant labels (absent: none).
+std::vector<std::array<std::string, 4>> ReadDependency(const ConfigNode& node,
+                                                       const std::set<std::string>& labels) {
+  std::vector<std::array<std::string, 4>> out;
+  if (!node.Has("dependency")) return out;
   const YAML::Node list = node.yaml()["dependency"];
-  if (!list.IsSequence()) throw ConfigError(node.Where("dependency") + " must be a list of pairs");
+  if (!list.IsSequence()) {
+    throw ConfigError(node.Where("dependency") + " must be a list of comparisons");
+  }
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string where = node.Where("dependency." + std::to_string(i));
-    if (!list[i].IsSequence() || list[i].size() != 2) {
-      throw ConfigError(where + " must be a pair [without, with] of variant labels");
+    if (!list[i].IsSequence() || list[i].size() != 4) {
+      throw ConfigError(where + " must be [without_1, with_1, without_2, with_2] variant labels");
     }
-    const std::string without = list[i][0].as<std::string>(), with = list[i][1].as<std::string>();
-    for (const std::string& label : {without, with}) {
-      if (!labels.count(label)) {
-        throw ConfigError(
-            where + ": no variant labelled '" + label + "'" +
-            DidYouMean(label, std::vector<std::string>(labels.begin(), labels.end())));
+    std::array<std::string, 4> c;
+    for (int k = 0; k < 4; ++k) {
+      c[k] = list[i][k].as<std::string>();
+      if (!labels.count(c[k])) {
+        throw ConfigError(where + ": no variant labelled '" + c[k] + "'" +
+                          DidYouMean(c[k], std::vector<std::string>(labels.begin(), labels.end())));
       }
     }
-    pairs.emplace_back(without, with);
+    out.push_back(c);
   }
-  return pairs;
+  return out;
 }
 
 }  // namespace

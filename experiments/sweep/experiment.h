@@ -20,8 +20,8 @@
 //   failure_counts: false       # the report adds the scenes below 1 on each metric per variant
 //   by_type: false              # the report adds the score of each variant by scenario type
 //   latency: false              # the report adds each variant's planner ms per call
-//   dependency: []              # pairs [without, with] of variant labels: the report adds each
-//                               # pair's paired delta and its difference to the first pair's
+//   dependency: []              # [without_1, with_1, without_2, with_2] variant labels each: the
+//                               # report adds both paired deltas and their difference, by scenario
 //   variants:
 //     - {label: None, planner: unguided}
 //     - {label: Sparse (Oracle), planner: sparse_oracle}
@@ -34,6 +34,7 @@
 // order, so a shard K/N (jobs whose index is K-1 mod N) is the same on every machine.
 #pragma once
 
+#include <array>
 #include <functional>
 #include <string>
 #include <vector>
@@ -72,7 +73,7 @@ struct Experiment {
   bool failure_counts = false;  // the report's failure-count tables (experiment_report.h)
   bool by_type = false;         // the report's score-by-type tables
   bool latency = false;         // the report's planner-time tables
-  std::vector<std::pair<std::string, std::string>> dependency;  // the report's dependency tables
+  std::vector<std::array<std::string, 4>> dependency;  // the report's dependency tables
 
   const ExperimentVariant& Variant(const std::string& label) const;  // throws naming the label
   std::vector<std::string> Labels() const;                           // the variants', in order

@@ -95,9 +95,9 @@ TEST(ExperimentReportTest, LatencyKnownAnswer) {
   EXPECT_EQ(report.substr(0, plain.size()), plain);  // the other tables are unchanged
 }
 
-// The dependency table: each pair's paired delta, and its difference to the first pair's by
-// scenario. P+ adds 0.1 to P on every scenario and Q+ 0.3 to Q (constant per-scenario
-// differences, so the intervals are exact): the difference of the deltas is +20 points.
+// The dependency table: both pairs' paired deltas and their difference by scenario. P+ adds 0.1 to
+// P on every scenario and Q+ 0.3 to Q (constant per-scenario differences, so the intervals are
+// exact): the difference of the deltas is +20 points.
 TEST(ExperimentReportTest, DependencyKnownAnswer) {
   std::vector<ExperimentRow> rows;
   const double p[] = {0.5, 0.7, 0.2}, q[] = {0.4, 0.6, 0.1};
@@ -110,14 +110,14 @@ TEST(ExperimentReportTest, DependencyKnownAnswer) {
     }
   }
   ReportOptions options;
-  options.dependency = {{"P", "P+"}, {"Q", "Q+"}, {"Q", "R"}};
+  options.dependency = {{"P", "P+", "Q", "Q+"}, {"P", "P+", "Q", "R"}};
   const std::string report = ExperimentReport(rows, {"P", "P+", "Q", "Q+", "R"}, "P", options);
   const std::string table =
-      "| without -> with | with - without [paired 95 % CI] | minus P -> P+ [paired 95 % CI] |\n"
-      "|---|---:|---:|\n"
-      "| P -> P+ | +10.00 [+10.00, +10.00] * | - |\n"
-      "| Q -> Q+ | +30.00 [+30.00, +30.00] * | +20.00 [+20.00, +20.00] * |\n"
-      "| Q -> R | missing | - |\n";
+      "| first: without -> with | with - without | second: without -> with | with - without | "
+      "second's minus first's [paired 95 % CI] |\n|---|---:|---|---:|---:|\n"
+      "| P -> P+ | +10.00 [+10.00, +10.00] * | Q -> Q+ | +30.00 [+30.00, +30.00] * | "
+      "+20.00 [+20.00, +20.00] * |\n"
+      "| P -> P+ | +10.00 [+10.00, +10.00] * | Q -> R | missing | - |\n";
   EXPECT_NE(report.find(table), std::string::npos) << report;
   const std::string plain = ExperimentReport(rows, {"P", "P+", "Q", "Q+", "R"}, "P");
   EXPECT_EQ(plain.find("without -> with"), std::string::npos) << plain;

@@ -88,11 +88,13 @@ TEST_F(ExperimentTest, FileErrorsNameTheField) {
   EXPECT_NE(error(base + "modez: [nr]\n").find("did you mean 'modes'"), std::string::npos);
   EXPECT_NE(error(base + "modes: [nr, reactive]\n").find("reactive"), std::string::npos);
   EXPECT_NE(error(base + "baseline: B\n").find("'B'"), std::string::npos);
-  EXPECT_NE(error(base + "dependency: [[A, B]]\n").find("'dependency.0': no variant labelled 'B'"),
+  EXPECT_NE(
+      error(base + "dependency: [[A, A, A, B]]\n").find("'dependency.0': no variant labelled 'B'"),
+      std::string::npos);
+  EXPECT_NE(error(base + "dependency: [[A, A]]\n").find("[without_1, with_1, without_2, with_2]"),
             std::string::npos);
-  EXPECT_NE(error(base + "dependency: [[A]]\n").find("pair [without, with]"), std::string::npos);
-  EXPECT_NE(error(base + "dependency: A\n").find("list of pairs"), std::string::npos);
-  EXPECT_EQ(ParseExperiment(ConfigNode::FromString(base + "dependency: [[A, A]]\n", "e.yaml"))
+  EXPECT_NE(error(base + "dependency: A\n").find("list of comparisons"), std::string::npos);
+  EXPECT_EQ(ParseExperiment(ConfigNode::FromString(base + "dependency: [[A, A, A, A]]\n", "e.yaml"))
                 .dependency.size(),
             1u);
   EXPECT_NE(error("name: x\nsuites: [val]\nvariants: [{label: A, planner: idm}, {label: A, "
