@@ -25,9 +25,10 @@ std::string Unit(const ExperimentRow& r) {
   return r.row.scenario_id + "|" + std::to_string(r.seed);
 }
 
-// The values of `b` on the units it shares with `a`, and a's on the same units.
+// The values of `b` on the units it shares with `a`, and a's on the same units (and, when asked,
+// those units).
 void Shared(const UnitValues& a, const UnitValues& b, std::vector<double>* va,
-            std::vector<double>* vb) {
+            std::vector<double>* vb, std::vector<std::string>* units = nullptr) {
   std::map<std::string, double> in_b;
   for (size_t i = 0; i < b.units.size(); ++i) in_b[b.units[i]] = b.values[i];
   for (size_t i = 0; i < a.units.size(); ++i) {
@@ -35,6 +36,7 @@ void Shared(const UnitValues& a, const UnitValues& b, std::vector<double>* va,
     if (it == in_b.end()) continue;
     va->push_back(a.values[i]);
     vb->push_back(it->second);
+    if (units != nullptr) units->push_back(a.units[i]);
   }
 }
 
@@ -157,15 +159,10 @@ void FailureCountTable(std::ostream& out, const std::vector<ExperimentRow>& rows
 // ratio to the baseline's.
 // with - without on the units both share.
 UnitValues DifferenceOf(const UnitValues& without, const UnitValues& with) {
-  std::map<std::string, double> in_with;
-  for (size_t i = 0; i < with.units.size(); ++i) in_with[with.units[i]] = with.values[i];
   UnitValues out;
-  for (size_t i = 0; i < without.units.size(); ++i) {
-    const auto it = in_with.find(without.units[i]);
-    if (it == in_with.end()) continue;
-    out.units.push_back(without.units[i]);
-    out.values.push_back(it->second - without.values[i]);
-  }
+  std::vector<double> before;
+  Shared(without, with, &before, &out.values, &out.units);
+  for (size_t i = 0; i < before.size(); ++i) out.values[i] -= before[i];
   return out;
 }
 

@@ -64,6 +64,14 @@ ExperimentVariant ParseVariant(const ConfigNode& node) {
   return variant;
 }
 
+// Throws a ConfigError at `where` unless `label` names a variant.
+void RequireLabel(const std::string& where, const std::string& label,
+                  const std::set<std::string>& labels) {
+  if (labels.count(label)) return;
+  throw ConfigError(where + ": no variant labelled '" + label + "'" +
+                    DidYouMean(label, std::vector<std::string>(labels.begin(), labels.end())));
+}
+
 // `dependency`: a list of [without_1, with_1, without_2, with_2] variant labels (absent: none).
 std::vector<std::array<std::string, 4>> ReadDependency(const ConfigNode& node,
                                                        const std::set<std::string>& labels) {
@@ -81,10 +89,7 @@ std::vector<std::array<std::string, 4>> ReadDependency(const ConfigNode& node,
     std::array<std::string, 4> c;
     for (int k = 0; k < 4; ++k) {
       c[k] = list[i][k].as<std::string>();
-      if (!labels.count(c[k])) {
-        throw ConfigError(where + ": no variant labelled '" + c[k] + "'" +
-                          DidYouMean(c[k], std::vector<std::string>(labels.begin(), labels.end())));
-      }
+      RequireLabel(where, c[k], labels);
     }
     out.push_back(c);
   }
@@ -172,11 +177,7 @@ Experiment ParseExperiment(const ConfigNode& node) {
   }
   e.baseline = node.Has("baseline") ? config_internal::ReadScalar<std::string>(node, "baseline")
                                     : e.variants.front().label;
-  if (!labels.count(e.baseline)) {
-    throw ConfigError(
-        node.Where("baseline") + ": no variant labelled '" + e.baseline + "'" +
-        DidYouMean(e.baseline, std::vector<std::string>(labels.begin(), labels.end())));
-  }
+  RequireLabel(node.Where("baseline"), e.baseline, labels);
   e.dependency = ReadDependency(node, labels);
   return e;
 }
