@@ -60,10 +60,6 @@ void SeedFromRows(const RunArgs& args, const Experiment& e, const RunOptions& op
     if (!args.rerun.empty()) throw std::invalid_argument("--rerun needs --resume-from");
     return;
   }
-  if (options.shard.count != 1) {
-    throw std::invalid_argument("--resume-from seeds an unsharded run (rows.csv); got --shard " +
-                                args.shard);
-  }
   std::vector<RowSelector> rerun;
   for (const std::string& text : args.rerun) rerun.push_back(RowSelector::Parse(text));
   const std::vector<std::string> labels = e.Labels();

@@ -53,6 +53,21 @@ class LineAppender {
   std::mutex mutex_;
 };
 
+// rows.csv and rows.shard-*.csv of `out_dir`, sorted; none when the folder does not exist.
+std::vector<fs::path> RowsFiles(const std::string& out_dir) {
+  std::vector<fs::path> files;
+  if (!fs::is_directory(out_dir)) return files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(out_dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name == "rows.csv" ||
+        (name.rfind("rows.shard-", 0) == 0 && entry.path().extension() == ".csv")) {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const std::string& type,
                         const std::string& error) {
   ExperimentRow row{job.variant, job.suite, job.seed, {}, {}};
@@ -228,8 +243,10 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
   fs::create_directories(options.out_dir);
   summary.rows_path = RowsPath(options.out_dir, options.shard);
   summary.repaired = RepairTornLastLine(summary.rows_path);
-  std::set<std::string> done;
-  for (const ExperimentRow& row : ReadExperimentRows(summary.rows_path)) done.insert(row.Key());
+  std::set<std::string> done;  // in any rows file of the folder: shards skip rows.csv's seed
+  for (const fs::path& file : RowsFiles(options.out_dir)) {
+    for (const ExperimentRow& row : ReadExperimentRows(file.string())) done.insert(row.Key());
+  }
   if (!fs::exists(summary.rows_path) || fs::file_size(summary.rows_path) == 0) {
     std::ofstream(summary.rows_path) << ExperimentCsvHeader() << "\n";
   }
@@ -313,15 +330,7 @@ std::string DiagnosticsPath(const std::string& out_dir, const Shard& shard) {
 
 std::vector<ExperimentRow> MergeShardRows(const std::string& out_dir) {
   std::vector<ExperimentRow> all;
-  std::vector<fs::path> files;
-  for (const fs::directory_entry& entry : fs::directory_iterator(out_dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name == "rows.csv" ||
-        (name.rfind("rows.shard-", 0) == 0 && entry.path().extension() == ".csv")) {
-      files.push_back(entry.path());
-    }
-  }
-  std::sort(files.begin(), files.end());
+  const std::vector<fs::path> files = RowsFiles(out_dir);
   if (files.empty()) throw std::runtime_error(out_dir + ": no rows.csv or rows.shard-*.csv");
   for (const fs::path& file : files) {
     std::vector<ExperimentRow> rows = ReadExperimentRows(file.string());

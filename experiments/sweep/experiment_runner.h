@@ -1,14 +1,19 @@
 // `g2dp experiment run`: the jobs of an experiment (experiment.h) in parallel workers, one row
 // appended to the rows file per finished job (experiments/report/experiment_rows.h).
 //
-// Resume: rows already in the file are skipped, so a rerun after an interruption (a kill, a Slurm
-// preemption) does only what is missing; a torn last line is repaired first. A job that throws (a
-// bad scenario file, a planner that cannot be built, a simulator error) becomes a failed row with
-// its error, and the run goes on. Rows do not depend on the worker count or the shard split:
-// every random draw is seeded by (seed, scenario id, step), and each job builds its own planner.
+// Resume: rows already in a rows file of the folder (its own, rows.csv, the other shards') are
+// skipped, so a rerun after an interruption (a kill, a Slurm preemption) does only what is
+// missing, and shards go on from rows seeded into rows.csv; a torn last line is repaired first. A
+// job that throws (a bad scenario file, a planner that cannot be built, a simulator error)
+// becomes a failed row with its error, and the run goes on. Rows do not depend on the worker
+// count or the shard split: every random draw is seeded by (seed, scenario id, step), and each job
+// builds its own planner.
 //
 // Shards: with --shard K/N a process runs jobs K-1, K-1+N, ... and writes its own rows file,
-// rows.shard-K-of-N.csv; `g2dp experiment merge` joins the shards' files (MergeShardRows).
+// rows.shard-K-of-N.csv; `g2dp experiment merge` joins the folder's files (MergeShardRows).
+// Workers of one process solve Ipopt NLPs one at a time (sequential MUMPS is not thread-safe,
+// refine/ipopt_refiner.cc), so for `ipopt` variants shards as processes are the faster split:
+// `--shard 1/2 --threads 1` and `--shard 2/2 --threads 1` side by side.
 #pragma once
 
 #include <string>
@@ -42,7 +47,7 @@ std::string RowsPath(const std::string& out_dir, const Shard& shard);
 // Its diagnostics file (experiments/report/diagnostics_rows.h): diagnostics.csv, or
 // diagnostics.shard-K-of-N.csv.
 std::string DiagnosticsPath(const std::string& out_dir, const Shard& shard);
-// Runs the experiment's jobs of `options.shard` that the rows file lacks.
+// Runs the experiment's jobs of `options.shard` that no rows file of the folder holds.
 RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options);
 
 // Every rows file of `out_dir` (rows.csv and rows.shard-*.csv) joined, deduplicated and sorted.

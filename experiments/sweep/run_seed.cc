@@ -1,6 +1,10 @@
 // Seeding a run folder from rows run elsewhere (see run_seed.h).
 #include "experiments/sweep/run_seed.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -57,6 +61,24 @@ void AppendLines(const std::string& path, const std::string& header,
   if (!out) throw std::runtime_error("cannot write " + path);
 }
 
+// flock(2) on `path` for the object's life: shard processes started together seed rows.csv one
+// after the other, so the second finds the first's rows there and copies none.
+class FileLock {
+ public:
+  explicit FileLock(const std::string& path) : fd_(::open(path.c_str(), O_RDWR | O_CREAT, 0644)) {
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) throw std::runtime_error("cannot lock " + path);
+  }
+  ~FileLock() {
+    ::flock(fd_, LOCK_UN);
+    ::close(fd_);
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
 }  // namespace
 
 RowSelector RowSelector::Parse(const std::string& text) {
@@ -96,6 +118,7 @@ SeedSummary SeedRunFolder(const std::string& out_dir, const std::string& source,
     throw std::runtime_error("--resume-from: no rows file at " + source);
   }
   fs::create_directories(out_dir);
+  const FileLock lock((fs::path(out_dir) / "seed.lock").string());
   const std::string rows_path = RowsPath(out_dir, Shard{});
   RepairTornLastLine(rows_path);
   std::set<std::string> present;

@@ -10,7 +10,8 @@
 // diagnostics_rows.h), and the source's provenance (<stem>.provenance.json beside it) when the
 // folder has none, so the provenance keeps the history of every invocation that ran the rows.
 // Nothing in the run folder is removed or rewritten: rows are appended whole, as the runner
-// appends them.
+// appends them. Seeding holds a lock on <out_dir>/seed.lock, so the shards of one run may each be
+// started with the same --resume-from: the first copies the rows, the others find them there.
 #pragma once
 
 #include <functional>

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -347,6 +348,35 @@ TEST_F(ExperimentTest, SeededRunGoesOnFromCommittedRowsAndRerunsTheSelectedOnes)
   for (const ExperimentRow& row : ReadExperimentRows((dir_ / "other" / "rows.csv").string())) {
     EXPECT_NE(row.variant, "IDM gentle");
   }
+}
+
+// Shards started on a seeded folder (two processes, each with the same --resume-from) run only
+// what rows.csv lacks, each its own part, and the merge equals a run from scratch.
+TEST_F(ExperimentTest, ShardsOfASeededFolderRunOnlyWhatItLacks) {
+  const RunSummary full = Run("full", 1);
+  std::vector<ExperimentRow> committed = ReadExperimentRows(full.rows_path);
+  committed.erase(std::remove_if(committed.begin(), committed.end(),
+                                 [](const ExperimentRow& r) { return r.variant == "CV"; }),
+                  committed.end());
+  const std::string source = (dir_ / "results" / "tiny.csv.gz").string();
+  WriteExperimentRows(source, committed);
+
+  const std::string out = (dir_ / "sharded").string();
+  std::vector<std::thread> seeders;
+  std::vector<SeedSummary> seeds(2);
+  for (int k = 0; k < 2; ++k) {
+    seeders.emplace_back([&, k] { seeds[k] = SeedRunFolder(out, source, {}); });
+  }
+  for (std::thread& t : seeders) t.join();
+  EXPECT_EQ(seeds[0].copied + seeds[1].copied, 12u);  // one copied, the other found them there
+  EXPECT_EQ(seeds[0].already_there + seeds[1].already_there, 12u);
+
+  const RunSummary first = Run("sharded", 1, Shard::Parse("1/2"));
+  const RunSummary second = Run("sharded", 1, Shard::Parse("2/2"));
+  EXPECT_EQ(first.ran + second.ran, 6u);  // CV's 3 scenarios x 2 modes
+  EXPECT_EQ(first.skipped + second.skipped, 12u);
+  EXPECT_EQ(Comparable(MergeShardRows(out)), Comparable(ReadExperimentRows(full.rows_path)));
+  EXPECT_EQ(Run("sharded", 1, Shard::Parse("1/2")).ran, 0u);
 }
 
 TEST(RowSelectorTest, MatchesEveryFieldGivenAndNamesBadInput) {
