@@ -67,7 +67,16 @@ bool DenoiserTrainerOptions::IsValid(std::string* error) const {
   }
   if (!(ema_decay >= 0.0 && ema_decay < 1.0)) return fail("ema_decay must be in [0, 1)");
   if (max_val_samples < 0 || time_budget_s < 0.0) return fail("negative limit");
+  if (!(smoothness_weight >= 0.0)) return fail("smoothness_weight must be >= 0");
   return model.IsValid(error) && augmentation.IsValid(error) && sampler.IsValid(error);
+}
+
+torch::Tensor SecondDifferenceError(const torch::Tensor& x0_hat, const torch::Tensor& x0) {
+  const auto d2 = [](const torch::Tensor& x) {
+    const int64_t p = x.size(1);
+    return x.slice(1, 2, p) - 2.0 * x.slice(1, 1, p - 1) + x.slice(1, 0, p - 2);
+  };
+  return (d2(x0_hat) - d2(x0)).square().sum();
 }
 
 double LearningRateAt(const DenoiserTrainerOptions& options, int64_t step, int steps_per_epoch) {
@@ -165,7 +174,7 @@ DenoiserTrainer::Noise DenoiserTrainer::DrawNoise(int64_t batch, std::uint64_t s
 }
 
 torch::Tensor DenoiserTrainer::SquaredError(DenoiserNet& net, const Batch& batch,
-                                            const Noise& noise) {
+                                            const Noise& noise, double smoothness_weight) {
   const int64_t b = batch.x0.size(0);
   const double b0 = options_.sampler.schedule.beta_min, b1 = options_.sampler.schedule.beta_max;
   const torch::Tensor& t = noise.t;
@@ -176,11 +185,17 @@ torch::Tensor DenoiserTrainer::SquaredError(DenoiserNet& net, const Batch& batch
   const torch::Tensor noisy = alpha * future + sigma * noise.z;
   const torch::Tensor x_t = torch::cat({batch.x0.slice(1, 0, 1), noisy}, 1);
   const torch::Tensor pred = net->forward(x_t, t, batch.features);
-  return (pred.slice(1, 1) - future).square().sum();
+  torch::Tensor error = (pred.slice(1, 1) - future).square().sum();
+  if (smoothness_weight > 0.0) {
+    const torch::Tensor x0_hat = torch::cat({batch.x0.slice(1, 0, 1), pred.slice(1, 1)}, 1);
+    error = error + smoothness_weight * SecondDifferenceError(x0_hat, batch.x0);
+  }
+  return error;
 }
 
 torch::Tensor DenoiserTrainer::Loss(DenoiserNet& net, const Batch& batch, std::uint64_t seed) {
-  return SquaredError(net, batch, DrawNoise(batch.x0.size(0), seed)) / batch.x0.slice(1, 1).numel();
+  return SquaredError(net, batch, DrawNoise(batch.x0.size(0), seed), 0.0) /
+         batch.x0.slice(1, 1).numel();
 }
 
 void DenoiserTrainer::UpdateEma() {
@@ -206,7 +221,7 @@ double DenoiserTrainer::ShardLoss(int k, int shards, const std::vector<int>& ind
   const Batch batch = MakeBatch(features, train_, train_index_, part, seed, true);
   const Noise slice{noise.t.slice(0, lo, hi), noise.z.slice(0, lo, hi)};
   const double elements = static_cast<double>(b) * options_.model.features().future_poses * 4;
-  const torch::Tensor loss = SquaredError(net, batch, slice) / elements;
+  const torch::Tensor loss = SquaredError(net, batch, slice, options_.smoothness_weight) / elements;
   loss.backward();
   return loss.item<double>();
 }

@@ -1,16 +1,17 @@
 // Trains the denoiser on expert logs (paper III.D / reference_planners.md 2.1 and 2.7): every
 // usable frame of every scenario of the train suite, with state-perturbation augmentation; x_t =
 // alpha_t x0 + sigma_t z on the future poses only (pose 0 clean), t ~ U[1e-3, 1]; loss = mean over
-// future poses and the 4 channels of (x0_hat - x0)^2; AdamW with linear warm-up, then a constant
-// rate or a cosine decay (LearningRateAt), gradient-norm clipping and an EMA of the weights. After
-// every epoch the EMA model is validated on the val suite (loss and open-loop ADE / FDE in metres
-// of the sampled plan against the expert) and saved; training resumes from the last finished epoch.
-// Data parallel: with `threads` = n > 1 every batch is cut into n contiguous shards, each built and
-// run forward and backward on its own replica of the network in its own thread (one LibTorch and
-// one BLAS thread each); the shards' losses are sum((x0_hat - x0)^2) / (batch elements), so their
-// gradients add up, in shard order, to the whole batch's. t and the noise are drawn for the whole
-// batch first: every thread count follows the same loss curve up to float rounding.
-// Deterministic for a given seed and thread count.
+// future poses and the 4 channels of (x0_hat - x0)^2 (and, with smoothness_weight w > 0, w times
+// the squared error of the second differences over the poses, in training only); AdamW with linear
+// warm-up, then a constant rate or a cosine decay (LearningRateAt), gradient-norm clipping and an
+// EMA of the weights. After every epoch the EMA model is validated on the val suite (loss and
+// open-loop ADE / FDE in metres of the sampled plan against the expert) and saved; training resumes
+// from the last finished epoch. Data parallel: with `threads` = n > 1 every batch is cut into n
+// contiguous shards, each built and run forward and backward on its own replica of the network in
+// its own thread (one LibTorch and one BLAS thread each); the shards' losses are sum((x0_hat -
+// x0)^2) / (batch elements), so their gradients add up, in shard order, to the whole batch's. t and
+// the noise are drawn for the whole batch first: every thread count follows the same loss curve up
+// to float rounding. Deterministic for a given seed and thread count.
 #pragma once
 
 #include <functional>
@@ -41,6 +42,8 @@ struct DenoiserTrainerOptions {
   int lr_decay_from_epoch = 0;         // cosine: constant rate before this epoch, then decay
   double min_lr_fraction = 0.05;       // cosine: rate at the end of the last epoch / learning_rate
   double grad_clip = 5.0;
+  // Weight w of the second-difference term of the training loss (SecondDifferenceError); 0: off.
+  double smoothness_weight = 0.0;
   double ema_decay = 0.999;
   bool ema_warmup = true;  // d_k = min(ema_decay, (1 + k) / (10 + k)); false: d_k = ema_decay
   int seed = 3407;
@@ -67,6 +70,8 @@ struct DenoiserTrainerOptions {
     v("lr_decay_from_epoch", lr_decay_from_epoch, "cosine: epoch where the decay starts");
     v("min_lr_fraction", min_lr_fraction, "cosine: final rate / learning_rate");
     v("grad_clip", grad_clip, "max gradient norm");
+    v("smoothness_weight", smoothness_weight,
+      "training loss + w sum (D2 x0_hat - D2 x0)^2, D2 over the poses (0: off)");
     v("ema_decay", ema_decay, "EMA decay of the weights");
     v("ema_warmup", ema_warmup, "warm the decay up as min(d, (1 + k) / (10 + k)) at step k");
     v("seed", seed, "seed for shuffling, augmentation, t and noise");
@@ -78,6 +83,14 @@ struct DenoiserTrainerOptions {
   }
   bool IsValid(std::string* error) const;
 };
+
+// sum over the batch and the 4 channels of (D2 x0_hat - D2 x0)^2, where D2 x_i = x_{i+1} - 2 x_i +
+// x_{i-1} over the poses (pose 0, the clean current state, included): the error of the plan's
+// accelerations. The DiT reads each token's poses out on their own (denoiser_net.h), and the
+// position loss alone leaves the poses on either side of a token boundary untied, so sampled
+// plans jump in speed there (docs/recorded_data.md, "The DiT's token boundaries"); this term ties
+// them. x0_hat and x0 are [B, P, 4].
+torch::Tensor SecondDifferenceError(const torch::Tensor& x0_hat, const torch::Tensor& x0);
 
 // The rate at optimiser step `step` (0-based, counted over all epochs) with `steps_per_epoch`
 // steps an epoch: lr0 (0.1 + 0.9 min(1, step / warmup_steps)) d(p), p = step / steps_per_epoch
@@ -139,8 +152,10 @@ class DenoiserTrainer {
                   const std::vector<SampleRef>& index, const std::vector<int>& indices,
                   std::uint64_t seed, bool augment);
   Noise DrawNoise(int64_t batch, std::uint64_t seed) const;
-  // sum over the batch's future poses and channels of (x0_hat - x0)^2, x_t from `noise`.
-  torch::Tensor SquaredError(DenoiserNet& net, const Batch& batch, const Noise& noise);
+  // sum over the batch's future poses and channels of (x0_hat - x0)^2, x_t from `noise`, plus
+  // smoothness_weight x SecondDifferenceError.
+  torch::Tensor SquaredError(DenoiserNet& net, const Batch& batch, const Noise& noise,
+                             double smoothness_weight);
   // The mean squared error of `batch` (validation).
   torch::Tensor Loss(DenoiserNet& net, const Batch& batch, std::uint64_t seed);
   // Forward and backward of the training batch `indices`, cut into shards run in parallel;

@@ -494,6 +494,29 @@ TEST(DenoiserTrainerTest, LossFallsOnARepeatedBatch) {
   EXPECT_LT(last, 0.5 * first);
 }
 
+// D2 x_i = x_{i+1} - 2 x_i + x_{i-1}: a pose moved by 1 gives D2 = 1, -2, 1 around it (6 in all);
+// a constant offset or a constant velocity added to the poses gives 0.
+TEST(SecondDifferenceErrorTest, CountsTheAccelerationErrorOnlyAndIsRejectedWhenNegative) {
+  const torch::Tensor x0 = torch::randn({2, 6, 4});
+  torch::Tensor moved = x0.clone();
+  moved.index_put_({1, 3, 0}, moved.index({1, 3, 0}) + 1.0);
+  EXPECT_NEAR(SecondDifferenceError(moved, x0).item<double>(), 6.0, 1e-5);
+  const torch::Tensor ramp = torch::arange(6, torch::kFloat32).view({1, 6, 1});
+  EXPECT_NEAR(SecondDifferenceError(x0 + 0.5 + 0.3 * ramp, x0).item<double>(), 0.0, 1e-9);
+
+  // In training the term adds to the position loss: the same step with w > 0 reports more.
+  DenoiserTrainerOptions options = TinyTraining("");
+  const std::vector<int> batch = {0, 1, 2, 3, 4, 5, 6, 7};
+  const double plain = DenoiserTrainer(options, Scenarios(), {}).Step(batch, 1);
+  options.smoothness_weight = 100.0;
+  const double smooth = DenoiserTrainer(options, Scenarios(), {}).Step(batch, 1);
+  EXPECT_GT(smooth, plain * 1.01);
+  options.smoothness_weight = -1.0;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("smoothness_weight"), std::string::npos) << error;
+}
+
 // State dropout: rate 0 draws nothing and drops nothing, rate 1 drops every sample, and a rate
 // in between drops about that share; the rate is validated by name.
 TEST(ExpertSamplesTest, DynamicsDropoutDropsItsShareOfSamples) {
