@@ -32,6 +32,7 @@
 #include "experiments/report/reproduce_cost.h"
 #include "experiments/sweep/experiment_runner.h"
 #include "experiments/sweep/progress.h"
+#include "experiments/sweep/run_provenance.h"
 #include "experiments/sweep/run_seed.h"
 
 namespace g2dp {
@@ -101,6 +102,12 @@ void Merge(const MergeArgs& args) {
       args.out.empty() ? (fs::path(args.dir) / "merged.csv.gz").string() : args.out;
   WriteExperimentRows(out, rows);
   std::cout << "merged " << rows.size() << " rows into " << out << "\n";
+  const nlohmann::json provenance = MergedProvenance(args.dir);
+  if (!provenance.is_null()) {
+    std::ofstream(ProvenanceBeside(out)) << provenance.dump(2) << "\n";
+    std::cout << "merged the provenance of " << provenance["runs"].size() << " runs into "
+              << ProvenanceBeside(out) << "\n";
+  }
   const std::string diagnostics = DiagnosticsBeside(out);
   const size_t lines = MergeDiagnosticsFiles(args.dir, diagnostics);
   if (lines > 0)
@@ -258,7 +265,8 @@ void AddExperimentCommands(CLI::App& app) {
   cmd->callback([run] { Run(*run); });
 
   auto merge = std::make_shared<MergeArgs>();
-  cmd = group->add_subcommand("merge", "Join the shards' rows files of a run folder");
+  cmd = group->add_subcommand("merge",
+                              "Join the shards' rows files (and provenance) of a run folder");
   cmd->add_option("dir", merge->dir, "run folder")->required();
   cmd->add_option("--out", merge->out, "merged rows (default <dir>/merged.csv.gz)");
   cmd->callback([merge] { Merge(*merge); });

@@ -1,11 +1,13 @@
 // Experiment provenance with the history of the builds that ran its rows (see run_provenance.h).
 #include "experiments/sweep/run_provenance.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <stdexcept>
+#include <vector>
 
 #include "core/provenance.h"
 #include "core/rng.h"
@@ -80,6 +82,53 @@ nlohmann::json ExperimentProvenance(const Experiment& experiment, const std::str
   out["config"] = resolved_yaml;
   out["config_hash"] = Hex(HashString(resolved_yaml));
   out["checkpoints"] = CheckpointHashes(experiment);
+  out["runs"] = runs;
+  return out;
+}
+
+std::string ProvenanceBeside(const std::string& rows_path) {
+  for (const char* ending : {".csv.gz", ".csv"}) {
+    if (EndsWith(rows_path, ending)) {
+      return rows_path.substr(0, rows_path.size() - std::string(ending).size()) +
+             ".provenance.json";
+    }
+  }
+  return rows_path + ".provenance.json";
+}
+
+nlohmann::json MergedProvenance(const std::string& run_dir) {
+  std::vector<fs::path> files;
+  if (fs::is_directory(run_dir)) {
+    for (const fs::directory_entry& entry : fs::directory_iterator(run_dir)) {
+      const std::string name = entry.path().filename().string();
+      if (name == "provenance.json" ||
+          (name.rfind("provenance.shard-", 0) == 0 && entry.path().extension() == ".json")) {
+        files.push_back(entry.path());
+      }
+    }
+  }
+  std::sort(files.begin(), files.end());  // provenance.json before provenance.shard-*.json
+  if (files.empty()) return nullptr;
+  nlohmann::json base, runs = nlohmann::json::array();
+  for (const fs::path& file : files) {
+    std::ifstream in(file);
+    const nlohmann::json provenance = nlohmann::json::parse(in, nullptr, false);
+    if (!provenance.is_object()) throw std::runtime_error(file.string() + ": not a JSON object");
+    if (base.is_null()) base = provenance;
+    for (nlohmann::json run : provenance.value("runs", nlohmann::json::array())) {
+      run["provenance_file"] = file.filename().string();
+      runs.push_back(run);
+    }
+  }
+  std::stable_sort(runs.begin(), runs.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.value("timestamp", "") < b.value("timestamp", "");
+  });
+  nlohmann::json out = runs.empty() ? base : runs.back();
+  out.erase("jobs_run");
+  out.erase("provenance_file");
+  for (const char* key : {"config", "config_hash", "checkpoints"}) {
+    if (base.contains(key)) out[key] = base[key];
+  }
   out["runs"] = runs;
   return out;
 }

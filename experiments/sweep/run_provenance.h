@@ -33,4 +33,14 @@ std::string FileHash(const std::string& path);
 nlohmann::json ExperimentProvenance(const Experiment& experiment, const std::string& resolved_yaml,
                                     size_t jobs_run, const nlohmann::json& previous);
 
+// <stem>.provenance.json beside a rows file <stem>.csv(.gz).
+std::string ProvenanceBeside(const std::string& rows_path);
+
+// The provenance of a run folder whose shards are merged (`g2dp experiment merge`): the runs of
+// provenance.json and of every provenance.shard-K.json, each tagged with its `provenance_file`,
+// oldest first; config, config_hash and checkpoints of provenance.json (the unsharded run's, or
+// else the first shard's); the newest run at the top level. Null when the folder has none; throws
+// std::runtime_error naming a file that is not a JSON object.
+nlohmann::json MergedProvenance(const std::string& run_dir);
+
 }  // namespace g2dp

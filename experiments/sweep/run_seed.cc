@@ -13,6 +13,7 @@
 
 #include "experiments/report/diagnostics_rows.h"
 #include "experiments/sweep/experiment_runner.h"
+#include "experiments/sweep/run_provenance.h"
 
 namespace g2dp {
 namespace {
@@ -42,12 +43,7 @@ DiagnosticsByKey SourceDiagnostics(const std::string& source) {
 
 std::string SourceProvenance(const std::string& source) {
   if (IsRunFolderRows(source)) return (fs::path(source).parent_path() / "provenance.json").string();
-  for (const char* ending : {".csv.gz", ".csv"}) {
-    if (EndsWith(source, ending)) {
-      return source.substr(0, source.size() - std::string(ending).size()) + ".provenance.json";
-    }
-  }
-  return source + ".provenance.json";
+  return ProvenanceBeside(source);
 }
 
 // Appends `lines` to `path`, first writing `header` when the file is missing or empty.

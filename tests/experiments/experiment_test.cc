@@ -377,6 +377,18 @@ TEST_F(ExperimentTest, ShardsOfASeededFolderRunOnlyWhatItLacks) {
   EXPECT_EQ(first.skipped + second.skipped, 12u);
   EXPECT_EQ(Comparable(MergeShardRows(out)), Comparable(ReadExperimentRows(full.rows_path)));
   EXPECT_EQ(Run("sharded", 1, Shard::Parse("1/2")).ran, 0u);
+
+  // The merged provenance keeps both shards' runs (the run of none adds no entry), oldest first.
+  const nlohmann::json merged = MergedProvenance(out);
+  ASSERT_EQ(merged["runs"].size(), 2u) << merged.dump(2);
+  EXPECT_EQ(merged["runs"][0]["provenance_file"], "provenance.shard-1.json");
+  EXPECT_EQ(merged["runs"][1]["provenance_file"], "provenance.shard-2.json");
+  EXPECT_EQ(merged["runs"][0]["jobs_run"].get<int>() + merged["runs"][1]["jobs_run"].get<int>(), 6);
+  EXPECT_EQ(merged["config_hash"],
+            ReadJson(dir_ / "sharded" / "provenance.shard-1.json")["config_hash"]);
+  EXPECT_FALSE(merged.contains("provenance_file"));
+  EXPECT_TRUE(MergedProvenance((dir_ / "none").string()).is_null());
+  EXPECT_EQ(ProvenanceBeside("a/b.csv.gz"), "a/b.provenance.json");
 }
 
 TEST(RowSelectorTest, MatchesEveryFieldGivenAndNamesBadInput) {
