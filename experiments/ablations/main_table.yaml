@@ -3,13 +3,19 @@
 # refiners, on every reporting suite, NR and R. grid_dagger needs checkpoints/denoiser_dagger
 # (`g2dp train denoiser --config experiments/configs/denoiser_dagger.yaml`); without it its rows
 # are failed rows that say so, shown as such, never dropped.
-# It takes about 9 h on two workers here (ipopt rows are two thirds of it), more than one
+# The hard-type suite is `hard_large` (504 scenes, the `hard` recipe with its own seed), not
+# `hard` (168): on 168 scenes the paired interval of a score delta is +-3 to +-5 points, as wide
+# as the effects the table compares; on 504 it is +-0.6 (grid against unguided) to +-2.8 (with
+# pdm against without; docs/guidance.md, "On a larger suite"). The switch was made on
+# 2026-12-24, before any hard-type row had run.
+# It takes about 20 h on two processes here (ipopt rows are two thirds of it), more than one
 # sitting: the rows so far are committed in experiments/results/partial/main_table.csv.gz (read by
-# no table), and `g2dp experiment run experiments/ablations/main_table.yaml --resume-from
-# experiments/results/partial/main_table.csv.gz` goes on from them.
+# no table), and two shards as processes go on from them (README, "Experiments"):
+#   for k in 1 2; do g2dp experiment run experiments/ablations/main_table.yaml --shard $k/2 \
+#     --threads 1 --resume-from experiments/results/partial/main_table.csv.gz & done; wait
 name: main_table
-description: Every planner x refiner on val, hard, interplan, ngsim and tafbw (NR, R)
-suites: [val, hard, interplan, ngsim, tafbw]
+description: Every planner x refiner on val, hard_large, interplan, ngsim and tafbw (NR, R)
+suites: [val, hard_large, interplan, ngsim, tafbw]
 modes: [nr, r]
 baseline: G2DP unguided
 variants:

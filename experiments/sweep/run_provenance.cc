@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <stdexcept>
 #include <vector>
 
@@ -74,13 +75,15 @@ nlohmann::json ExperimentProvenance(const Experiment& experiment, const std::str
       runs.push_back(entry);
     }
   }
+  const std::string config_hash = Hex(HashString(resolved_yaml));
   if (jobs_run > 0 || runs.empty()) {
     runs.push_back(RunEntry("g2dp experiment run " + experiment.source, jobs_run));
+    runs.back()["config_hash"] = config_hash;
   }
   nlohmann::json out = runs.back();
   out.erase("jobs_run");
   out["config"] = resolved_yaml;
-  out["config_hash"] = Hex(HashString(resolved_yaml));
+  out["config_hash"] = config_hash;
   out["checkpoints"] = CheckpointHashes(experiment);
   out["runs"] = runs;
   return out;
@@ -109,12 +112,13 @@ nlohmann::json MergedProvenance(const std::string& run_dir) {
   }
   std::sort(files.begin(), files.end());  // provenance.json before provenance.shard-*.json
   if (files.empty()) return nullptr;
-  nlohmann::json base, runs = nlohmann::json::array();
+  std::map<std::string, nlohmann::json> by_file;
+  nlohmann::json runs = nlohmann::json::array();
   for (const fs::path& file : files) {
     std::ifstream in(file);
     const nlohmann::json provenance = nlohmann::json::parse(in, nullptr, false);
     if (!provenance.is_object()) throw std::runtime_error(file.string() + ": not a JSON object");
-    if (base.is_null()) base = provenance;
+    by_file[file.filename().string()] = provenance;
     for (nlohmann::json run : provenance.value("runs", nlohmann::json::array())) {
       run["provenance_file"] = file.filename().string();
       runs.push_back(run);
@@ -123,11 +127,14 @@ nlohmann::json MergedProvenance(const std::string& run_dir) {
   std::stable_sort(runs.begin(), runs.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
     return a.value("timestamp", "") < b.value("timestamp", "");
   });
-  nlohmann::json out = runs.empty() ? base : runs.back();
+  // The newest run's file gives the config and checkpoints: the experiment as it is now.
+  const nlohmann::json& newest =
+      runs.empty() ? by_file.begin()->second : by_file[runs.back()["provenance_file"]];
+  nlohmann::json out = runs.empty() ? newest : runs.back();
   out.erase("jobs_run");
   out.erase("provenance_file");
   for (const char* key : {"config", "config_hash", "checkpoints"}) {
-    if (base.contains(key)) out[key] = base[key];
+    if (newest.contains(key)) out[key] = newest[key];
   }
   out["runs"] = runs;
   return out;

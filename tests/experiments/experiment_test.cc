@@ -385,7 +385,10 @@ TEST_F(ExperimentTest, ShardsOfASeededFolderRunOnlyWhatItLacks) {
   EXPECT_EQ(merged["runs"][1]["provenance_file"], "provenance.shard-2.json");
   EXPECT_EQ(merged["runs"][0]["jobs_run"].get<int>() + merged["runs"][1]["jobs_run"].get<int>(), 6);
   EXPECT_EQ(merged["config_hash"],
+            ReadJson(dir_ / "sharded" / "provenance.shard-2.json")["config_hash"]);
+  EXPECT_EQ(merged["runs"][0]["config_hash"],
             ReadJson(dir_ / "sharded" / "provenance.shard-1.json")["config_hash"]);
+  EXPECT_NE(merged["runs"][0]["config_hash"], merged["runs"][1]["config_hash"]);  // K/N differs
   EXPECT_FALSE(merged.contains("provenance_file"));
   EXPECT_TRUE(MergedProvenance((dir_ / "none").string()).is_null());
   EXPECT_EQ(ProvenanceBeside("a/b.csv.gz"), "a/b.provenance.json");
