@@ -18,7 +18,14 @@
 # 2 sits under nuPlan's 2.40 m/s^2 bound, 1 leaves the tracker a margin; both were fixed before
 # their run, and the same rule on `tune` decides between them.
 # The two grid variants (the shipped grid planner, without and with the lambda that the rule
-# recommended for unguided, 10) were added last, to report the grid planner on the same suites.
+# recommended for unguided, 10) were added then, to report the grid planner on the same suites.
+# The two G2DP-smooth variants (added on 2026-12-24) fix the token boundaries in training instead
+# of after sampling: checkpoints/denoiser_smooth is the shipped recipe with the second-difference
+# term in its loss (experiments/configs/denoiser_smooth.yaml, w = 100 fixed before training). The
+# rule, fixed before their run: the model would replace the shipped one only if, on `tune`, its
+# unguided interval against G2DP unguided shows a gain (lower bound above 0) in NR or R and a
+# loss (upper bound below 0) in neither, as for every shipped change; `ngsim` and `tafbw` report
+# it.
 name: plan_smoothing
 description: the unguided plan smoothed in time (the DiT's token boundaries) and its speed-up capped, on tune, ngsim and tafbw, NR and R
 suites: [tune, ngsim, tafbw]
@@ -37,3 +44,5 @@ variants:
   - {label: smoothed lambda 10 + speed-up <= 1 m/s^2, planner: unguided, overrides: {diffusion.plan_smoothing: 10.0, diffusion.max_speed_up: 1.0}}
   - {label: G2DP grid, planner: grid}
   - {label: G2DP grid smoothed lambda 10, planner: grid, overrides: {diffusion.plan_smoothing: 10.0}}
+  - {label: G2DP-smooth unguided, planner: unguided, overrides: {model: smooth}}
+  - {label: G2DP-smooth grid, planner: grid, overrides: {model: smooth}}
