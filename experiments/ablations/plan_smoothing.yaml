@@ -25,7 +25,10 @@
 # rule, fixed before their run: the model would replace the shipped one only if, on `tune`, its
 # unguided interval against G2DP unguided shows a gain (lower bound above 0) in NR or R and a
 # loss (upper bound below 0) in neither, as for every shipped change; `ngsim` and `tafbw` report
-# it.
+# it. Its two variants on top (the model's plan smoothed at lambda 10, and that with the speed-up
+# capped at 2 m/s^2, the overrides of the earlier variants) were added after the model's first
+# run had gained on the recorded suites but not on `tune`, to see whether the two fixes add up;
+# the same rule decides.
 name: plan_smoothing
 description: the unguided plan smoothed in time (the DiT's token boundaries) and its speed-up capped, on tune, ngsim and tafbw, NR and R
 suites: [tune, ngsim, tafbw]
@@ -46,3 +49,5 @@ variants:
   - {label: G2DP grid smoothed lambda 10, planner: grid, overrides: {diffusion.plan_smoothing: 10.0}}
   - {label: G2DP-smooth unguided, planner: unguided, overrides: {model: smooth}}
   - {label: G2DP-smooth grid, planner: grid, overrides: {model: smooth}}
+  - {label: G2DP-smooth smoothed lambda 10, planner: unguided, overrides: {model: smooth, diffusion.plan_smoothing: 10.0}}
+  - {label: G2DP-smooth smoothed lambda 10 + speed-up <= 2 m/s^2, planner: unguided, overrides: {model: smooth, diffusion.plan_smoothing: 10.0, diffusion.max_speed_up: 2.0}}
