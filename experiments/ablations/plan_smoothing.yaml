@@ -36,6 +36,11 @@ modes: [nr, r]
 diagnostics: closed_loop
 failure_counts: true
 baseline: G2DP unguided
+comparisons:
+  - [G2DP-smooth unguided, G2DP unguided]
+  - [G2DP-smooth unguided, smoothed lambda 10]
+  - [G2DP-smooth unguided, IDM]
+  - [G2DP-smooth grid, IDM]
 variants:
   - {label: IDM, planner: idm}
   - {label: G2DP unguided, planner: unguided}

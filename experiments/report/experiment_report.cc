@@ -188,6 +188,30 @@ void DependencyTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
   }
 }
 
+void ComparisonTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
+                     const ReportOptions& options) {
+  out << "#### Paired score deltas over the suites (failed runs: "
+      << FailurePolicyToString(options.failures) << ")\n\n| suite | mode |";
+  for (const auto& [a, b] : options.comparisons) out << " " << a << " - " << b << " |";
+  out << "\n|---|---|";
+  for (size_t i = 0; i < options.comparisons.size(); ++i) out << "---:|";
+  out << "\n";
+  for (const auto& [suite, mode] : SuiteModes(rows)) {
+    out << "| " << suite << " | " << (mode == "nr" ? "NR" : "R") << " |";
+    for (const auto& [a, b] : options.comparisons) {
+      const UnitValues with = ValuesOf(rows, a, suite, mode, "score", options.failures);
+      const UnitValues without = ValuesOf(rows, b, suite, mode, "score", options.failures);
+      std::vector<double> before, after;
+      Shared(without, with, &before, &after);
+      out << " "
+          << (before.empty() ? "missing"
+                             : Cell(PairedDelta(without, with, options.bootstrap), true))
+          << " |";
+    }
+    out << "\n";
+  }
+}
+
 void LatencyTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
                   const std::vector<std::string>& order, const std::string& baseline,
                   const std::string& suite, const std::string& mode) {
@@ -335,6 +359,10 @@ std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
       DependencyTable(out, rows, suite, mode, options);
       out << "\n";
     }
+  }
+  if (!options.comparisons.empty()) {
+    ComparisonTable(out, rows, options);
+    out << "\n";
   }
   return out.str();
 }

@@ -49,6 +49,9 @@ struct ReportOptions {
   // shared scenarios of (with_2 - without_2) - (with_1 - without_1)), e.g. the refinement
   // dependency of two planners.
   std::vector<std::array<std::string, 4>> dependency;
+  // Pairs {A, B} of variant labels: add one last table, a row per (suite, mode) and a column per
+  // pair, of the paired score delta A - B (a summary of what the sections above hold).
+  std::vector<std::array<std::string, 2>> comparisons;
 };
 
 // One variant's value of `column` (score or a metric) on each unit, and the units' keys.

@@ -72,22 +72,23 @@ void RequireLabel(const std::string& where, const std::string& label,
                     DidYouMean(label, std::vector<std::string>(labels.begin(), labels.end())));
 }
 
-// `dependency`: a list of [without_1, with_1, without_2, with_2] variant labels (absent: none).
-std::vector<std::array<std::string, 4>> ReadDependency(const ConfigNode& node,
+// `key`: a list of N-label lists of variants, each shaped as `shape` says (absent: none).
+template <size_t N>
+std::vector<std::array<std::string, N>> ReadLabelLists(const ConfigNode& node,
+                                                       const std::string& key,
+                                                       const std::string& shape,
                                                        const std::set<std::string>& labels) {
-  std::vector<std::array<std::string, 4>> out;
-  if (!node.Has("dependency")) return out;
-  const YAML::Node list = node.yaml()["dependency"];
-  if (!list.IsSequence()) {
-    throw ConfigError(node.Where("dependency") + " must be a list of comparisons");
-  }
+  std::vector<std::array<std::string, N>> out;
+  if (!node.Has(key)) return out;
+  const YAML::Node list = node.yaml()[key];
+  if (!list.IsSequence()) throw ConfigError(node.Where(key) + " must be a list of comparisons");
   for (size_t i = 0; i < list.size(); ++i) {
-    const std::string where = node.Where("dependency." + std::to_string(i));
-    if (!list[i].IsSequence() || list[i].size() != 4) {
-      throw ConfigError(where + " must be [without_1, with_1, without_2, with_2] variant labels");
+    const std::string where = node.Where(key + "." + std::to_string(i));
+    if (!list[i].IsSequence() || list[i].size() != N) {
+      throw ConfigError(where + " must be " + shape + " variant labels");
     }
-    std::array<std::string, 4> c;
-    for (int k = 0; k < 4; ++k) {
+    std::array<std::string, N> c;
+    for (size_t k = 0; k < N; ++k) {
       c[k] = list[i][k].as<std::string>();
       RequireLabel(where, c[k], labels);
     }
@@ -117,13 +118,14 @@ ReportOptions ReportOptionsOf(const Experiment& e) {
   options.by_type = e.by_type;
   options.latency = e.latency;
   options.dependency = e.dependency;
+  options.comparisons = e.comparisons;
   return options;
 }
 
 Experiment ParseExperiment(const ConfigNode& node) {
   RequireKnownKeys(node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit",
                           "stride", "simulator", "diagnostics", "failure_counts", "by_type",
-                          "latency", "dependency", "variants"});
+                          "latency", "dependency", "comparisons", "variants"});
   Experiment e;
   e.source = node.source();
   if (!node.Has("name")) throw ConfigError(node.Where("name") + " is missing");
@@ -178,7 +180,9 @@ Experiment ParseExperiment(const ConfigNode& node) {
   e.baseline = node.Has("baseline") ? config_internal::ReadScalar<std::string>(node, "baseline")
                                     : e.variants.front().label;
   RequireLabel(node.Where("baseline"), e.baseline, labels);
-  e.dependency = ReadDependency(node, labels);
+  e.dependency =
+      ReadLabelLists<4>(node, "dependency", "[without_1, with_1, without_2, with_2]", labels);
+  e.comparisons = ReadLabelLists<2>(node, "comparisons", "[A, B]", labels);
   return e;
 }
 

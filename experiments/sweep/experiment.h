@@ -22,6 +22,8 @@
 //   latency: false              # the report adds each variant's planner ms per call
 //   dependency: []              # [without_1, with_1, without_2, with_2] variant labels each: the
 //                               # report adds both paired deltas and their difference, by scenario
+//   comparisons: []             # [A, B] variant labels each: the report ends with one table of
+//                               # the paired score delta A - B per suite and mode
 //   variants:
 //     - {label: None, planner: unguided}
 //     - {label: Sparse (Oracle), planner: sparse_oracle}
@@ -73,7 +75,8 @@ struct Experiment {
   bool failure_counts = false;  // the report's failure-count tables (experiment_report.h)
   bool by_type = false;         // the report's score-by-type tables
   bool latency = false;         // the report's planner-time tables
-  std::vector<std::array<std::string, 4>> dependency;  // the report's dependency tables
+  std::vector<std::array<std::string, 4>> dependency;   // the report's dependency tables
+  std::vector<std::array<std::string, 2>> comparisons;  // the report's last table: A - B pairs
 
   const ExperimentVariant& Variant(const std::string& label) const;  // throws naming the label
   std::vector<std::string> Labels() const;                           // the variants', in order

@@ -124,5 +124,31 @@ TEST(ExperimentReportTest, DependencyKnownAnswer) {
   EXPECT_EQ(report.substr(0, plain.size()), plain);  // the other tables are unchanged
 }
 
+// The comparison table: one row per (suite, mode), the paired delta of each pair, "missing" for a
+// variant without rows; the report above it is unchanged.
+TEST(ExperimentReportTest, ComparisonsKnownAnswer) {
+  std::vector<ExperimentRow> rows;
+  const double p[] = {0.5, 0.7, 0.2};
+  const char* scenarios[] = {"a", "b", "c"};
+  for (int i = 0; i < 3; ++i) {
+    for (const auto& [variant, value] : std::vector<std::pair<std::string, double>>{
+             {"P", p[i]}, {"P+", p[i] + 0.1}, {"P-", p[i] - 0.3}}) {
+      rows.push_back(Row(variant, scenarios[i]));
+      rows.back().row.scores.score = value;
+    }
+  }
+  ReportOptions options;
+  options.comparisons = {{"P+", "P"}, {"P-", "P+"}, {"Q", "P"}};
+  const std::vector<std::string> order = {"P", "P+", "P-", "Q"};
+  const std::string report = ExperimentReport(rows, order, "P", options);
+  const std::string table =
+      "#### Paired score deltas over the suites (failed runs: zero)\n\n"
+      "| suite | mode | P+ - P | P- - P+ | Q - P |\n|---|---|---:|---:|---:|\n"
+      "| s | NR | +10.00 [+10.00, +10.00] * | -40.00 [-40.00, -40.00] * | missing |\n";
+  EXPECT_NE(report.find(table), std::string::npos) << report;
+  const std::string plain = ExperimentReport(rows, order, "P");
+  EXPECT_EQ(report.substr(0, plain.size()), plain);
+}
+
 }  // namespace
 }  // namespace g2dp

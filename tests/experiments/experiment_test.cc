@@ -95,6 +95,14 @@ TEST_F(ExperimentTest, FileErrorsNameTheField) {
   EXPECT_NE(error(base + "dependency: [[A, A]]\n").find("[without_1, with_1, without_2, with_2]"),
             std::string::npos);
   EXPECT_NE(error(base + "dependency: A\n").find("list of comparisons"), std::string::npos);
+  EXPECT_NE(
+      error(base + "comparisons: [[A, C]]\n").find("'comparisons.0': no variant labelled 'C'"),
+      std::string::npos);
+  EXPECT_NE(error(base + "comparisons: [[A]]\n").find("must be [A, B] variant labels"),
+            std::string::npos);
+  EXPECT_EQ(ParseExperiment(ConfigNode::FromString(base + "comparisons: [[A, A]]\n", "e.yaml"))
+                .comparisons.size(),
+            1u);
   EXPECT_EQ(ParseExperiment(ConfigNode::FromString(base + "dependency: [[A, A, A, A]]\n", "e.yaml"))
                 .dependency.size(),
             1u);
