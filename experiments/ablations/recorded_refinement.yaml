@@ -5,7 +5,10 @@
 # (plan_smoothing.yaml; not shipped), on both recorded suites, NR and R, against IDM, with the
 # at-fault collisions by type (diagnostics: closed_loop). Nothing here is chosen: the refiners'
 # weights were set on the procedural suites; this reports them zero-shot. The IDM and G2DP
-# unguided rows are the same runs as recorded_collisions.yaml's.
+# unguided rows are the same runs as recorded_collisions.yaml's. G2DP-smooth unguided + pdm (added
+# on 2026-12-24) is pdm after the model trained with the second-difference loss
+# (checkpoints/denoiser_smooth, plan_smoothing.yaml): does pdm keep a smoother sample more often?
+# The ipopt rows were rerun that day for their refine_* diagnostics (metrics unchanged).
 name: recorded_refinement
 description: the shipped refiners after the learned planners on the recorded suites, against IDM
 suites: [ngsim, tafbw]
@@ -20,3 +23,4 @@ variants:
   - {label: G2DP unguided + ipopt, planner: unguided, refiner: ipopt}
   - {label: G2DP grid + pdm, planner: grid, refiner: pdm}
   - {label: smoothed lambda 10 + speed-up <= 1 m/s^2 + pdm, planner: unguided, refiner: pdm, overrides: {diffusion.plan_smoothing: 10.0, diffusion.max_speed_up: 1.0}}
+  - {label: G2DP-smooth unguided + pdm, planner: unguided, refiner: pdm, overrides: {model: smooth}}

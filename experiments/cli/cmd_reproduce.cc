@@ -27,6 +27,7 @@
 #include "experiments/report/reproduce_cost.h"
 #include "experiments/sweep/experiment_runner.h"
 #include "experiments/sweep/progress.h"
+#include "experiments/sweep/run_provenance.h"
 #include "scenarios/scenario_io.h"
 #include "scenarios/suites.h"
 
@@ -146,10 +147,9 @@ void Reproduce(const ReproduceArgs& args) {
     const std::vector<ExperimentRow> rows = MergeShardRows(options.out_dir);
     WriteExperimentRows(results + "/" + e.name + ".csv.gz", rows);
     MergeDiagnosticsFiles(options.out_dir, results + "/" + e.name + ".diagnostics.csv.gz");
-    if (fs::exists(options.out_dir + "/provenance.json")) {
-      fs::copy_file(options.out_dir + "/provenance.json",
-                    results + "/" + e.name + ".provenance.json",
-                    fs::copy_options::overwrite_existing);
+    const nlohmann::json provenance = MergedProvenance(options.out_dir);  // shards' runs too
+    if (!provenance.is_null()) {
+      std::ofstream(results + "/" + e.name + ".provenance.json") << provenance.dump(2) << "\n";
     }
     std::cout << "## " << e.name << " (" << e.description << ")\n\n"
               << ExperimentReport(rows, e.Labels(), e.baseline, ReportOptionsOf(e));

@@ -120,7 +120,7 @@ nlohmann::json MergedProvenance(const std::string& run_dir) {
     if (!provenance.is_object()) throw std::runtime_error(file.string() + ": not a JSON object");
     by_file[file.filename().string()] = provenance;
     for (nlohmann::json run : provenance.value("runs", nlohmann::json::array())) {
-      run["provenance_file"] = file.filename().string();
+      run["provenance_file"] = file.filename().string();  // dropped below when there is one file
       runs.push_back(run);
     }
   }
@@ -135,6 +135,9 @@ nlohmann::json MergedProvenance(const std::string& run_dir) {
   out.erase("provenance_file");
   for (const char* key : {"config", "config_hash", "checkpoints"}) {
     if (newest.contains(key)) out[key] = newest[key];
+  }
+  if (files.size() == 1) {
+    for (nlohmann::json& run : runs) run.erase("provenance_file");
   }
   out["runs"] = runs;
   return out;

@@ -37,10 +37,10 @@ nlohmann::json ExperimentProvenance(const Experiment& experiment, const std::str
 std::string ProvenanceBeside(const std::string& rows_path);
 
 // The provenance of a run folder whose shards are merged (`g2dp experiment merge`): the runs of
-// provenance.json and of every provenance.shard-K.json, each tagged with its `provenance_file`,
-// oldest first; the newest run at the top level, with the config, config_hash and checkpoints of
-// the file it came from. Null when the folder has none; throws std::runtime_error naming a file
-// that is not a JSON object.
+// provenance.json and of every provenance.shard-K.json, each tagged with its `provenance_file`
+// when there are several, oldest first; the newest run at the top level, with the config,
+// config_hash and checkpoints of the file it came from. Null when the folder has none; throws
+// std::runtime_error naming a file that is not a JSON object.
 nlohmann::json MergedProvenance(const std::string& run_dir);
 
 }  // namespace g2dp

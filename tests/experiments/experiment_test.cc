@@ -399,6 +399,9 @@ TEST_F(ExperimentTest, ShardsOfASeededFolderRunOnlyWhatItLacks) {
   EXPECT_NE(merged["runs"][0]["config_hash"], merged["runs"][1]["config_hash"]);  // K/N differs
   EXPECT_FALSE(merged.contains("provenance_file"));
   EXPECT_TRUE(MergedProvenance((dir_ / "none").string()).is_null());
+  // One file: its provenance as it is, untagged.
+  EXPECT_EQ(MergedProvenance((dir_ / "full").string()),
+            ReadJson(dir_ / "full" / "provenance.json"));
   EXPECT_EQ(ProvenanceBeside("a/b.csv.gz"), "a/b.provenance.json");
 }
 
