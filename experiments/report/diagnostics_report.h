@@ -8,8 +8,8 @@
 //
 // An *_after row also shows the paired change against its *_before row over the scenarios that
 // have both (bootstrap interval, statistics.h; " *" when it excludes 0); any other row (but
-// *_before and the call count), given a baseline variant, the paired change from the baseline's value over the
-// scenarios both have. Values are not scaled.
+// *_before and the call count), given a baseline variant, the paired change from the baseline's
+// value over the scenarios both have. Values are not scaled.
 #pragma once
 
 #include <string>

@@ -222,7 +222,7 @@ TEST(SimulationLogTest, JsonAndGzipRoundTrip) {
   LogReplayPlanner planner;
   const SimulationLog log = Simulator().Run(s, planner, SimulationMode::kReactive);
   for (const std::string& path : {std::string(::testing::TempDir()) + "/log.json",
-                                 std::string(::testing::TempDir()) + "/log.json.gz"}) {
+                                  std::string(::testing::TempDir()) + "/log.json.gz"}) {
     WriteSimulationLog(log, path);
     const SimulationLog back = ReadSimulationLog(path);
     ASSERT_EQ(back.steps.size(), log.steps.size());
