@@ -18,6 +18,20 @@ bool EndsWith(const std::string& s, const std::string& suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+std::vector<std::filesystem::path> RunFolderFiles(const std::string& dir, const std::string& stem,
+                                                  const std::string& ending) {
+  std::vector<std::filesystem::path> files;
+  if (!std::filesystem::is_directory(dir)) return files;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    if (name == stem + ending || (name.rfind(stem + ".shard-", 0) == 0 && EndsWith(name, ending))) {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 std::string ReadMaybeGzipped(const std::string& path) {
   if (!fs::exists(path)) return "";
   if (!EndsWith(path, ".gz")) {

@@ -9,6 +9,7 @@
 // a fresh line. No finished row is lost.
 #pragma once
 
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
@@ -36,6 +37,11 @@ std::string ReadMaybeGzipped(const std::string& path);
 // renamed over it, so a reader never sees half a file. Throws std::runtime_error naming the file.
 void WriteMaybeGzipped(const std::string& path, const std::string& text);
 bool EndsWith(const std::string& text, const std::string& suffix);
+// The files of a run folder `dir` named <stem><ending> (an unsharded run's) or
+// <stem>.shard-*<ending> (the shards'), sorted; none when `dir` does not exist. E.g. rows.csv and
+// rows.shard-1-of-2.csv for ("rows", ".csv").
+std::vector<std::filesystem::path> RunFolderFiles(const std::string& dir, const std::string& stem,
+                                                  const std::string& ending);
 
 std::string ExperimentCsvHeader();
 std::string ExperimentCsvRow(const ExperimentRow& row);

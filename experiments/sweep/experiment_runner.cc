@@ -53,21 +53,6 @@ class LineAppender {
   std::mutex mutex_;
 };
 
-// rows.csv and rows.shard-*.csv of `out_dir`, sorted; none when the folder does not exist.
-std::vector<fs::path> RowsFiles(const std::string& out_dir) {
-  std::vector<fs::path> files;
-  if (!fs::is_directory(out_dir)) return files;
-  for (const fs::directory_entry& entry : fs::directory_iterator(out_dir)) {
-    const std::string name = entry.path().filename().string();
-    if (name == "rows.csv" ||
-        (name.rfind("rows.shard-", 0) == 0 && entry.path().extension() == ".csv")) {
-      files.push_back(entry.path());
-    }
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 ExperimentRow FailedRow(const ExperimentJob& job, const std::string& id, const std::string& type,
                         const std::string& error) {
   ExperimentRow row{job.variant, job.suite, job.seed, {}, {}};
@@ -244,7 +229,7 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
   summary.rows_path = RowsPath(options.out_dir, options.shard);
   summary.repaired = RepairTornLastLine(summary.rows_path);
   std::set<std::string> done;  // in any rows file of the folder: shards skip rows.csv's seed
-  for (const fs::path& file : RowsFiles(options.out_dir)) {
+  for (const fs::path& file : RunFolderFiles(options.out_dir, "rows", ".csv")) {
     for (const ExperimentRow& row : ReadExperimentRows(file.string())) done.insert(row.Key());
   }
   if (!fs::exists(summary.rows_path) || fs::file_size(summary.rows_path) == 0) {
@@ -330,7 +315,7 @@ std::string DiagnosticsPath(const std::string& out_dir, const Shard& shard) {
 
 std::vector<ExperimentRow> MergeShardRows(const std::string& out_dir) {
   std::vector<ExperimentRow> all;
-  const std::vector<fs::path> files = RowsFiles(out_dir);
+  const std::vector<fs::path> files = RunFolderFiles(out_dir, "rows", ".csv");
   if (files.empty()) throw std::runtime_error(out_dir + ": no rows.csv or rows.shard-*.csv");
   for (const fs::path& file : files) {
     std::vector<ExperimentRow> rows = ReadExperimentRows(file.string());

@@ -100,17 +100,8 @@ std::string ProvenanceBeside(const std::string& rows_path) {
 }
 
 nlohmann::json MergedProvenance(const std::string& run_dir) {
-  std::vector<fs::path> files;
-  if (fs::is_directory(run_dir)) {
-    for (const fs::directory_entry& entry : fs::directory_iterator(run_dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name == "provenance.json" ||
-          (name.rfind("provenance.shard-", 0) == 0 && entry.path().extension() == ".json")) {
-        files.push_back(entry.path());
-      }
-    }
-  }
-  std::sort(files.begin(), files.end());  // provenance.json before provenance.shard-*.json
+  // provenance.json before provenance.shard-*.json
+  const std::vector<fs::path> files = RunFolderFiles(run_dir, "provenance", ".json");
   if (files.empty()) return nullptr;
   std::map<std::string, nlohmann::json> by_file;
   nlohmann::json runs = nlohmann::json::array();
