@@ -20,6 +20,14 @@ struct Route {
   std::optional<Polygon> goal_region;  // optional region the ego should reach
 };
 
+// The route run on past its last lane, for what a planner is shown: lane successors are appended,
+// at each fork the one whose start heading turns least from the end of the lane before (straight
+// on), until at least `length` m of centreline are appended, the map ends or a lane would repeat.
+// The goal stays the route's. length <= 0 or an unknown last lane: the route unchanged.
+// Recorded scenes end their route at the recorded ego's last lane, often 20-100 m ahead, where
+// nuPlan's routes (and the procedural suites') run on for hundreds of metres.
+Route ContinuedRoute(const Map& map, const Route& route, double length);
+
 struct Scenario {
   static constexpr int kFormatVersion = 1;
 

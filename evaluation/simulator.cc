@@ -30,8 +30,9 @@ AgentState ToAgentState(const TrackedObject& o) {
 // Builds the planner's view at `frame` from the recorded steps (this run) and the log (earlier).
 class InputBuilder {
  public:
-  InputBuilder(const Scenario& scenario, const std::vector<SimulationStep>& steps, int history)
-      : scenario_(scenario), steps_(steps), history_(history) {}
+  InputBuilder(const Scenario& scenario, const Route& route,
+               const std::vector<SimulationStep>& steps, int history)
+      : scenario_(scenario), route_(route), steps_(steps), history_(history) {}
 
   void Build(int frame, const EgoState& ego, const std::vector<TrackedObject>& objects,
              PlannerInput* input) const {
@@ -78,13 +79,14 @@ class InputBuilder {
       input->agents.push_back(std::move(agent));
     }
     input->map = &scenario_.map;
-    input->route = &scenario_.route;
+    input->route = &route_;
     input->vehicle = &scenario_.ego_vehicle;
     input->scenario = &scenario_;
   }
 
  private:
   const Scenario& scenario_;
+  const Route& route_;  // the route the planner is shown
   const std::vector<SimulationStep>& steps_;
   int history_;
 };
@@ -127,6 +129,11 @@ bool SimulatorOptions::IsValid(std::string* error) const {
     if (error) *error = "initial_state must be nuplan or log, not '" + initial_state + "'";
     return false;
   }
+  if (!(route_continuation >= 0.0) || !std::isfinite(route_continuation)) {
+    if (error)
+      *error = "route_continuation must be >= 0 m, not " + std::to_string(route_continuation);
+    return false;
+  }
   return controller.tracker.IsValid(error) && controller.bicycle.IsValid(error) &&
          idm.IsValid(error) && metrics.IsValid(error);
 }
@@ -155,7 +162,9 @@ SimulationLog Simulator::Run(const Scenario& scenario, Planner& planner,
   }
   planner.Reset(scenario);
   log.steps.reserve(iterations - 1);
-  InputBuilder builder(scenario, log.steps, options_.history_samples);
+  const Route planner_route =
+      ContinuedRoute(scenario.map, scenario.route, options_.route_continuation);
+  InputBuilder builder(scenario, planner_route, log.steps, options_.history_samples);
   PlannerInput input;
   for (int i = 0; i + 1 < iterations; ++i) {
     const int frame = start + i;

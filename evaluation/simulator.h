@@ -21,6 +21,9 @@ struct SimulatorOptions {
   int history_samples = 21;  // ego / agent history given to the planner (2 s + current)
   // The ego state the run starts from (InitialEgoState): "nuplan" or "log".
   std::string initial_state = "nuplan";
+  // m: the route shown to the planner runs on past its last lane by this much (ContinuedRoute);
+  // 0 = the scenario's route. The metrics always use the scenario's own route and expert.
+  double route_continuation = 0.0;
   ControllerOptions controller;
   IdmOptions idm;
   MetricOptions metrics;
@@ -31,6 +34,8 @@ struct SimulatorOptions {
     v("history_samples", history_samples, "history samples in each PlannerInput");
     v("initial_state", initial_state,
       "nuplan (steering, steering rate, yaw rate, yaw acceleration 0) | log (log-derived)");
+    v("route_continuation", route_continuation,
+      "m the planner's route runs on past its last lane, straight on at forks (0: as recorded)");
     v("controller", controller, "two-stage controller (LQR + kinematic bicycle)");
     v("idm", idm, "reactive IDM agents");
     v("metrics", metrics, "metric thresholds");

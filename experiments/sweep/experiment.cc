@@ -49,7 +49,8 @@ std::vector<std::string> ReadOverrides(const ConfigNode& node, const std::string
 }
 
 ExperimentVariant ParseVariant(const ConfigNode& node) {
-  RequireKnownKeys(node, {"label", "planner", "overrides", "refiner", "refiner_overrides"});
+  RequireKnownKeys(node,
+                   {"label", "planner", "overrides", "refiner", "refiner_overrides", "simulator"});
   ExperimentVariant variant;
   if (!node.Has("planner")) throw ConfigError(node.Where("planner") + " is missing");
   variant.planner = config_internal::ReadScalar<std::string>(node, "planner");
@@ -61,6 +62,7 @@ ExperimentVariant ParseVariant(const ConfigNode& node) {
           : variant.planner + (variant.refiner == "none" ? "" : " + " + variant.refiner);
   variant.overrides = ReadOverrides(node, "overrides");
   variant.refiner_overrides = ReadOverrides(node, "refiner_overrides");
+  variant.simulator_overrides = ReadOverrides(node, "simulator");
   return variant;
 }
 

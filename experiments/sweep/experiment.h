@@ -52,6 +52,8 @@ struct ExperimentVariant {
   std::vector<std::string> overrides;  // "key.path=value" for the planner's config
   std::string refiner = "none";
   std::vector<std::string> refiner_overrides;  // for the refiner's config
+  // "key.path=value" for the simulator, applied after the experiment's `simulator:` section
+  std::vector<std::string> simulator_overrides;
 };
 
 struct Experiment {

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <set>
 #include <stdexcept>
@@ -146,6 +147,19 @@ std::unique_ptr<Planner> MakeJobPlanner(const Experiment& experiment, const Expe
                          RefinerConfig(variant.refiner, refiner_overrides));
 }
 
+// Each variant's simulator: the experiment's `simulator:` overrides, then the variant's own.
+std::map<std::string, Simulator> VariantSimulators(const Experiment& experiment) {
+  std::map<std::string, Simulator> simulators;
+  for (const ExperimentVariant& v : experiment.variants) {
+    ConfigNode node =
+        ConfigNode::FromString("{}", experiment.source + ": variant '" + v.label + "' simulator");
+    node.ApplyOverrides(experiment.simulator_overrides);
+    node.ApplyOverrides(v.simulator_overrides);
+    simulators.emplace(v.label, Simulator(ReadOptions<SimulatorOptions>(node)));
+  }
+  return simulators;
+}
+
 // The row of one job; never throws (a failure becomes a failed row).
 ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
                      const PlannerRegistry& registry, const Simulator& simulator,
@@ -255,9 +269,7 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
                     ".json"))
                       .string());
 
-  ConfigNode simulator_node;
-  simulator_node.ApplyOverrides(experiment.simulator_overrides);
-  const Simulator simulator(ReadOptions<SimulatorOptions>(simulator_node));
+  const std::map<std::string, Simulator> simulators = VariantSimulators(experiment);
   const PlannerRegistry registry = BuiltinPlannerRegistry();
   for (const ExperimentVariant& v : experiment.variants) {
     if (!registry.Contains(v.planner)) {
@@ -282,7 +294,8 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
   const auto start = std::chrono::steady_clock::now();
   auto worker = [&]() {
     for (size_t i = next++; i < jobs.size(); i = next++) {
-      const ExperimentRow row = RunJob(experiment, jobs[i], registry, simulator, &create_mutex);
+      const ExperimentRow row =
+          RunJob(experiment, jobs[i], registry, simulators.at(jobs[i].variant), &create_mutex);
       if (row.row.status != "ok") ++failed;
       if (!done.count(row.Key())) {
         if (diagnostics) {  // before the row: a resumed run skips jobs by their row

@@ -200,6 +200,65 @@ TEST(SimulatorTest, PlannerInputHistory) {
   EXPECT_NEAR(planner.inputs[5].time, 0.5, 1e-12);
 }
 
+// Records the route each call is shown (the pointer does not outlive the run).
+class RouteRecordingPlanner : public Planner {
+ public:
+  std::string_view name() const override { return "route_recording"; }
+  Trajectory Plan(const PlannerInput& input, PlannerReport*) override {
+    routes.push_back(input.route->lane_ids);
+    return ConstantVelocityPlanner().Plan(input, nullptr);
+  }
+  std::vector<std::vector<int>> routes;
+};
+
+// The straight road with a lane 3 that continues lane 1 east of its end.
+Scenario StraightScenarioWithContinuation() {
+  Scenario s = testing::StraightScenario(10.0, 30.0, 10.0, 31);
+  Lane next = *s.map.FindLane(1);
+  next.id = 3;
+  const Vec2 end = next.centerline.points().back();
+  next.centerline = Polyline({end, end + Vec2(100.0, 0.0)});
+  next.left_boundary.clear();
+  next.right_boundary.clear();
+  next.successors.clear();
+  next.left_neighbor = next.right_neighbor = -1;
+  for (Lane& lane : s.map.lanes) {
+    if (lane.id == 1) lane.successors = {3};
+  }
+  s.map.lanes.push_back(next);
+  s.map.BuildIndex();
+  return s;
+}
+
+TEST(SimulatorTest, RouteContinuationChangesWhatThePlannerSeesNotTheMetrics) {
+  const Scenario s = StraightScenarioWithContinuation();
+  RouteRecordingPlanner as_recorded, continued;
+  SimulatorOptions options;
+  const SimulationResult a =
+      Simulator(options).RunAndEvaluate(s, as_recorded, SimulationMode::kNonReactive);
+  options.route_continuation = 50.0;
+  const SimulationResult b =
+      Simulator(options).RunAndEvaluate(s, continued, SimulationMode::kNonReactive);
+  ASSERT_EQ(continued.routes.size(), 30u);
+  EXPECT_EQ(as_recorded.routes.front(), (std::vector<int>{1}));
+  EXPECT_EQ(continued.routes.front(), (std::vector<int>{1, 3}));
+  EXPECT_EQ(continued.routes.back(), (std::vector<int>{1, 3}));
+  EXPECT_EQ(s.route.lane_ids, (std::vector<int>{1}));  // the scenario keeps its route
+  EXPECT_DOUBLE_EQ(a.scores.score, b.scores.score);
+  EXPECT_DOUBLE_EQ(a.scores.progress_along_route, b.scores.progress_along_route);
+}
+
+TEST(SimulatorTest, NegativeRouteContinuationIsRejectedByName) {
+  SimulatorOptions options;
+  options.route_continuation = -1.0;
+  try {
+    Simulator{options};
+    FAIL() << "expected an exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("route_continuation"), std::string::npos) << e.what();
+  }
+}
+
 class BrokenPlanner : public Planner {
  public:
   std::string_view name() const override { return "broken"; }

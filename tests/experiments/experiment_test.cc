@@ -232,6 +232,40 @@ TEST_F(ExperimentTest, SameRowsForAnyWorkerCountAndShardSplit) {
   EXPECT_NE(report.find("#### " + (dir_ / "suite").string() + " NR"), std::string::npos) << report;
 }
 
+// A variant's `simulator:` overrides apply to its runs only, after the experiment's section.
+TEST_F(ExperimentTest, AVariantsSimulatorOverridesApplyToItsRunsOnly) {
+  const std::string suite = (dir_ / "suite").string();
+  const auto run = [&](const std::string& variant_simulator) {
+    std::ofstream(dir_ / "sim.yaml")
+        << "name: sim\nsuites: [" << suite << "]\nsimulator: {duration: 8.0}\nvariants:\n"
+        << "  - {label: IDM, planner: idm}\n"
+        << "  - {label: IDM 2 s, planner: idm, simulator: {" << variant_simulator << "}}\n";
+    RunOptions options;
+    options.out_dir = (dir_ / "sim").string();
+    options.interactive = 0;
+    fs::remove_all(options.out_dir);
+    std::map<std::string, double> progress;
+    for (const ExperimentRow& r : ReadExperimentRows(
+             RunExperiment(ReadExperiment((dir_ / "sim.yaml").string()), options).rows_path)) {
+      if (r.row.scenario_id == "road_a") progress[r.variant] = r.row.scores.ego_progress;
+    }
+    return progress;
+  };
+  const std::map<std::string, double> progress = run("duration: 2.0");
+  ASSERT_EQ(progress.size(), 2u);
+  EXPECT_GT(progress.at("IDM"), 0.0);
+  // 2 s of driving (15.1 m) against 8 s (22.5 m: IDM stops behind the parked car)
+  EXPECT_LT(progress.at("IDM 2 s") + 5.0, progress.at("IDM"));
+  try {
+    run("duraton: 2.0");
+    FAIL() << "expected an error";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("IDM 2 s"), std::string::npos) << what;
+    EXPECT_NE(what.find("duraton"), std::string::npos) << what;
+  }
+}
+
 TEST_F(ExperimentTest, ResumeSkipsFinishedRowsAndAFailingScenarioBecomesAFailedRow) {
   const RunSummary first = Run("resume", 2);
   EXPECT_EQ(first.ran, 18u);
