@@ -22,8 +22,9 @@ struct SimulatorOptions {
   // The ego state the run starts from (InitialEgoState): "nuplan" or "log".
   std::string initial_state = "nuplan";
   // m: the route shown to the planner runs on past its last lane by this much (ContinuedRoute);
-  // 0 = the scenario's route. The metrics always use the scenario's own route and expert.
-  double route_continuation = 0.0;
+  // 0 = the scenario's route. The metrics always use the scenario's own route and expert. The
+  // procedural suites' routes end where the map does, so only recorded routes are continued.
+  double route_continuation = 200.0;
   ControllerOptions controller;
   IdmOptions idm;
   MetricOptions metrics;

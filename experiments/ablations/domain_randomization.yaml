@@ -17,10 +17,15 @@
 # samples, the remedy for a model that copies the ego's speed instead of reading the scene.
 # What ships: the randomised weights are an option (`planner.model=dr`); the default model stays
 # checkpoints/denoiser_g2dp, since changing it would change every committed table.
+# The rows of this file were measured before simulator.route_continuation became 200 m by
+# default (2026-12-24, experiments/ablations/route_continuation.yaml): on the recorded suites the
+# planners were shown the recorded route as it ends, which `simulator:` below pins. On the
+# procedural suites the setting changes nothing.
 name: domain_randomization
 description: G2DP trained on train against train_dr (domain randomisation), with and without the ego's speed as an input (raw or with state dropout), on tafbw, ngsim and tune
 suites: [tafbw, ngsim, tune]
 modes: [nr, r]
+simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true
 baseline: G2DP unguided

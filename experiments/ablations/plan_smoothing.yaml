@@ -29,10 +29,15 @@
 # capped at 2 m/s^2, the overrides of the earlier variants) were added after the model's first
 # run had gained on the recorded suites but not on `tune`, to see whether the two fixes add up;
 # the same rule decides.
+# The rows of this file were measured before simulator.route_continuation became 200 m by
+# default (2026-12-24, experiments/ablations/route_continuation.yaml): on the recorded suites the
+# planners were shown the recorded route as it ends, which `simulator:` below pins. On the
+# procedural suites the setting changes nothing.
 name: plan_smoothing
 description: the unguided plan smoothed in time (the DiT's token boundaries) and its speed-up capped, on tune, ngsim and tafbw, NR and R
 suites: [tune, ngsim, tafbw]
 modes: [nr, r]
+simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true
 baseline: G2DP unguided

@@ -7,10 +7,15 @@
 # the smoothed and speed-capped plan (plan_smoothing.yaml, not shipped), on both recorded suites,
 # NR and R, against IDM. Nothing here is chosen: it is an analysis, on rows that other
 # experiments also run (the same runs under the same labels).
+# The rows of this file were measured before simulator.route_continuation became 200 m by
+# default (2026-12-24, experiments/ablations/route_continuation.yaml): on the recorded suites the
+# planners were shown the recorded route as it ends, which `simulator:` below pins. On the
+# procedural suites the setting changes nothing.
 name: recorded_collisions
 description: at-fault collisions by type on the recorded suites, the learned planners against IDM
 suites: [ngsim, tafbw]
 modes: [nr, r]
+simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true
 baseline: IDM

@@ -9,10 +9,15 @@
 # on 2026-12-24) is pdm after the model trained with the second-difference loss
 # (checkpoints/denoiser_smooth, plan_smoothing.yaml): does pdm keep a smoother sample more often?
 # The ipopt rows were rerun that day for their refine_* diagnostics (metrics unchanged).
+# The rows of this file were measured before simulator.route_continuation became 200 m by
+# default (2026-12-24, experiments/ablations/route_continuation.yaml): on the recorded suites the
+# planners were shown the recorded route as it ends, which `simulator:` below pins. On the
+# procedural suites the setting changes nothing.
 name: recorded_refinement
 description: the shipped refiners after the learned planners on the recorded suites, against IDM
 suites: [ngsim, tafbw]
 modes: [nr, r]
+simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true
 baseline: IDM

@@ -10,10 +10,15 @@
 # are what docs/recorded_data.md's failure analysis reads.
 # Its grid rows were measured at the grid planner's defaults before grid_defaults.yaml and
 # footprint_aggregation.yaml (lambda 5, gamma 0.95, top-15 footprint): pinned to what was run.
+# The rows of this file were measured before simulator.route_continuation became 200 m by
+# default (2026-12-24, experiments/ablations/route_continuation.yaml): on the recorded suites the
+# planners were shown the recorded route as it ends, which `simulator:` below pins. On the
+# procedural suites the setting changes nothing.
 name: recorded_zero_shot
 description: baselines, G2DP and G2DP-dagger (per-call and shared noise, unguided and grid) on tafbw and ngsim
 suites: [tafbw, ngsim]
 modes: [nr, r]
+simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true
 baseline: IDM

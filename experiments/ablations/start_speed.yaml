@@ -12,10 +12,15 @@
 # is small, lose nothing.
 # The IDM and G2DP unguided rows are domain_randomization.yaml's (same scenarios, seed and
 # planner files), copied under these labels.
+# The rows of this file were measured before simulator.route_continuation became 200 m by
+# default (2026-12-24, experiments/ablations/route_continuation.yaml): on the recorded suites the
+# planners were shown the recorded route as it ends, which `simulator:` below pins. On the
+# procedural suites the setting changes nothing.
 name: start_speed
 description: the unguided plan re-timed to start at the ego's speed, on tafbw, ngsim and tune, NR and R
 suites: [tafbw, ngsim, tune]
 modes: [nr, r]
+simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true
 baseline: G2DP unguided

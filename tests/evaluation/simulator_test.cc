@@ -234,6 +234,8 @@ TEST(SimulatorTest, RouteContinuationChangesWhatThePlannerSeesNotTheMetrics) {
   const Scenario s = StraightScenarioWithContinuation();
   RouteRecordingPlanner as_recorded, continued;
   SimulatorOptions options;
+  EXPECT_EQ(options.route_continuation, 200.0);  // the default
+  options.route_continuation = 0.0;
   const SimulationResult a =
       Simulator(options).RunAndEvaluate(s, as_recorded, SimulationMode::kNonReactive);
   options.route_continuation = 50.0;

@@ -1,6 +1,7 @@
 // Every scenario type generates scenarios that pass validation and really contain their
 // situation; the expert is comfortable (nuPlan bounds) outside the imperfect share; agents obey
-// red lights; the scene model is complete (boundaries, roadblocks, topology, drivable area).
+// red lights; the scene model is complete (boundaries, roadblocks, topology, drivable area); the
+// route ends where the map does.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -61,6 +62,9 @@ TEST_P(GeneratorTypeTest, GeneratesValidScenarioWithItsSituation) {
     }
   }
   ASSERT_FALSE(sc.route.lane_ids.empty());
+  // The route ends where the map does, so the simulator's route continuation (on by default for
+  // recorded routes) shows a planner the same route on every procedural scene.
+  EXPECT_EQ(ContinuedRoute(sc.map, sc.route, 1000.0).lane_ids, sc.route.lane_ids);
   // Only the pick-up / drop-off type has the zone layer.
   EXPECT_EQ(!sc.map.pickup_zones.empty(), type == "traversing_pickup_dropoff");
 }
