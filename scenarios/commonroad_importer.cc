@@ -328,6 +328,17 @@ std::string LocationOf(const std::string& benchmark_id) {
 
 }  // namespace
 
+int FillUnknownSpeedLimits(double speed_limit_mps, Map* map) {
+  if (speed_limit_mps <= 0.0) return 0;
+  int filled = 0;
+  for (Lane& lane : map->lanes) {
+    if (lane.speed_limit > 0.0) continue;
+    lane.speed_limit = speed_limit_mps;
+    ++filled;
+  }
+  return filled;
+}
+
 std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
                                            const CommonRoadImportOptions& options,
                                            ImportReport* report) {
@@ -345,6 +356,7 @@ std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
                                        root.children("planningProblem").end());
   if (problems.empty()) Fail(file, root, "has no planningProblem");
   std::vector<Scenario> scenarios;
+  bool warned_limits = false;  // one speed-limit warning per file, not per planning problem
   for (const pugi::xml_node& problem : problems) {
     Scenario s;
     s.id = benchmark +
@@ -370,6 +382,15 @@ std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
     s.num_frames = s.history_frames + 1 + future;
     const int step_to_frame = s.history_frames - start_step;
     s.map = commonroad_internal::ReadCommonRoadMap(file, s.num_frames, step_to_frame);
+    const int filled = FillUnknownSpeedLimits(options.unknown_speed_limit_kmh / 3.6, &s.map);
+    if (filled > 0 && report != nullptr && !warned_limits) {
+      warned_limits = true;
+      std::ostringstream warning;
+      warning << path << ": " << filled << " of " << s.map.lanes.size()
+              << " lanelets have no speed limit; given " << options.unknown_speed_limit_kmh
+              << " km/h (unknown_speed_limit_kmh)";
+      report->warnings.push_back(warning.str());
+    }
     for (const Obstacle& o : obstacles) {
       Agent agent = o.agent;
       PlaceStates(o, s.num_frames, step_to_frame, s.dt, &agent);
@@ -420,6 +441,11 @@ std::vector<Scenario> ImportCommonRoadDataset(const std::string& folder_or_file,
 bool CommonRoadImportOptions::IsValid(std::string* error) const {
   if (history_frames < 0 || !(window_s > 0) || lane_change_cost_m < 0 || min_future_s < 0) {
     *error = "history_frames and lane_change_cost_m must be >= 0, window_s > 0";
+    return false;
+  }
+  if (!(unknown_speed_limit_kmh >= 0.0 && unknown_speed_limit_kmh <= 200.0)) {
+    *error = "unknown_speed_limit_kmh must lie in [0, 200] km/h, not " +
+             std::to_string(unknown_speed_limit_kmh);
     return false;
   }
   return true;

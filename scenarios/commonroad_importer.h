@@ -43,6 +43,9 @@ struct CommonRoadImportOptions {
   double window_s = 15.0;            // longest scene after the start, s
   double lane_change_cost_m = 20.0;  // route search: cost of a lane change
   double min_future_s = 1.0;         // shorter scenes are rejected
+  // km/h given to every lanelet that the file gives no speed limit (0: left unknown, as the file
+  // says). The NGSIM US-101 files carry none; the freeway's posted limit is 65 mph (104.6 km/h).
+  double unknown_speed_limit_kmh = 0.0;
 
   template <typename V>
   void Visit(V& v) {
@@ -50,6 +53,8 @@ struct CommonRoadImportOptions {
     v("window_s", window_s, "longest scene after the start (s)");
     v("lane_change_cost_m", lane_change_cost_m, "route search: cost of a lane change (m)");
     v("min_future_s", min_future_s, "scenes shorter than this are rejected (s)");
+    v("unknown_speed_limit_kmh", unknown_speed_limit_kmh,
+      "km/h for lanelets the file gives no speed limit (0: unknown)");
   }
   bool IsValid(std::string* error) const;
 };
@@ -59,7 +64,12 @@ struct CommonRoadImportOptions {
 // bad numbers and a time step other than 0.1 s. A planning problem with less than min_future_s of
 // recorded traffic after its start (e.g. the set-based "S" scenarios, whose obstacles hold an
 // initial state only) is counted in report->windows_skipped when `report` is given, else it throws
-// too.
+// too. With options.unknown_speed_limit_kmh > 0, lanelets without a limit get it, and `report`
+// gets one warning per file that counts them.
+// Gives every lane without a speed limit (0) `speed_limit_mps`; returns how many it changed.
+// speed_limit_mps <= 0: changes nothing.
+int FillUnknownSpeedLimits(double speed_limit_mps, Map* map);
+
 std::vector<Scenario> ImportCommonRoadFile(const std::string& path,
                                            const CommonRoadImportOptions& options = {},
                                            ImportReport* report = nullptr);

@@ -43,11 +43,14 @@ std::string DefaultDataRoot() {
 
 int ImportWithSuiteName(const std::string& format, const std::string& in,
                         const std::string& out_dir, const std::string& suite,
-                        const InteractionImportOptions& interaction, std::ostream& out) {
+                        const InteractionImportOptions& interaction, const ImportFlags& flags,
+                        std::ostream& out) {
   ImportReport report;
   std::vector<Scenario> scenes;
   if (format == "commonroad") {
-    scenes = ImportCommonRoadDataset(in, CommonRoadImportOptions{}, &report);
+    CommonRoadImportOptions commonroad;
+    commonroad.unknown_speed_limit_kmh = flags.unknown_speed_limit_kmh;
+    scenes = ImportCommonRoadDataset(in, commonroad, &report);
   } else if (format == "interaction") {
     scenes = ImportInteractionDataset(in, interaction, &report);
   } else {
@@ -72,15 +75,15 @@ int ImportWithSuiteName(const std::string& format, const std::string& in,
 }  // namespace
 
 int ImportScenarioFiles(const std::string& format, const std::string& in,
-                        const std::string& out_dir, std::ostream& out, int agent_smooth_frames) {
+                        const std::string& out_dir, std::ostream& out, const ImportFlags& flags) {
   InteractionImportOptions interaction;
-  interaction.agent_smooth_frames = agent_smooth_frames;
+  interaction.agent_smooth_frames = flags.agent_smooth_frames;
   return ImportWithSuiteName(format, in, out_dir, format + "_" + fs::path(in).filename().string(),
-                             interaction, out);
+                             interaction, flags, out);
 }
 
 int ImportPresetSuite(const std::string& preset, const std::string& data_root,
-                      const std::string& out_dir, std::ostream& out, int agent_smooth_frames) {
+                      const std::string& out_dir, std::ostream& out, const ImportFlags& flags) {
   for (const ImportPreset& p : kPresets) {
     if (preset != p.name) continue;
     const std::string root = data_root.empty() ? DefaultDataRoot() : data_root;
@@ -93,8 +96,8 @@ int ImportPresetSuite(const std::string& preset, const std::string& data_root,
     out << "importing " << p.format << " data from " << in << "\n";
     InteractionImportOptions interaction;
     interaction.min_ego_future_s = p.min_ego_future_s;
-    interaction.agent_smooth_frames = agent_smooth_frames;
-    return ImportWithSuiteName(p.format, in, out_path, preset, interaction, out);
+    interaction.agent_smooth_frames = flags.agent_smooth_frames;
+    return ImportWithSuiteName(p.format, in, out_path, preset, interaction, flags, out);
   }
   throw std::invalid_argument("unknown import preset '" + preset + "'; known: ngsim, tafbw");
 }
@@ -109,7 +112,7 @@ void AddScenariosImportCommand(CLI::App* group) {
   auto data_root = std::make_shared<std::string>();
   auto in = std::make_shared<std::string>();
   auto out_dir = std::make_shared<std::string>();
-  auto smooth = std::make_shared<int>(0);
+  auto flags = std::make_shared<ImportFlags>();
   CLI::Option* format_opt = cmd->add_option("--format", *format, "input format")
                                 ->check(CLI::IsMember({"commonroad", "interaction"}));
   CLI::Option* preset_opt = cmd->add_option("--preset", *preset,
@@ -123,19 +126,22 @@ void AddScenariosImportCommand(CLI::App* group) {
   cmd->add_option("--out", *out_dir,
                   "folder for the suite (<id>.json.gz + index.json); default with --preset: "
                   "data/suites/<preset>");
-  cmd->add_option("--agent-smooth-frames", *smooth,
+  cmd->add_option("--agent-smooth-frames", flags->agent_smooth_frames,
                   "interaction: smooth replayed agents' positions over this many frames (odd, "
                   ">= 5; 0: as recorded)");
+  cmd->add_option("--unknown-speed-limit-kmh", flags->unknown_speed_limit_kmh,
+                  "commonroad: km/h for lanelets the file gives no speed limit (0: unknown, as "
+                  "in the file; NGSIM US-101's posted limit is 65 mph = 104.6 km/h)");
   preset_opt->excludes(format_opt)->excludes(in_opt);
-  cmd->callback([format, preset, data_root, in, out_dir, smooth] {
+  cmd->callback([format, preset, data_root, in, out_dir, flags] {
     int written = 0;
     if (!preset->empty()) {
-      written = ImportPresetSuite(*preset, *data_root, *out_dir, std::cout, *smooth);
+      written = ImportPresetSuite(*preset, *data_root, *out_dir, std::cout, *flags);
     } else {
       if (format->empty() || in->empty() || out_dir->empty()) {
         throw CLI::ValidationError("import", "give --preset, or --format, DIR and --out");
       }
-      written = ImportScenarioFiles(*format, *in, *out_dir, std::cout, *smooth);
+      written = ImportScenarioFiles(*format, *in, *out_dir, std::cout, *flags);
     }
     if (written == 0) throw CLI::RuntimeError(1);
   });

@@ -23,12 +23,19 @@ int ValidateScenarioFiles(const std::string& path, std::ostream& out);
 int RenderScenarioFiles(const std::string& path, const std::string& out_dir, int frame,
                         std::ostream& out);
 
+// The options of `scenarios import` beyond its input and output.
+struct ImportFlags {
+  int agent_smooth_frames = 0;           // interaction: InteractionImportOptions'
+  double unknown_speed_limit_kmh = 0.0;  // commonroad: CommonRoadImportOptions'
+};
+
 // Imports recorded data (`format` "commonroad" or "interaction") from `in` into `out_dir`: one
 // `<id>.json.gz` per scene plus index.json. Bad files are reported and skipped, filtered scenes
 // counted. Returns the number of scenes written. Throws std::invalid_argument on an unknown
-// format (cmd_import.cc). `agent_smooth_frames` is InteractionImportOptions' (interaction only).
+// format (cmd_import.cc).
 int ImportScenarioFiles(const std::string& format, const std::string& in,
-                        const std::string& out_dir, std::ostream& out, int agent_smooth_frames = 0);
+                        const std::string& out_dir, std::ostream& out,
+                        const ImportFlags& flags = {});
 
 // The zero-shot suites from the recorded data (`preset` "ngsim": CommonRoad NGSIM under
 // <data_root>/commonroad-ngsim/scenarios; "tafbw": <data_root>/taf-bw), written to `out_dir`
@@ -36,7 +43,7 @@ int ImportScenarioFiles(const std::string& format, const std::string& in,
 // $G2DP_SHARED_DATA_DIR, else ../shared/data. Returns the number of scenes written; throws
 // std::invalid_argument on an unknown preset or a missing data folder (cmd_import.cc).
 int ImportPresetSuite(const std::string& preset, const std::string& data_root,
-                      const std::string& out_dir, std::ostream& out, int agent_smooth_frames = 0);
+                      const std::string& out_dir, std::ostream& out, const ImportFlags& flags = {});
 
 // Adds `import` to the `scenarios` group (called by AddScenariosCommands; cmd_import.cc).
 void AddScenariosImportCommand(CLI::App* group);

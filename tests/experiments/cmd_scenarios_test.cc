@@ -155,6 +155,18 @@ TEST_F(CmdScenariosTest, ImportWritesASuiteOfRecordedScenes) {
   std::ostringstream report;
   EXPECT_EQ(ValidateScenarioFiles(Path("imported"), report), 0) << report.str();
   EXPECT_THROW(ImportScenarioFiles("lidar", fixtures, Path("x"), out), std::invalid_argument);
+  // --unknown-speed-limit-kmh reaches the importer: US-101's lanelets get the limit, with a
+  // warning naming the file.
+  std::ostringstream filled_out;
+  ImportFlags flags;
+  flags.unknown_speed_limit_kmh = 104.6;
+  EXPECT_EQ(ImportScenarioFiles("commonroad", fixtures, Path("filled"), filled_out, flags), 4);
+  EXPECT_NE(filled_out.str().find("warning: " + fixtures + "/USA_US101-3_3_T-1.xml: 12 of 12"),
+            std::string::npos)
+      << filled_out.str();
+  for (const std::string& file : ListSuiteFiles(Path("filled"))) {
+    for (const Lane& lane : ReadScenario(file).map.lanes) EXPECT_GT(lane.speed_limit, 0.0) << file;
+  }
 }
 
 TEST(BuiltinCommandsTest, ScenariosGroupIsRegistered) {

@@ -81,6 +81,32 @@ TEST(CommonRoadImportTest, Format2018bKnownAnswers) {
   EXPECT_EQ(ValidateScenario(s).size(), 0u) << ValidateScenario(s)[0];
 }
 
+// unknown_speed_limit_kmh fills only the lanelets the file gives none, and says so per file.
+TEST(CommonRoadImportTest, UnknownSpeedLimitsFilledOnlyWhereTheFileHasNone) {
+  CommonRoadImportOptions options;
+  options.unknown_speed_limit_kmh = 104.6;  // US-101's 65 mph
+  ImportReport report;
+  const std::vector<Scenario> us101 =
+      ImportCommonRoadFile(kFixtures + "USA_US101-3_3_T-1.xml", options, &report);
+  ASSERT_EQ(us101.size(), 1u);
+  for (const Lane& lane : us101[0].map.lanes) EXPECT_DOUBLE_EQ(lane.speed_limit, 104.6 / 3.6);
+  ASSERT_EQ(report.warnings.size(), 1u);
+  EXPECT_NE(report.warnings[0].find("USA_US101-3_3_T-1.xml: 12 of 12 lanelets have no speed limit"),
+            std::string::npos)
+      << report.warnings[0];
+  ImportReport lanker_report;
+  const Scenario lanker =
+      ImportCommonRoadFile(kFixtures + "USA_Lanker-1_1_T-1.xml", options, &lanker_report).at(0);
+  EXPECT_DOUBLE_EQ(lanker.map.FindLane(3419)->speed_limit, 13.4112);  // the file's own, kept
+  options.unknown_speed_limit_kmh = -5.0;
+  try {
+    ImportCommonRoadFile(kFixtures + "USA_US101-3_3_T-1.xml", options);
+    FAIL() << "expected an error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown_speed_limit_kmh"), std::string::npos);
+  }
+}
+
 TEST(CommonRoadImportTest, Format2020aLightsSignsIntersections) {
   const Scenario s = ImportOne(kFixtures + "USA_Peach-4_8_T-1.xml");
   EXPECT_EQ(s.map.intersections.size(), 1u);
