@@ -60,12 +60,17 @@ bool DomainRandomization::IsValid(std::string* error) const {
   }
   if (!InRange(position_noise_max, 0.0, 1.0))
     return fail("position_noise_max must lie in [0, 1] m");
+  const bool headway = headway_min > 0.0 || headway_max > 0.0;
+  if (headway && !(InRange(headway_min, 0.3, 3.0) && InRange(headway_max, headway_min, 3.0))) {
+    return fail("headway_min <= headway_max must lie in [0.3, 3] s (or both 0)");
+  }
+  if (!InRange(density_scale_max, 1.0, 4.0)) return fail("density_scale_max must lie in [1, 4]");
   return true;
 }
 
 bool DomainRandomization::enabled() const {
   return lane_width_max > 0.0 || vehicle_keep_min < 1.0 || map_share > 0.0 ||
-         position_noise_max > 0.0;
+         position_noise_max > 0.0 || headway_max > 0.0 || density_scale_max > 1.0;
 }
 
 SceneRandomization DrawSceneRandomization(const DomainRandomization& o,
@@ -88,6 +93,17 @@ SceneRandomization DrawSceneRandomization(const DomainRandomization& o,
     r.map_tolerance = o.map_tolerance;
   }
   r.position_noise = noise;
+  if (o.headway_max > 0.0 || o.density_scale_max > 1.0) {
+    Sampler traffic(DeriveSeed(attempt_seed, "domain_randomization_traffic"));
+    const double expert_headway = traffic.Uniform(o.headway_min, o.headway_max);
+    const double density = traffic.Uniform(1.0, o.density_scale_max);
+    if (o.headway_max > 0.0) {
+      r.headway_min = o.headway_min;
+      r.headway_max = o.headway_max;
+      r.expert_headway = expert_headway;
+    }
+    r.density_scale = density;
+  }
   return r;
 }
 

@@ -14,7 +14,15 @@
 //                  segment is longer than d ~ U[map_spacing_min, map_spacing_max]; the traffic
 //                  drove on the exact geometry, as recorded cars do on a coarsely mapped road;
 //   tracking noise every stored agent state gets x, y += N(0, sigma^2) and
-//                  heading += N(0, (sigma / 1 m * 0.5 rad)^2), sigma ~ U[0, position_noise_max].
+//                  heading += N(0, (sigma / 1 m * 0.5 rad)^2), sigma ~ U[0, position_noise_max];
+//   close traffic  every vehicle's IDM time headway ~ U[headway_min, headway_max] instead of the
+//                  builders' U[1.0, 2.0] s (the imperfect share keeps its 0.6-0.9 s), the
+//                  expert's too (instead of U[1.1, 2.0] s; an imperfect expert keeps its own),
+//                  and the traffic placed per 100 m of lane scaled by k ~ U[1, density_scale_max]
+//                  (recorded drivers follow at a median 1.1-1.4 s, 26-47 % under 1 s;
+//                  docs/recorded_data.md, "The route's end"). Drawn from its own stream
+//                  DeriveSeed(attempt seed, "domain_randomization_traffic"), so that enabling it
+//                  leaves the factors above as they were.
 //
 // The defaults are the identity, and with them no draw is made: a suite generated without
 // randomisation is bit-identical to one generated before it existed.
@@ -40,6 +48,9 @@ struct DomainRandomization {
   double map_spacing_min = 2.0;  // m
   double map_spacing_max = 20.0;
   double position_noise_max = 0.0;  // m
+  double headway_min = 0.0;         // s; both 0: the builders' own headways
+  double headway_max = 0.0;
+  double density_scale_max = 1.0;  // >= 1; 1: the builders' own traffic density
 
   template <typename V>
   void Visit(V& v) {
@@ -52,13 +63,16 @@ struct DomainRandomization {
     v("map_spacing_min", map_spacing_min, "smallest drawn longest segment (m)");
     v("map_spacing_max", map_spacing_max, "largest drawn longest segment (m)");
     v("position_noise_max", position_noise_max, "largest drawn agent position noise sigma (m)");
+    v("headway_min", headway_min, "smallest drawn IDM time headway of traffic and expert (s)");
+    v("headway_max", headway_max, "largest drawn IDM time headway (s; both 0: the builders')");
+    v("density_scale_max", density_scale_max, "largest drawn factor on the placed traffic");
   }
   bool IsValid(std::string* error) const;
   bool enabled() const;
 };
 
 // One scene's draws. Identity values (lane_width 0, vehicle_keep 1, map_spacing 0,
-// position_noise 0) mean "unchanged".
+// position_noise 0, headways 0, density_scale 1) mean "unchanged".
 struct SceneRandomization {
   double lane_width = 0.0;
   double vehicle_keep = 1.0;
@@ -67,6 +81,10 @@ struct SceneRandomization {
   double position_noise = 0.0;
   std::uint64_t traffic_seed = 0;  // ThinTraffic's draws
   std::uint64_t noise_seed = 0;    // AddTrackingNoise's draws
+  double headway_min = 0.0;        // s; 0: the builders' own headways
+  double headway_max = 0.0;
+  double expert_headway = 0.0;  // s; 0: the expert style's own
+  double density_scale = 1.0;
 };
 
 // No draw when `options` is the identity (returns the identity).

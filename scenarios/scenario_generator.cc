@@ -118,7 +118,15 @@ GeneratedScenario SimulateScenario(const GeneratorOptions& options, const std::s
   scene_options.difficulty = options.difficulty;
   scene_options.imperfect_agent_share = options.imperfect_agent_share;
   scene_options.lane_width = randomized.lane_width;
+  if (randomized.headway_max > 0.0) {
+    scene_options.headway_min = randomized.headway_min;
+    scene_options.headway_max = randomized.headway_max;
+  }
+  scene_options.density_scale = randomized.density_scale;
   SceneBuilder builder(rng, scene_options, imperfect);
+  if (randomized.expert_headway > 0.0 && !builder.style().imperfect) {
+    builder.style().time_headway = randomized.expert_headway;
+  }
   spec->build(builder);
   ThinTraffic(&builder.vehicles(), builder.facts(), randomized.vehicle_keep,
               randomized.traffic_seed);

@@ -39,7 +39,7 @@ Actor SceneBuilder::Vehicle(const std::shared_ptr<const LanePath>& path, double 
   const double limit = layout_->speed_limit;
   IdmParams& p = a.idm;
   p.desired_speed = limit * rng_.Uniform(0.85, 1.08) * (long_vehicle ? 0.85 : 1.0);
-  p.time_headway = rng_.Uniform(1.0, 2.0);
+  p.time_headway = rng_.Uniform(options_.headway_min, options_.headway_max);
   p.min_gap = rng_.Uniform(1.5, 3.0);
   p.max_accel = long_vehicle ? rng_.Uniform(0.6, 1.0) : rng_.Uniform(1.0, 2.0);
   p.comfort_decel = rng_.Uniform(1.8, 3.0);
@@ -120,7 +120,7 @@ int SceneBuilder::FillLane(const std::shared_ptr<const LanePath>& path, double s
                            double speed, double per_100m, double long_share) {
   if (!path || per_100m <= 0.0) return 0;
   int placed = 0;
-  const double mean_gap = 100.0 / per_100m;
+  const double mean_gap = 100.0 / (per_100m * options_.density_scale);
   double s = s0 + rng_.Uniform(0.0, mean_gap);
   while (s < std::min(s1, path->length() - 10.0)) {
     const bool long_vehicle = rng_.Bernoulli(long_share);

@@ -31,6 +31,11 @@ struct SceneOptions {
   double difficulty = 0.0;             // 0 ordinary, 1 hard (denser, faster, later, ruder)
   double imperfect_agent_share = 0.1;  // share of agents that drive imperfectly
   double lane_width = 0.0;             // m; > 0 overrides the layout's (domain randomisation)
+  // Domain randomisation: the traffic's IDM time headway ~ U[headway_min, headway_max] (s) for
+  // vehicles that do not drive imperfectly, and FillLane's density scaled by density_scale.
+  double headway_min = 1.0;
+  double headway_max = 2.0;
+  double density_scale = 1.0;
 };
 
 class SceneBuilder {

@@ -16,8 +16,8 @@
 namespace g2dp {
 
 const std::vector<std::string>& BuiltinSuiteNames() {
-  static const std::vector<std::string> names = {"train", "val",      "hard",      "interplan",
-                                                 "tune",  "train_dr", "hard_large"};
+  static const std::vector<std::string> names = {"train", "val",      "hard",       "interplan",
+                                                 "tune",  "train_dr", "hard_large", "train_close"};
   return names;
 }
 
@@ -60,6 +60,19 @@ SuiteSpec BuiltinSuite(const std::string& name) {
     r.map_spacing_min = 2.0;
     r.map_spacing_max = 20.0;
     r.position_noise_max = 0.08;
+  } else if (name == "train_close") {
+    // The train recipe with close, dense traffic: headways drawn over the recorded drivers'
+    // range (US-101 p10 0.68 s, median 1.40 s; tafbw median 1.10 s) for traffic and expert, and
+    // up to 2.5 times the traffic (US-101 has a median 10 vehicles within 30 m of the start,
+    // train 3; docs/recorded_data.md, "The route's end"). Its own seed.
+    spec.seed = 20260008;
+    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 250});
+    for (const std::string& t : InterplanScenarioTypes()) spec.counts.push_back({t, 170});
+    spec.generator.imperfect_expert_share = 0.05;
+    DomainRandomization& r = spec.generator.randomization;
+    r.headway_min = 0.6;
+    r.headway_max = 2.0;
+    r.density_scale_max = 2.5;
   } else if (name == "val") {
     spec.seed = 20260002;
     for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 20});

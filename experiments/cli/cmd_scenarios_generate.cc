@@ -264,9 +264,10 @@ void AddScenarioGenerateCommands(CLI::App& app) {
     auto out = std::make_shared<std::string>();
     auto threads = std::make_shared<int>(0);
     auto count = std::make_shared<int>(0);
-    cmd->add_option("--suite", *suite,
-                    "train | val | hard | interplan | tune | train_dr | hard_large")
-        ->required();
+    std::string names;
+    for (const std::string& name : BuiltinSuiteNames())
+      names += (names.empty() ? "" : " | ") + name;
+    cmd->add_option("--suite", *suite, names)->required();
     cmd->add_option("--out", *out, "output folder (default data/suites/NAME)");
     cmd->add_option("--threads", *threads, "worker threads (default: all cores)");
     cmd->add_option("--count", *count, "scenarios per type (default: the suite's)");

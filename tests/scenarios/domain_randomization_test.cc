@@ -177,5 +177,95 @@ TEST(DomainRandomization, RandomisedSuiteDrawsItsWidthsAndCoarseMaps) {
   EXPECT_GE(coarse, 2);                 // map_share 0.8 of 6 scenes
 }
 
+// Gap over speed to the nearest vehicle ahead in the same lane, for every vehicle above 5 m/s
+// at the start frame (within 1.5 m laterally, heading within 0.3 rad, gap below 60 m).
+std::vector<double> StartHeadways(const Scenario& sc) {
+  const int f = sc.start_frame();
+  std::vector<double> out;
+  for (const Agent& a : sc.agents) {
+    if (!a.ValidAt(f) || a.type != AgentType::kVehicle) continue;
+    const AgentState& s = a.states[f];
+    const double speed = std::hypot(s.vx, s.vy);
+    if (speed < 5.0) continue;
+    double best = 60.0;
+    for (const Agent& b : sc.agents) {
+      if (&b == &a || !b.ValidAt(f)) continue;
+      const AgentState& t = b.states[f];
+      const Vec2 d = ToLocal(Pose2{s.x, s.y, s.heading}, Vec2(t.x, t.y));
+      if (d.x() <= 0.0 || std::abs(d.y()) > 1.5 || std::abs(WrapAngle(t.heading - s.heading)) > 0.3)
+        continue;
+      best = std::min(best, d.x() - 0.5 * (a.length + b.length));
+    }
+    if (best < 60.0) out.push_back(best / speed);
+  }
+  return out;
+}
+
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+TEST(DomainRandomization, CloseTrafficDrawsFromItsOwnStreamAndWithinItsRanges) {
+  DomainRandomization base;
+  base.lane_width_min = 3.0;
+  base.lane_width_max = 4.0;
+  base.position_noise_max = 0.05;
+  DomainRandomization close = base;
+  close.headway_min = 0.6;
+  close.headway_max = 0.9;
+  close.density_scale_max = 3.0;
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const SceneRandomization a = DrawSceneRandomization(base, seed);
+    const SceneRandomization b = DrawSceneRandomization(close, seed);
+    // The earlier factors draw the same values with the new ones on.
+    EXPECT_EQ(a.lane_width, b.lane_width);
+    EXPECT_EQ(a.position_noise, b.position_noise);
+    EXPECT_EQ(a.traffic_seed, b.traffic_seed);
+    EXPECT_EQ(a.noise_seed, b.noise_seed);
+    EXPECT_EQ(a.density_scale, 1.0);
+    EXPECT_EQ(a.headway_max, 0.0);
+    EXPECT_GE(b.expert_headway, 0.6);
+    EXPECT_LE(b.expert_headway, 0.9);
+    EXPECT_GE(b.density_scale, 1.0);
+    EXPECT_LE(b.density_scale, 3.0);
+  }
+  std::string error;
+  DomainRandomization bad;
+  bad.headway_min = 0.9;
+  bad.headway_max = 0.6;
+  EXPECT_FALSE(bad.IsValid(&error));
+  EXPECT_NE(error.find("headway_min"), std::string::npos) << error;
+  bad = DomainRandomization();
+  bad.density_scale_max = 0.5;
+  EXPECT_FALSE(bad.IsValid(&error));
+  EXPECT_NE(error.find("density_scale_max"), std::string::npos) << error;
+}
+
+TEST(DomainRandomization, CloseTrafficFollowsCloserInMoreVehicles) {
+  GeneratorOptions plain;
+  GeneratorOptions close;
+  close.randomization.headway_min = 0.6;
+  close.randomization.headway_max = 0.8;
+  close.randomization.density_scale_max = 3.0;
+  std::vector<double> plain_headways, close_headways;
+  size_t plain_agents = 0, close_agents = 0;
+  for (int i = 0; i < 6; ++i) {
+    const std::string id = "dense_" + std::to_string(i);
+    const Scenario a = GenerateScenario(plain, "near_multiple_vehicles", id, 11).scenario;
+    const Scenario b = GenerateScenario(close, "near_multiple_vehicles", id, 11).scenario;
+    EXPECT_TRUE(b.HasTag("domain_randomized"));
+    plain_agents += a.agents.size();
+    close_agents += b.agents.size();
+    for (double h : StartHeadways(a)) plain_headways.push_back(h);
+    for (double h : StartHeadways(b)) close_headways.push_back(h);
+  }
+  EXPECT_GT(close_agents, plain_agents);
+  ASSERT_GE(close_headways.size(), 10u);
+  ASSERT_GE(plain_headways.size(), 10u);
+  EXPECT_LT(Median(close_headways), 0.8 * Median(plain_headways))
+      << Median(close_headways) << " against " << Median(plain_headways);
+}
+
 }  // namespace
 }  // namespace g2dp
