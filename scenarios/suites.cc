@@ -34,23 +34,26 @@ void HardRecipe(std::uint64_t seed, int per_type, SuiteSpec* spec) {
   spec->pool_factor = 3;
 }
 
+// The train suites' recipe: 250 scenes of every nuPlan type and 170 of every interPlan type,
+// 5 % imperfect experts.
+void TrainRecipe(std::uint64_t seed, SuiteSpec* spec) {
+  spec->seed = seed;
+  for (const std::string& t : NuplanScenarioTypes()) spec->counts.push_back({t, 250});
+  for (const std::string& t : InterplanScenarioTypes()) spec->counts.push_back({t, 170});
+  spec->generator.imperfect_expert_share = 0.05;
+}
+
 }  // namespace
 
 SuiteSpec BuiltinSuite(const std::string& name) {
   SuiteSpec spec;
   spec.name = name;
   if (name == "train") {
-    spec.seed = 20260001;
-    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 250});
-    for (const std::string& t : InterplanScenarioTypes()) spec.counts.push_back({t, 170});
-    spec.generator.imperfect_expert_share = 0.05;
+    TrainRecipe(20260001, &spec);
   } else if (name == "train_dr") {
     // The train recipe with procedural domain randomisation towards the recorded suites' maps and
     // tracks (domain_randomization.h; the ranges are TAF-BW's and NGSIM's, docs/recorded_data.md).
-    spec.seed = 20260006;
-    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 250});
-    for (const std::string& t : InterplanScenarioTypes()) spec.counts.push_back({t, 170});
-    spec.generator.imperfect_expert_share = 0.05;
+    TrainRecipe(20260006, &spec);
     DomainRandomization& r = spec.generator.randomization;
     r.lane_width_min = 2.9;
     r.lane_width_max = 4.4;
@@ -65,10 +68,7 @@ SuiteSpec BuiltinSuite(const std::string& name) {
     // range (US-101 p10 0.68 s, median 1.40 s; tafbw median 1.10 s) for traffic and expert, and
     // up to 2.5 times the traffic (US-101 has a median 10 vehicles within 30 m of the start,
     // train 3; docs/recorded_data.md, "The route's end"). Its own seed.
-    spec.seed = 20260008;
-    for (const std::string& t : NuplanScenarioTypes()) spec.counts.push_back({t, 250});
-    for (const std::string& t : InterplanScenarioTypes()) spec.counts.push_back({t, 170});
-    spec.generator.imperfect_expert_share = 0.05;
+    TrainRecipe(20260008, &spec);
     DomainRandomization& r = spec.generator.randomization;
     r.headway_min = 0.6;
     r.headway_max = 2.0;

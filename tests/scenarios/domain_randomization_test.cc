@@ -118,6 +118,12 @@ TEST(AddTrackingNoise, SpreadMatchesSigmaAndInvalidStatesStay) {
   EXPECT_NEAR(std::sqrt(heading2 / n), 0.05, 0.003);
 }
 
+// The IsValid error of `options`, "" when they are valid.
+std::string ErrorOf(const DomainRandomization& options) {
+  std::string error;
+  return options.IsValid(&error) ? "" : error;
+}
+
 TEST(DomainRandomization, IdentityDrawsNothingAndBadRangesAreNamed) {
   const DomainRandomization identity;
   EXPECT_FALSE(identity.enabled());
@@ -127,16 +133,14 @@ TEST(DomainRandomization, IdentityDrawsNothingAndBadRangesAreNamed) {
   EXPECT_EQ(r.map_spacing, 0.0);
   EXPECT_EQ(r.position_noise, 0.0);
 
-  std::string error;
   DomainRandomization bad;
   bad.lane_width_min = 4.0;
   bad.lane_width_max = 3.0;
-  EXPECT_FALSE(bad.IsValid(&error));
-  EXPECT_NE(error.find("lane_width_min"), std::string::npos) << error;
+  EXPECT_NE(ErrorOf(bad).find("lane_width_min"), std::string::npos) << ErrorOf(bad);
   bad = DomainRandomization();
   bad.vehicle_keep_min = -0.1;
-  EXPECT_FALSE(bad.IsValid(&error));
-  EXPECT_NE(error.find("vehicle_keep"), std::string::npos) << error;
+  EXPECT_NE(ErrorOf(bad).find("vehicle_keep"), std::string::npos) << ErrorOf(bad);
+  std::string error;
   bad = DomainRandomization();
   bad.position_noise_max = 2.0;
   GeneratorOptions options;
@@ -230,16 +234,13 @@ TEST(DomainRandomization, CloseTrafficDrawsFromItsOwnStreamAndWithinItsRanges) {
     EXPECT_GE(b.density_scale, 1.0);
     EXPECT_LE(b.density_scale, 3.0);
   }
-  std::string error;
   DomainRandomization bad;
   bad.headway_min = 0.9;
   bad.headway_max = 0.6;
-  EXPECT_FALSE(bad.IsValid(&error));
-  EXPECT_NE(error.find("headway_min"), std::string::npos) << error;
+  EXPECT_NE(ErrorOf(bad).find("headway_min"), std::string::npos) << ErrorOf(bad);
   bad = DomainRandomization();
   bad.density_scale_max = 0.5;
-  EXPECT_FALSE(bad.IsValid(&error));
-  EXPECT_NE(error.find("density_scale_max"), std::string::npos) << error;
+  EXPECT_NE(ErrorOf(bad).find("density_scale_max"), std::string::npos) << ErrorOf(bad);
 }
 
 TEST(DomainRandomization, CloseTrafficFollowsCloserInMoreVehicles) {
