@@ -15,6 +15,13 @@
 # equals the row without it (no procedural route's last lane has a successor), so by the rule it
 # became the default, 200 m, after the run (2026-12-24); the variants without it now say
 # route_continuation: 0, which is what they ran with then.
+# G2DP-close (added after that run, the same day) is G2DP-smooth's recipe trained on
+# `train_close`: close, dense traffic (experiments/configs/denoiser_close.yaml), because on US-101
+# the first plan starts a median 9.0 m/s below the ego behind leads at 0.7-1.4 s headway, which
+# `train` hardly has. The rule, fixed before its run, is the shipping rule: it replaces the shipped
+# model only if on `tune` its interval against G2DP unguided (both with the continuation) shows a
+# gain (lower bound above 0) in NR or R and a loss (upper bound below 0) in neither; `ngsim` and
+# `tafbw` report it.
 name: route_continuation
 description: the planner's route run on 200 m past its last lane, for IDM and the learned planners, on tune, ngsim and tafbw, NR and R
 suites: [tune, ngsim, tafbw]
@@ -32,6 +39,9 @@ comparisons:
   - [G2DP grid + route 200 m, IDM + route 200 m]
   - [G2DP-smooth unguided + route 200 m, IDM + route 200 m]
   - [G2DP-smooth grid + route 200 m, IDM + route 200 m]
+  - [G2DP-close unguided + route 200 m, G2DP unguided + route 200 m]
+  - [G2DP-close unguided + route 200 m, G2DP-smooth unguided + route 200 m]
+  - [G2DP-close unguided + route 200 m, IDM + route 200 m]
 variants:
   - {label: IDM, planner: idm, simulator: {route_continuation: 0}}
   - {label: G2DP unguided, planner: unguided, simulator: {route_continuation: 0}}
@@ -43,3 +53,4 @@ variants:
   - {label: G2DP grid + route 200 m, planner: grid, simulator: {route_continuation: 200}}
   - {label: G2DP-smooth unguided + route 200 m, planner: unguided, overrides: {model: smooth}, simulator: {route_continuation: 200}}
   - {label: G2DP-smooth grid + route 200 m, planner: grid, overrides: {model: smooth}, simulator: {route_continuation: 200}}
+  - {label: G2DP-close unguided + route 200 m, planner: unguided, overrides: {model: close}, simulator: {route_continuation: 200}}

@@ -1,0 +1,20 @@
+hidden: 128
+heads: 4
+encoder_layers: 1
+decoder_layers: 2
+mlp_ratio: 4
+poses_per_token: 5
+features:
+  num_neighbours: 32
+  max_vulnerable: 10
+  neighbour_history: true
+  history_frames: 21
+  num_static: 5
+  num_lanes: 70
+  lane_points: 20
+  num_route_lanes: 25
+  map_radius: 100
+  lane_behind: 20
+  lane_ahead: 60
+  ego_dynamics: false
+  future_poses: 30
