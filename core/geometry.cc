@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace g2dp {
 namespace {
@@ -143,25 +144,86 @@ double DistanceToBoundary(const Polygon& polygon, const Vec2& point) {
   return best;
 }
 
+namespace {
+
+// One edge [pj, pi] of the even-odd test: true when the point lies on it (within kBoundaryEps);
+// otherwise flips *inside when the rightward ray from the point crosses it. An edge whose y-range,
+// widened by kBoundaryEps, misses point.y() does neither.
+bool OnEdgeOrCross(const Vec2& pi, const Vec2& pj, const Vec2& point, bool* inside) {
+  // Boundary test only for edges whose bounding box holds the point (cheap rejection).
+  if (point.x() >= std::min(pi.x(), pj.x()) - kBoundaryEps &&
+      point.x() <= std::max(pi.x(), pj.x()) + kBoundaryEps &&
+      point.y() >= std::min(pi.y(), pj.y()) - kBoundaryEps &&
+      point.y() <= std::max(pi.y(), pj.y()) + kBoundaryEps &&
+      DistanceToSegment(point, pj, pi) <= kBoundaryEps) {
+    return true;
+  }
+  if ((pi.y() > point.y()) != (pj.y() > point.y())) {
+    const double x_cross = pj.x() + (point.y() - pj.y()) * (pi.x() - pj.x()) / (pi.y() - pj.y());
+    if (point.x() < x_cross) *inside = !*inside;
+  }
+  return false;
+}
+
+}  // namespace
+
 bool Contains(const Polygon& polygon, const Vec2& point) {
   const size_t n = polygon.size();
   if (n < 3) return n > 0 && DistanceToBoundary(polygon, point) <= kBoundaryEps;
   bool inside = false;
   for (size_t i = 0, j = n - 1; i < n; j = i++) {
-    const Vec2& pi = polygon[i];
-    const Vec2& pj = polygon[j];
-    // Boundary test only for edges whose bounding box holds the point (cheap rejection).
-    if (point.x() >= std::min(pi.x(), pj.x()) - kBoundaryEps &&
-        point.x() <= std::max(pi.x(), pj.x()) + kBoundaryEps &&
-        point.y() >= std::min(pi.y(), pj.y()) - kBoundaryEps &&
-        point.y() <= std::max(pi.y(), pj.y()) + kBoundaryEps &&
-        DistanceToSegment(point, pj, pi) <= kBoundaryEps) {
-      return true;
-    }
-    if ((pi.y() > point.y()) != (pj.y() > point.y())) {
-      const double x_cross = pj.x() + (point.y() - pj.y()) * (pi.x() - pj.x()) / (pi.y() - pj.y());
-      if (point.x() < x_cross) inside = !inside;
-    }
+    if (OnEdgeOrCross(polygon[i], polygon[j], point, &inside)) return true;
+  }
+  return inside;
+}
+
+IndexedPolygon::IndexedPolygon(Polygon polygon)
+    : polygon_(std::move(polygon)), bounds_(Aabb::Of(polygon_)) {
+  const size_t n = polygon_.size();
+  if (n < 3) return;
+  const int buckets = static_cast<int>(std::max<size_t>(1, n / 4));
+  y0_ = bounds_.min_y - kBoundaryEps;
+  const double height = bounds_.max_y + kBoundaryEps - y0_;
+  inv_bucket_height_ = height > 0.0 ? buckets / height : 0.0;
+  // Edge i runs from vertex i - 1 to vertex i. Two passes: count per bucket, then fill.
+  auto range = [&](size_t i, int* first, int* last) {
+    const Vec2& a = polygon_[i];
+    const Vec2& b = polygon_[(i + n - 1) % n];
+    *first = Bucket(std::min(a.y(), b.y()) - kBoundaryEps);
+    *last = Bucket(std::max(a.y(), b.y()) + kBoundaryEps);
+  };
+  start_.assign(buckets + 1, 0);
+  for (size_t i = 0; i < n; ++i) {
+    int first, last;
+    range(i, &first, &last);
+    for (int b = first; b <= last; ++b) ++start_[b + 1];
+  }
+  for (int b = 0; b < buckets; ++b) start_[b + 1] += start_[b];
+  edges_.resize(start_.back());
+  std::vector<int> fill(start_.begin(), start_.end() - 1);
+  for (size_t i = 0; i < n; ++i) {
+    int first, last;
+    range(i, &first, &last);
+    for (int b = first; b <= last; ++b) edges_[fill[b]++] = static_cast<int>(i);
+  }
+}
+
+int IndexedPolygon::Bucket(double y) const {
+  const int last = static_cast<int>(start_.size()) - 2;
+  const double b = std::floor((y - y0_) * inv_bucket_height_);
+  if (!(b > 0.0)) return 0;  // below the first bucket, or not a number
+  return b >= last ? last : static_cast<int>(b);
+}
+
+bool IndexedPolygon::Contains(const Vec2& point) const {
+  if (start_.empty()) return g2dp::Contains(polygon_, point);
+  if (!bounds_.Contains(point, kBoundaryEps)) return false;
+  const size_t n = polygon_.size();
+  const int b = Bucket(point.y());
+  bool inside = false;
+  for (int k = start_[b]; k < start_[b + 1]; ++k) {
+    const size_t i = static_cast<size_t>(edges_[k]);
+    if (OnEdgeOrCross(polygon_[i], polygon_[(i + n - 1) % n], point, &inside)) return true;
   }
   return inside;
 }

@@ -79,6 +79,29 @@ bool Intersects(const OrientedBox& a, const OrientedBox& b);
 
 // Point in polygon (even-odd rule; points on the boundary count as inside).
 bool Contains(const Polygon& polygon, const Vec2& point);
+
+// A polygon with its edges bucketed by y (about four vertices per bucket, each edge in every
+// bucket its y-range widened by the boundary tolerance meets). Contains(p) runs the even-odd test
+// of Contains(polygon, p) over the edges of p.y's bucket only: every edge that can cross the ray
+// from p or hold p lies there, so the answer is the same, in O(n / buckets) instead of O(n).
+class IndexedPolygon {
+ public:
+  explicit IndexedPolygon(Polygon polygon);
+  const Polygon& polygon() const { return polygon_; }
+  const Aabb& bounds() const { return bounds_; }
+  bool Contains(const Vec2& point) const;
+
+ private:
+  int Bucket(double y) const;  // floor((y - y0) / height), clamped to the buckets
+
+  Polygon polygon_;
+  Aabb bounds_;
+  double y0_ = 0.0;
+  double inv_bucket_height_ = 0.0;
+  std::vector<int> start_;  // bucket b's edges are edges_[start_[b], start_[b + 1])
+  std::vector<int> edges_;  // edge i runs from vertex i - 1 to vertex i
+};
+
 // Euclidean distance from a point to a segment.
 double DistanceToSegment(const Vec2& point, const Vec2& a, const Vec2& b);
 // Distance from a point to the polygon's region (0 inside or on the boundary).

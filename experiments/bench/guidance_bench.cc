@@ -2,13 +2,16 @@
 // against its plain point-by-point evaluation (grid_energy_reference.h, GridEnergy's first
 // implementation: the before / after ratio of one run), the sparse collision energy, and the
 // overhead of WeightedSum and of the sampler hook's normalised-state conversion around one grid
-// term. Torch-free; the planning-call cost of guidance is guided_planning_bench.cc.
+// term, and the drivable-area energy's point-in-lane test, plain against indexed (IndexedPolygon).
+// Torch-free; the planning-call cost of guidance is guided_planning_bench.cc.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <memory>
 #include <random>
+#include <vector>
 
+#include "core/geometry.h"
 #include "guidance/energy_registry.h"
 #include "guidance/guidance_strategy.h"
 #include "guidance/terms/grid_energy.h"
@@ -181,6 +184,30 @@ void BM_GridHookEnergyGradient(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_GridHookEnergyGradient)->Unit(benchmark::kMicrosecond);
+
+// The drivable-area energy's inner test: is a footprint corner in a lane strip of 162 vertices
+// (80 m, curving, as the procedural lanes are)? Arg 0: Contains(polygon, p); 1: IndexedPolygon.
+void BM_PointInLaneStrip(benchmark::State& state) {
+  Polygon strip;
+  for (int i = 0; i <= 80; ++i) strip.emplace_back(i, 0.01 * i * i + 1.75);
+  for (int i = 80; i >= 0; --i) strip.emplace_back(i, 0.01 * i * i - 1.75);
+  const IndexedPolygon indexed(strip);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> x(0.0, 80.0), lateral(-2.5, 2.5);
+  std::vector<Vec2> points;
+  for (int k = 0; k < 1024; ++k) {
+    const double px = x(rng);
+    points.emplace_back(px, 0.01 * px * px + lateral(rng));
+  }
+  for (auto _ : state) {
+    int inside = 0;
+    for (const Vec2& p : points)
+      inside += state.range(0) ? indexed.Contains(p) : Contains(strip, p);
+    benchmark::DoNotOptimize(inside);
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(points.size()));
+}
+BENCHMARK(BM_PointInLaneStrip)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace g2dp

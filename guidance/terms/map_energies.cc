@@ -34,33 +34,31 @@ bool DrivableAreaEnergy::Options::IsValid(std::string* error) const {
   return true;
 }
 
-DrivableAreaEnergy::DrivableAreaEnergy(const EnergyContext& context, const Options& options)
-    : map_(context.map) {
+DrivableAreaEnergy::DrivableAreaEnergy(const EnergyContext& context, const Options& options) {
   std::string error;
   if (!options.IsValid(&error)) throw std::invalid_argument("drivable_area energy: " + error);
-  if (!map_) throw std::invalid_argument("drivable_area energy: the context has no map");
+  if (!context.map) throw std::invalid_argument("drivable_area energy: the context has no map");
   const double half_length = context.vehicle.length() / 2.0 + options.inflation;
   const double half_width = context.vehicle.width / 2.0 + options.inflation;
   const double center = context.vehicle.rear_axle_to_center();
-  bounds_.reserve(map_->drivable_area.size());
-  for (const Polygon& polygon : map_->drivable_area) bounds_.push_back(Aabb::Of(polygon));
+  drivable_area_.reserve(context.map->drivable_area.size());
+  for (const Polygon& polygon : context.map->drivable_area) drivable_area_.emplace_back(polygon);
   corners_ = {Vec2(center + half_length, half_width), Vec2(center - half_length, half_width),
               Vec2(center - half_length, -half_width), Vec2(center + half_length, -half_width)};
 }
 
 double DrivableAreaEnergy::DistanceOutside(const Vec2& point, Vec2* closest) const {
-  const std::vector<Polygon>& polygons = map_->drivable_area;
-  for (size_t i = 0; i < polygons.size(); ++i) {
-    if (bounds_[i].Contains(point, 1e-9) && Contains(polygons[i], point)) {
+  for (const IndexedPolygon& area : drivable_area_) {
+    if (area.Contains(point)) {
       *closest = point;
       return 0.0;
     }
   }
   double best = std::numeric_limits<double>::infinity();
   *closest = point;
-  for (size_t j = 0; j < polygons.size(); ++j) {
-    if (bounds_[j].SquaredDistance(point) >= best) continue;  // no edge of it can be closer
-    const Polygon& polygon = polygons[j];
+  for (const IndexedPolygon& area : drivable_area_) {
+    if (area.bounds().SquaredDistance(point) >= best) continue;  // no edge of it can be closer
+    const Polygon& polygon = area.polygon();
     const size_t n = polygon.size();
     for (size_t i = 0; i < n; ++i) {
       const Vec2 q = ClosestOnSegment(point, polygon[i], polygon[(i + 1) % n]);

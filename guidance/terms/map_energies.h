@@ -46,9 +46,8 @@ class DrivableAreaEnergy : public EnergyTerm {
   double DistanceOutside(const Vec2& point, Vec2* closest) const;
 
  private:
-  std::shared_ptr<const EgoFrameMap> map_;
-  std::vector<Aabb> bounds_;     // parallel to map_->drivable_area: skips far polygons
-  std::array<Vec2, 4> corners_;  // body frame, from the rear axle
+  std::vector<IndexedPolygon> drivable_area_;  // map's drivable_area, indexed for Contains
+  std::array<Vec2, 4> corners_;                // body frame, from the rear axle
 };
 
 // Lateral deviation from the route centreline beyond a dead band:

@@ -137,6 +137,48 @@ TEST(PolygonTest, ContainsCountsBoundaryAsInside) {
   EXPECT_FALSE(Contains(Polygon{}, Vec2(0, 0)));
 }
 
+// A curved lane strip of 2 * (n + 1) vertices: the left border out, the right border back.
+Polygon CurvedStrip(int n) {
+  Polygon strip;
+  for (int i = 0; i <= n; ++i) strip.emplace_back(i * 1.0, 0.02 * i * i + 1.75);
+  for (int i = n; i >= 0; --i) strip.emplace_back(i * 1.0, 0.02 * i * i - 1.75);
+  return strip;
+}
+
+TEST(PolygonTest, IndexedPolygonAnswersAsContainsDoes) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.1, 1.1), t(0.0, 1.0);
+  const Polygon ell = {{0, 0}, {3, 0}, {3, 1}, {1, 1}, {1, 3}, {0, 3}};
+  for (const Polygon& polygon : {CurvedStrip(80), ell, Polygon{{0, 0}, {4, 0}, {4, 4}}}) {
+    const IndexedPolygon indexed(polygon);
+    int inside = 0, outside = 0;
+    auto check = [&](const Vec2& p) {
+      const bool expected = Contains(polygon, p);
+      ASSERT_EQ(indexed.Contains(p), expected) << p.transpose();
+      (expected ? inside : outside)++;
+    };
+    const Aabb box = Aabb::Of(polygon);
+    for (int k = 0; k < 20000; ++k) {
+      check(Vec2(box.min_x + u(rng) * (box.max_x - box.min_x),
+                 box.min_y + u(rng) * (box.max_y - box.min_y)));
+    }
+    for (size_t i = 0; i < polygon.size(); ++i) {  // vertices, edge points, points just beside
+      const Vec2& a = polygon[i];
+      const Vec2& b = polygon[(i + 1) % polygon.size()];
+      check(a);
+      check(a + t(rng) * (b - a));
+      const Vec2 normal = Vec2(b.y() - a.y(), a.x() - b.x()).normalized();
+      check(a + 0.5 * (b - a) + 1e-7 * normal);
+      check(a + 0.5 * (b - a) - 1e-7 * normal);
+    }
+    EXPECT_GT(inside, 100);
+    EXPECT_GT(outside, 100);
+  }
+  EXPECT_FALSE(IndexedPolygon(Polygon{}).Contains(Vec2(0, 0)));
+  EXPECT_TRUE(IndexedPolygon(Polygon{{1, 1}}).Contains(Vec2(1, 1)));  // fewer than 3 vertices
+  EXPECT_FALSE(IndexedPolygon(ell).Contains(Vec2(std::nan(""), 1.0)));
+}
+
 TEST(PolygonTest, Distances) {
   const Polygon square = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
   EXPECT_DOUBLE_EQ(DistanceToPolygon(square, Vec2(1, 1)), 0.0);
