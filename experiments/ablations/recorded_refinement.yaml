@@ -12,7 +12,9 @@
 # The rows of this file were measured before simulator.route_continuation became 200 m by
 # default (2026-12-24, experiments/ablations/route_continuation.yaml): on the recorded suites the
 # planners were shown the recorded route as it ends, which `simulator:` below pins. On the
-# procedural suites the setting changes nothing.
+# procedural suites the setting changes nothing. The three "+ route 200 m" variants (added on
+# 2026-12-24) are IDM and the shipped refined planners at the new default, each compared with
+# IDM at it.
 name: recorded_refinement
 description: the shipped refiners after the learned planners on the recorded suites, against IDM
 suites: [ngsim, tafbw]
@@ -21,6 +23,11 @@ simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true
 baseline: IDM
+comparisons:
+  - [G2DP unguided + pdm + route 200 m, IDM + route 200 m]
+  - [G2DP grid + pdm + route 200 m, IDM + route 200 m]
+  - [G2DP unguided + pdm + route 200 m, G2DP unguided + pdm]
+  - [G2DP grid + pdm + route 200 m, G2DP grid + pdm]
 variants:
   - {label: IDM, planner: idm}
   - {label: G2DP unguided, planner: unguided}
@@ -29,3 +36,6 @@ variants:
   - {label: G2DP grid + pdm, planner: grid, refiner: pdm}
   - {label: smoothed lambda 10 + speed-up <= 1 m/s^2 + pdm, planner: unguided, refiner: pdm, overrides: {diffusion.plan_smoothing: 10.0, diffusion.max_speed_up: 1.0}}
   - {label: G2DP-smooth unguided + pdm, planner: unguided, refiner: pdm, overrides: {model: smooth}}
+  - {label: IDM + route 200 m, planner: idm, simulator: {route_continuation: 200}}
+  - {label: G2DP unguided + pdm + route 200 m, planner: unguided, refiner: pdm, simulator: {route_continuation: 200}}
+  - {label: G2DP grid + pdm + route 200 m, planner: grid, refiner: pdm, simulator: {route_continuation: 200}}
