@@ -3,16 +3,18 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
 
 namespace g2dp {
 
-Progress::Progress(std::string what, size_t total, int interactive)
+Progress::Progress(std::string what, size_t total, int interactive, std::ostream* out)
     : what_(std::move(what)),
       total_(total),
       live_(interactive < 0 ? isatty(STDERR_FILENO) != 0 : interactive != 0),
+      out_(out ? out : &std::cerr),
       start_(std::chrono::steady_clock::now()) {}
 
 std::string Progress::Clock(double seconds) {
@@ -29,20 +31,24 @@ void Progress::Done() {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0.0;
   if (live_) {
-    std::cerr << "\r" << what_ << " [" << done_ << "/" << total_ << "] " << Clock(elapsed)
-              << " elapsed, ETA " << Clock(eta) << "   " << std::flush;
+    *out_ << "\r" << what_ << " [" << done_ << "/" << total_ << "] " << Clock(elapsed)
+          << " elapsed, ETA " << Clock(eta) << "   " << std::flush;
     return;
   }
+  bool line = false;
   while (next_decile_ <= 10 && done_ * 10 >= next_decile_ * total_) {
-    std::cerr << what_ << ": " << 10 * next_decile_ << " % (" << done_ << "/" << total_ << "), "
-              << Clock(elapsed) << " elapsed, ETA " << Clock(eta) << "\n";
     ++next_decile_;
+    line = true;
   }
+  if (!line && elapsed - last_line_s_ < log_interval_s_) return;
+  last_line_s_ = elapsed;
+  *out_ << what_ << ": " << 100 * done_ / std::max<size_t>(total_, 1) << " % (" << done_ << "/"
+        << total_ << "), " << Clock(elapsed) << " elapsed, ETA " << Clock(eta) << std::endl;
 }
 
 void Progress::Finish() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (live_ && done_ > 0) std::cerr << "\n";
+  if (live_ && done_ > 0) *out_ << "\n";
 }
 
 }  // namespace g2dp

@@ -1,6 +1,7 @@
 // Progress of a long run on stderr: on a terminal one line rewritten in place with the count,
 // elapsed time and ETA; otherwise (a log file, a Slurm job) one line per finished 10 %, so logs do
-// not fill with carriage returns.
+// not fill with carriage returns, and one more whenever 5 minutes passed without a line (a tenth
+// of a 20-hour run is two hours).
 //
 //   Progress progress("experiment guidance_modality", jobs.size());
 //   ... progress.Done();  // from any thread, once per finished item
@@ -8,6 +9,7 @@
 #pragma once
 
 #include <chrono>
+#include <iosfwd>
 #include <mutex>
 #include <string>
 
@@ -16,7 +18,10 @@ namespace g2dp {
 class Progress {
  public:
   // `interactive`: -1 decides by isatty(stderr), 0 forces log lines, 1 forces the live line.
-  Progress(std::string what, size_t total, int interactive = -1);
+  // `out`: where the lines go (nullptr: std::cerr).
+  Progress(std::string what, size_t total, int interactive = -1, std::ostream* out = nullptr);
+  // Log mode: the longest time between two lines (default 300 s; 0: a line per item).
+  void set_log_interval(double seconds) { log_interval_s_ = seconds; }
   void Done();
   void Finish();
 
@@ -29,7 +34,10 @@ class Progress {
   size_t done_ = 0;
   int next_decile_ = 1;
   bool live_;
+  std::ostream* out_;
+  double log_interval_s_ = 300.0;
   std::chrono::steady_clock::time_point start_;
+  double last_line_s_ = 0.0;  // elapsed seconds at the last log line
   std::mutex mutex_;
 };
 
