@@ -13,6 +13,15 @@
 namespace g2dp {
 namespace {
 
+// The last `steps` driven states before the current one (ego_history ends with it), oldest first.
+std::vector<EgoState> DrivenBefore(const PlannerInput& input, int steps) {
+  const std::vector<EgoState>& history = input.ego_history;
+  const int before = static_cast<int>(history.size()) - 1;
+  if (before <= 0 || steps <= 0) return {};
+  const int n = std::min(steps, before);
+  return std::vector<EgoState>(history.begin() + (before - n), history.begin() + before);
+}
+
 std::string OffsetName(const char* base, double offset) {
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%s%+.1fm", base, offset);
@@ -64,6 +73,7 @@ bool PdmRefinerOptions::IsValid(std::string* error) const {
   }
   if (!(brake_decel > 0.0)) return fail("brake_decel must be > 0");
   if (!(min_progress >= 0.0)) return fail("min_progress must be >= 0");
+  if (comfort_history_steps < 0) return fail("comfort_history_steps must be >= 0");
   if (!idm.IsValid(error) || !metrics.IsValid(error)) return false;
   return controller.tracker.IsValid(error) && controller.bicycle.IsValid(error);
 }
@@ -174,6 +184,8 @@ void PdmRefiner::ScoreProposals(const RefineRequest& request, std::vector<Propos
   in.map = map;
   in.vehicle = vehicle;
   in.objects.assign(objects_.begin(), objects_.begin() + horizon + 1);
+  const std::vector<EgoState> driven = DrivenBefore(input, options_.comfort_history_steps);
+  std::vector<EgoState> comfort_states;
   for (Proposal& p : *proposals) {
     controller.Rollout(input.ego, p.trajectory, steps, options_.dt, &p.simulated);
     in.ego.assign(p.simulated.begin(), p.simulated.begin() + horizon + 1);
@@ -190,7 +202,13 @@ void PdmRefiner::ScoreProposals(const RefineRequest& request, std::vector<Propos
       if (c.at_fault) s.first_at_fault_time = std::min(s.first_at_fault_time, c.step * options_.dt);
     }
     s.ttc = TimeToCollisionWithinBound(in, geo, collisions, options_.metrics).score;
-    s.comfort = EgoIsComfortable(in.ego, vehicle).score;
+    if (driven.empty()) {
+      s.comfort = EgoIsComfortable(in.ego, vehicle).score;
+    } else {
+      comfort_states = driven;
+      comfort_states.insert(comfort_states.end(), in.ego.begin(), in.ego.end());
+      s.comfort = EgoIsComfortable(comfort_states, vehicle).score;
+    }
     s.progress = centerline_.Project(in.ego.back().pose.position()).arc_length -
                  centerline_.Project(in.ego.front().pose.position()).arc_length;
   }

@@ -9,18 +9,21 @@
 //   score = (collisions x drivable x direction) x (w_p progress + w_t TTC + w_c comfort) / sum(w),
 // with progress = raw progress along the centreline x multipliers, divided by the best (1 when
 // the best is below `min_progress`: nuPlan's progress threshold of 2 m, where PDM-Closed uses
-// 0.1 m). The first argmax wins (proposals are ordered raw sample, then paths by |offset|). With
-// `evasive_offsets` (default) a proposal on a laterally offset path competes only when no
-// unshifted proposal is safe (multipliers 1 and TTC 1), or when it gains more than
-// `offset_min_gain` metres of progress over the best safe unshifted one (passing an obstacle that
-// blocks the lane): offsets are for avoiding, not for the progress an inner offset gains on a
-// curve or by slipping past a leader at a crawl (which made IDM + pdm cut right turns off the
-// road and swerve at intersections); false gives PDM-Closed's plain argmax. If the winner is a raw
-// trajectory it is output unchanged, otherwise the proposal itself is (IDM along its path, as
-// PDM-Closed outputs it; the simulated rollout would add the tracker's lag a second time when the
-// simulator tracks it). Emergency brake as PDM-Closed: when the winner's first
-// at-fault collision is within `brake_time` s and the ego speed is at most `brake_max_speed`,
-// a braking trajectory along the winner's path is returned instead.
+// 0.1 m). Comfort is nuPlan's ego_is_comfortable over the rollout, as in PDM-Closed, or with
+// `comfort_history_steps` H > 0 over the last H driven states before the current one followed by
+// the rollout: then a proposal whose acceleration jumps from the driven one fails the jerk
+// bounds, as it would in the driven trajectory that the closed-loop metric reads. The first argmax
+// wins (proposals are ordered raw sample, then paths by |offset|). With `evasive_offsets` (default)
+// a proposal on a laterally offset path competes only when no unshifted proposal is safe
+// (multipliers 1 and TTC 1), or when it gains more than `offset_min_gain` metres of progress over
+// the best safe unshifted one (passing an obstacle that blocks the lane): offsets are for avoiding,
+// not for the progress an inner offset gains on a curve or by slipping past a leader at a crawl
+// (which made IDM + pdm cut right turns off the road and swerve at intersections); false gives
+// PDM-Closed's plain argmax. If the winner is a raw trajectory it is output unchanged, otherwise
+// the proposal itself is (IDM along its path, as PDM-Closed outputs it; the simulated rollout would
+// add the tracker's lag a second time when the simulator tracks it). Emergency brake as PDM-Closed:
+// when the winner's first at-fault collision is within `brake_time` s and the ego speed is at most
+// `brake_max_speed`, a braking trajectory along the winner's path is returned instead.
 //
 // Summary: objective_before = the sample's score, objective_after = the winner's (higher is
 // better); winner / winner_name name the proposal; returned_input when the sample won.
@@ -53,9 +56,10 @@ struct PdmRefinerOptions {
   double progress_weight = 5.0;
   double ttc_weight = 5.0;
   double comfort_weight = 2.0;
-  double min_progress = 2.0;     // m: below this best progress every proposal's progress is 1
-  bool evasive_offsets = true;   // offset paths must buy safety or offset_min_gain of progress
-  double offset_min_gain = 1.5;  // m of progress over the best safe unshifted proposal
+  int comfort_history_steps = 0;  // driven states before the current one that comfort reads
+  double min_progress = 2.0;      // m: below this best progress every proposal's progress is 1
+  bool evasive_offsets = true;    // offset paths must buy safety or offset_min_gain of progress
+  double offset_min_gain = 1.5;   // m of progress over the best safe unshifted proposal
   bool emergency_brake = true;
   double brake_time = 2.0;       // s
   double brake_max_speed = 5.0;  // m/s
@@ -83,6 +87,8 @@ struct PdmRefinerOptions {
     v("progress_weight", progress_weight, "weight of progress in the score");
     v("ttc_weight", ttc_weight, "weight of TTC in the score");
     v("comfort_weight", comfort_weight, "weight of comfort in the score");
+    v("comfort_history_steps", comfort_history_steps,
+      "driven states before the current one that comfort reads with the rollout (0: PDM-Closed)");
     v("min_progress", min_progress, "m: progress counts only when the best passes it");
     v("evasive_offsets", evasive_offsets, "offset paths compete only for safety or a large gain");
     v("offset_min_gain", offset_min_gain, "m of progress an offset must gain over the unshifted");

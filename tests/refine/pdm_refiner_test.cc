@@ -212,10 +212,40 @@ TEST(PdmRefinerTest, TheWinningProposalIsOutputNotItsTrackedRollout) {
   for (const Pose2& pose : result.trajectory.poses) EXPECT_NEAR(pose.y, 0.0, 1e-9);
 }
 
+// The ego has braked at -4 m/s^2 for 2 s and now drives on at 8 m/s in the sample: alone the
+// sample is comfortable; read after the driven history its jerk is out of bounds.
+TEST(PdmRefinerTest, ComfortHistoryStepsReadTheDrivenStatesBeforeTheRollout) {
+  auto scene = MakeRoad(8.0, 10.0);
+  for (int k = -20; k <= 0; ++k) {
+    EgoState e = scene->input.ego;
+    e.time = 0.1 * k;
+    e.pose.x = 20.0 + 8.0 * e.time - 0.5 * 3.5 * e.time * e.time;
+    e.vx = 8.0 - 4.0 * e.time;
+    e.ax = k < 0 ? -4.0 : 0.0;
+    scene->input.ego_history.push_back(e);
+  }
+  scene->input.ego = scene->input.ego_history.back();
+  auto sample_comfort = [&](int history_steps) {
+    PdmRefinerOptions options;
+    options.comfort_history_steps = history_steps;
+    PdmRefiner refiner(options);
+    refiner.Refine(RequestOf(*scene));
+    return refiner.last_scores()[0].comfort;
+  };
+  EXPECT_EQ(sample_comfort(0), 1.0);
+  EXPECT_EQ(sample_comfort(10), 0.0);
+  EXPECT_EQ(sample_comfort(100), 0.0);  // longer than the history: all of it
+  scene->input.ego_history.clear();     // no history: the rollout alone
+  EXPECT_EQ(sample_comfort(10), 1.0);
+}
+
 TEST(PdmRefinerTest, InvalidOptionsThrow) {
   PdmRefinerOptions options;
   options.speed_fractions = {0.5, -1.0};
   EXPECT_THROW(PdmRefiner{options}, std::invalid_argument);
+  PdmRefinerOptions history;
+  history.comfort_history_steps = -1;
+  EXPECT_THROW(PdmRefiner{history}, std::invalid_argument);
 }
 
 }  // namespace
