@@ -14,8 +14,7 @@ MapIndex::MapIndex(const Map& map) : map_(&map) {
     LaneEntry entry;
     entry.id = lane.id;
     entry.is_connector = lane.is_connector;
-    entry.polygon = lane.AsPolygon();
-    entry.box = Aabb::Of(entry.polygon);
+    entry.area = IndexedPolygon(lane.AsPolygon());
     entry.lane = &lane;
     lanes_.push_back(std::move(entry));
   }
@@ -60,22 +59,20 @@ MapIndex::MapIndex(const Map& map) : map_(&map) {
     if (inserted) {
       RoadblockEntry block;
       block.key = key;
-      block.box = lanes_[i].box;
+      block.box = lanes_[i].area.bounds();
       roadblocks_.push_back(block);
     }
     RoadblockEntry& block = roadblocks_[it->second];
     block.members.push_back(static_cast<int>(i));
-    block.box.min_x = std::min(block.box.min_x, lanes_[i].box.min_x);
-    block.box.min_y = std::min(block.box.min_y, lanes_[i].box.min_y);
-    block.box.max_x = std::max(block.box.max_x, lanes_[i].box.max_x);
-    block.box.max_y = std::max(block.box.max_y, lanes_[i].box.max_y);
+    const Aabb& box = lanes_[i].area.bounds();
+    block.box.min_x = std::min(block.box.min_x, box.min_x);
+    block.box.min_y = std::min(block.box.min_y, box.min_y);
+    block.box.max_x = std::max(block.box.max_x, box.max_x);
+    block.box.max_y = std::max(block.box.max_y, box.max_y);
     lanes_[i].roadblock = it->second;
   }
-  for (const Intersection& inter : map.intersections) {
-    intersections_.emplace_back(inter.polygon, Aabb::Of(inter.polygon));
-  }
-  for (const Polygon& polygon : map.drivable_area)
-    drivable_.emplace_back(polygon, Aabb::Of(polygon));
+  for (const Intersection& inter : map.intersections) intersections_.emplace_back(inter.polygon);
+  for (const Polygon& polygon : map.drivable_area) drivable_.emplace_back(polygon);
 }
 
 int MapIndex::IndexOf(int lane_id) const {
@@ -86,12 +83,12 @@ int MapIndex::IndexOf(int lane_id) const {
 }
 
 bool MapIndex::LaneContains(int index, const Vec2& point) const {
-  const LaneEntry& entry = lanes_[index];
-  return entry.box.Contains(point, 1e-9) && Contains(entry.polygon, point);
+  return lanes_[index].area.Contains(point);
 }
 
 double MapIndex::DistanceToLane(int index, const Vec2& point) const {
-  return DistanceToPolygon(lanes_[index].polygon, point);
+  const IndexedPolygon& area = lanes_[index].area;
+  return area.Contains(point) ? 0.0 : DistanceToBoundary(area.polygon(), point);
 }
 
 void MapIndex::RouteObjectsAt(const Vec2& point, std::vector<int>* out) const {
@@ -126,26 +123,27 @@ bool MapIndex::RoadblockContains(int roadblock, const Vec2& point) const {
 }
 
 bool MapIndex::InIntersection(const Vec2& point) const {
-  for (const auto& [polygon, box] : intersections_) {
-    if (box.Contains(point, 1e-9) && Contains(polygon, point)) return true;
+  for (const IndexedPolygon& area : intersections_) {
+    if (area.Contains(point)) return true;
   }
   return false;
 }
 
 bool MapIndex::InDrivableArea(const Vec2& point) const {
-  for (const auto& [polygon, box] : drivable_) {
-    if (box.Contains(point, 1e-9) && Contains(polygon, point)) return true;
+  for (const IndexedPolygon& area : drivable_) {
+    if (area.Contains(point)) return true;
   }
   return false;
 }
 
 double MapIndex::DistanceToDrivableArea(const Vec2& point) const {
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& [polygon, box] : drivable_) {
+  for (const IndexedPolygon& area : drivable_) {
+    const Aabb& box = area.bounds();
     const double dx = std::max({box.min_x - point.x(), 0.0, point.x() - box.max_x});
     const double dy = std::max({box.min_y - point.y(), 0.0, point.y() - box.max_y});
     if (std::hypot(dx, dy) >= best) continue;
-    best = std::min(best, DistanceToPolygon(polygon, point));
+    best = std::min(best, area.Contains(point) ? 0.0 : DistanceToBoundary(area.polygon(), point));
     if (best == 0.0) break;
   }
   return best;

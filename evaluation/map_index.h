@@ -14,11 +14,10 @@ namespace g2dp {
 struct LaneEntry {
   int id = -1;
   bool is_connector = false;
-  Polygon polygon;
-  Aabb box;
-  int roadblock = -1;         // index into MapIndex::roadblocks()
-  std::vector<int> incoming;  // indices of predecessor lanes
-  std::vector<int> outgoing;  // indices of successor lanes
+  IndexedPolygon area = IndexedPolygon(Polygon{});  // the lane's polygon and its bounding box
+  int roadblock = -1;                               // index into MapIndex::roadblocks()
+  std::vector<int> incoming;                        // indices of predecessor lanes
+  std::vector<int> outgoing;                        // indices of successor lanes
   bool has_traffic_light = false;
   const Lane* lane = nullptr;  // the map's lane (centreline = nuPlan baseline)
 };
@@ -64,8 +63,8 @@ class MapIndex {
   std::vector<LaneEntry> lanes_;
   std::vector<RoadblockEntry> roadblocks_;
   std::vector<std::pair<int, int>> id_to_index_;  // sorted (id, index)
-  std::vector<std::pair<Polygon, Aabb>> intersections_;
-  std::vector<std::pair<Polygon, Aabb>> drivable_;
+  std::vector<IndexedPolygon> intersections_;
+  std::vector<IndexedPolygon> drivable_;
 };
 
 }  // namespace g2dp
