@@ -12,6 +12,8 @@
 //   g2dp experiment report FILE.yaml --check README.md    # exit 1 when the block differs
 //   g2dp experiment cost [--workers 2] [--update README.md | --check README.md]
 //                                         # what each committed experiment's rows took to run
+//   g2dp experiment status FILE.yaml [--workers 2]       # rows done per variant and suite, and
+//                                                         # what the rest will take
 //   g2dp experiment slurm FILE.yaml --shards 8            # sbatch array + dependent merge job
 //
 // Rows of a run land in runs/experiments/<name>/ (rows.csv or rows.shard-K-of-N.csv); the
@@ -31,9 +33,11 @@
 #include "experiments/report/experiment_report.h"
 #include "experiments/report/reproduce_cost.h"
 #include "experiments/sweep/experiment_runner.h"
+#include "experiments/sweep/experiment_status.h"
 #include "experiments/sweep/progress.h"
 #include "experiments/sweep/run_provenance.h"
 #include "experiments/sweep/run_seed.h"
+#include "scenarios/scenario_io.h"
 
 namespace g2dp {
 namespace {
@@ -207,6 +211,21 @@ int CostCommand(const CostArgs& args) {
                           "g2dp experiment cost --workers " + std::to_string(args.workers));
 }
 
+struct StatusArgs {
+  std::string file, out;
+  int workers = 2;
+};
+
+// How far the run folder is, and what the rest will take (experiment_status.h).
+void Status(const StatusArgs& args) {
+  const Experiment e = ReadExperiment(args.file);
+  const std::string dir = args.out.empty() ? DefaultRunDir(e) : args.out;
+  const std::vector<ExperimentJob> jobs = ExperimentJobs(
+      e, [](const std::string& suite) { return ListSuiteFiles(ResolveSuitePath(suite)); });
+  std::cout << "experiment " << e.name << ", rows of " << dir << "\n\n"
+            << StatusReport(StatusOf(e, jobs, MergeShardRows(dir)), args.workers);
+}
+
 struct SlurmArgs {
   std::string file, out, partition, time = "04:00:00", binary;
   int shards = 4, cpus = 2;
@@ -248,7 +267,8 @@ void Slurm(const SlurmArgs& args) {
 }  // namespace
 
 void AddExperimentCommands(CLI::App& app) {
-  CLI::App* group = GroupCommand(app, "experiment", "Experiments: run, merge, report, cost, slurm");
+  CLI::App* group =
+      GroupCommand(app, "experiment", "Experiments: run, merge, report, cost, status, slurm");
 
   auto run = std::make_shared<RunArgs>();
   CLI::App* cmd = group->add_subcommand("run", "Run (or resume) an experiment's jobs");
@@ -297,6 +317,14 @@ void AddExperimentCommands(CLI::App& app) {
     const int code = CostCommand(*cost);
     if (code != 0) throw CLI::RuntimeError(code);
   });
+
+  auto status = std::make_shared<StatusArgs>();
+  cmd = group->add_subcommand("status", "How far a run folder is, and what the rest will take");
+  cmd->add_option("file", status->file, "experiment file")->required();
+  cmd->add_option("--out", status->out, "run folder (default runs/experiments/<name>)");
+  cmd->add_option("--workers", status->workers, "workers the rest's wall time is divided over")
+      ->check(CLI::PositiveNumber);
+  cmd->callback([status] { Status(*status); });
 
   auto slurm = std::make_shared<SlurmArgs>();
   cmd =

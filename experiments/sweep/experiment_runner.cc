@@ -200,17 +200,6 @@ ExperimentRow RunJob(const Experiment& experiment, const ExperimentJob& job,
   }
 }
 
-// The key of the row a job will produce, before it runs: the scenario id is taken to be the file
-// name up to its first dot (true of every suite g2dp writes); a file whose id differs is rerun on
-// resume, and its row is not appended twice.
-std::string JobKey(const ExperimentJob& job) {
-  const std::string stem = fs::path(job.scenario).filename().string();
-  ExperimentRow row{job.variant, job.suite, job.seed, {}, {}};
-  row.row.mode = job.mode;
-  row.row.scenario_id = stem.substr(0, stem.find('.'));
-  return row.Key();
-}
-
 // Rewrites the provenance file, keeping the history of the invocations that ran jobs
 // (run_provenance.h).
 void WriteProvenance(const Experiment& experiment, const RunOptions& options, size_t jobs_run,
@@ -229,6 +218,14 @@ void WriteProvenance(const Experiment& experiment, const RunOptions& options, si
 }
 
 }  // namespace
+
+std::string JobKey(const ExperimentJob& job) {
+  const std::string stem = fs::path(job.scenario).filename().string();
+  ExperimentRow row{job.variant, job.suite, job.seed, {}, {}};
+  row.row.mode = job.mode;
+  row.row.scenario_id = stem.substr(0, stem.find('.'));
+  return row.Key();
+}
 
 std::string RowsPath(const std::string& out_dir, const Shard& shard) {
   const std::string name = shard.count == 1 ? "rows.csv"

@@ -47,6 +47,11 @@ std::string RowsPath(const std::string& out_dir, const Shard& shard);
 // Its diagnostics file (experiments/report/diagnostics_rows.h): diagnostics.csv, or
 // diagnostics.shard-K-of-N.csv.
 std::string DiagnosticsPath(const std::string& out_dir, const Shard& shard);
+// The key of the row a job will produce (ExperimentRow::Key), before it runs: the scenario id is
+// taken to be the file name up to its first dot (true of every suite g2dp writes); a file whose
+// id differs is rerun on resume, and its row is not appended twice.
+std::string JobKey(const ExperimentJob& job);
+
 // Runs the experiment's jobs of `options.shard` that no rows file of the folder holds.
 RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options);
 
