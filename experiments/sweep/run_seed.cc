@@ -117,8 +117,10 @@ SeedSummary SeedRunFolder(const std::string& out_dir, const std::string& source,
   const FileLock lock((fs::path(out_dir) / "seed.lock").string());
   const std::string rows_path = RowsPath(out_dir, Shard{});
   RepairTornLastLine(rows_path);
-  std::set<std::string> present;
-  for (const ExperimentRow& row : ReadExperimentRows(rows_path)) present.insert(row.Key());
+  std::set<std::string> present;  // in any rows file of the folder, the shards' included
+  for (const fs::path& file : RunFolderFiles(out_dir, "rows", ".csv")) {
+    for (const ExperimentRow& row : ReadExperimentRows(file.string())) present.insert(row.Key());
+  }
   const DiagnosticsByKey diagnostics = SourceDiagnostics(source);
 
   SeedSummary summary;

@@ -5,10 +5,10 @@
 // seed, so that they run again (e.g. `suite=tafbw` after that suite was re-imported).
 //
 // What is copied: the rows of the experiment's variants, suites and modes (so that another
-// experiment's rows can seed the runs the two share) not yet in the run folder's rows.csv (the
-// folder's own rows win), their diagnostics (from the file beside the source,
-// diagnostics_rows.h), and the source's provenance (<stem>.provenance.json beside it) when the
-// folder has none, so the provenance keeps the history of every invocation that ran the rows.
+// experiment's rows can seed the runs the two share) not yet in any rows file of the run folder
+// (rows.csv or a shard's; the folder's own rows win), their diagnostics (from the file beside the
+// source, diagnostics_rows.h), and the source's provenance (<stem>.provenance.json beside it) when
+// the folder has none, so the provenance keeps the history of every invocation that ran the rows.
 // Nothing in the run folder is removed or rewritten: rows are appended whole, as the runner
 // appends them. Seeding holds a lock on <out_dir>/seed.lock, so the shards of one run may each be
 // started with the same --resume-from: the first copies the rows, the others find them there.

@@ -437,6 +437,10 @@ TEST_F(ExperimentTest, ShardsOfASeededFolderRunOnlyWhatItLacks) {
   EXPECT_EQ(MergedProvenance((dir_ / "full").string()),
             ReadJson(dir_ / "full" / "provenance.json"));
   EXPECT_EQ(ProvenanceBeside("a/b.csv.gz"), "a/b.provenance.json");
+  // Seeding again copies nothing: the rows the shards wrote count as there too.
+  const SeedSummary again = SeedRunFolder(out, full.rows_path, {});
+  EXPECT_EQ(again.copied, 0u);
+  EXPECT_EQ(again.already_there, 18u);
 }
 
 TEST(RowSelectorTest, MatchesEveryFieldGivenAndNamesBadInput) {
