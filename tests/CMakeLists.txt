@@ -66,6 +66,10 @@ add_test(NAME NotebooksExportTest
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/notebooks_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(NotebooksExportTest PROPERTIES TIMEOUT 600)
 
+# tools/plot_deltas.py on small rows files (tests/tools).
+add_test(NAME PlotDeltasTest
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tools/plot_deltas_test.sh ${PROJECT_SOURCE_DIR})
+
 # `g2dp reproduce --quick`: every experiment of experiments/ablations on one scenario, two variants
 # (runs in the source tree, whose configs and checkpoints the experiments name; writes runs/quick).
 add_test(NAME ReproduceQuickTest
