@@ -228,6 +228,10 @@ bool IndexedPolygon::Contains(const Vec2& point) const {
   return inside;
 }
 
+double IndexedPolygon::DistanceTo(const Vec2& point) const {
+  return Contains(point) ? 0.0 : DistanceToBoundary(polygon_, point);
+}
+
 double DistanceToPolygon(const Polygon& polygon, const Vec2& point) {
   if (Contains(polygon, point)) return 0.0;
   return DistanceToBoundary(polygon, point);

@@ -90,6 +90,8 @@ class IndexedPolygon {
   const Polygon& polygon() const { return polygon_; }
   const Aabb& bounds() const { return bounds_; }
   bool Contains(const Vec2& point) const;
+  // DistanceToPolygon(polygon(), p): 0 inside or on the boundary, else the boundary's distance.
+  double DistanceTo(const Vec2& point) const;
 
  private:
   int Bucket(double y) const;  // floor((y - y0) / height), clamped to the buckets

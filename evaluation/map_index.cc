@@ -87,8 +87,7 @@ bool MapIndex::LaneContains(int index, const Vec2& point) const {
 }
 
 double MapIndex::DistanceToLane(int index, const Vec2& point) const {
-  const IndexedPolygon& area = lanes_[index].area;
-  return area.Contains(point) ? 0.0 : DistanceToBoundary(area.polygon(), point);
+  return lanes_[index].area.DistanceTo(point);
 }
 
 void MapIndex::RouteObjectsAt(const Vec2& point, std::vector<int>* out) const {
@@ -143,7 +142,7 @@ double MapIndex::DistanceToDrivableArea(const Vec2& point) const {
     const double dx = std::max({box.min_x - point.x(), 0.0, point.x() - box.max_x});
     const double dy = std::max({box.min_y - point.y(), 0.0, point.y() - box.max_y});
     if (std::hypot(dx, dy) >= best) continue;
-    best = std::min(best, area.Contains(point) ? 0.0 : DistanceToBoundary(area.polygon(), point));
+    best = std::min(best, area.DistanceTo(point));
     if (best == 0.0) break;
   }
   return best;

@@ -57,8 +57,9 @@ std::string Duration(double seconds) {
 
 ExperimentStatus StatusOf(const Experiment& experiment, const std::vector<ExperimentJob>& jobs,
                           const std::vector<ExperimentRow>& rows) {
-  std::set<std::string> job_keys;
-  for (const ExperimentJob& job : jobs) job_keys.insert(JobKey(job));
+  std::vector<std::string> keys;  // keys[i] is jobs[i]'s
+  for (const ExperimentJob& job : jobs) keys.push_back(JobKey(job));
+  const std::set<std::string> job_keys(keys.begin(), keys.end());
   std::vector<ExperimentRow> done;
   std::set<std::string> done_keys;
   for (const ExperimentRow& r : rows) {
@@ -67,13 +68,14 @@ ExperimentStatus StatusOf(const Experiment& experiment, const std::vector<Experi
   const WallMeans means = MeanWallTimes(done);
   ExperimentStatus status;
   std::map<std::pair<std::string, std::string>, StatusCell> cells;
-  for (const ExperimentJob& job : jobs) {
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const ExperimentJob& job = jobs[i];
     StatusCell& cell = cells[{job.variant, job.suite}];
     cell.variant = job.variant;
     cell.suite = job.suite;
     ++cell.jobs;
     ++status.jobs;
-    if (done_keys.count(JobKey(job))) {
+    if (done_keys.count(keys[i])) {
       ++cell.done;
       ++status.done;
       continue;

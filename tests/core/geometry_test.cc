@@ -155,6 +155,7 @@ TEST(PolygonTest, IndexedPolygonAnswersAsContainsDoes) {
     auto check = [&](const Vec2& p) {
       const bool expected = Contains(polygon, p);
       ASSERT_EQ(indexed.Contains(p), expected) << p.transpose();
+      ASSERT_EQ(indexed.DistanceTo(p), DistanceToPolygon(polygon, p)) << p.transpose();
       (expected ? inside : outside)++;
     };
     const Aabb box = Aabb::Of(polygon);
