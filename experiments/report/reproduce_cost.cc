@@ -43,6 +43,9 @@ std::vector<ExperimentCost> CommittedCosts(const std::string& ablations_dir,
   std::vector<ExperimentCost> costs;
   for (const std::string& name : names) {
     costs.push_back(CostOf(name, ReadExperimentRows(results_dir + "/" + name + ".csv.gz")));
+    if (costs.back().has_rows) continue;
+    costs.back() = CostOf(name, ReadExperimentRows(results_dir + "/partial/" + name + ".csv.gz"));
+    costs.back().partial = costs.back().has_rows;
   }
   return costs;
 }
@@ -58,13 +61,19 @@ std::string ReproduceCostTable(const std::vector<ExperimentCost>& costs, int wor
       out << "| " << c.name << " | no committed rows | | | |\n";
       continue;
     }
+    if (c.partial) {
+      out << "| " << c.name << " | " << c.rows << " so far (partial) | " << c.failed << " | "
+          << HoursMinutes(c.job_seconds) << " so far | " << HoursMinutes(c.job_seconds / workers)
+          << " so far |\n";
+      continue;
+    }
     out << "| " << c.name << " | " << c.rows << " | " << c.failed << " | "
         << HoursMinutes(c.job_seconds) << " | " << HoursMinutes(c.job_seconds / workers) << " |\n";
     total.rows += c.rows;
     total.failed += c.failed;
     total.job_seconds += c.job_seconds;
   }
-  out << "| **total** | " << total.rows << " | " << total.failed << " | "
+  out << "| **total** (complete tables) | " << total.rows << " | " << total.failed << " | "
       << HoursMinutes(total.job_seconds) << " | " << HoursMinutes(total.job_seconds / workers)
       << " |\n";
   return out.str();
