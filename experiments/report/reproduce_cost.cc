@@ -61,14 +61,11 @@ std::string ReproduceCostTable(const std::vector<ExperimentCost>& costs, int wor
       out << "| " << c.name << " | no committed rows | | | |\n";
       continue;
     }
-    if (c.partial) {
-      out << "| " << c.name << " | " << c.rows << " so far (partial) | " << c.failed << " | "
-          << HoursMinutes(c.job_seconds) << " so far | " << HoursMinutes(c.job_seconds / workers)
-          << " so far |\n";
-      continue;
-    }
-    out << "| " << c.name << " | " << c.rows << " | " << c.failed << " | "
-        << HoursMinutes(c.job_seconds) << " | " << HoursMinutes(c.job_seconds / workers) << " |\n";
+    const std::string so_far = c.partial ? " so far" : "";
+    out << "| " << c.name << " | " << c.rows << (c.partial ? " so far (partial)" : "") << " | "
+        << c.failed << " | " << HoursMinutes(c.job_seconds) << so_far << " | "
+        << HoursMinutes(c.job_seconds / workers) << so_far << " |\n";
+    if (c.partial) continue;
     total.rows += c.rows;
     total.failed += c.failed;
     total.job_seconds += c.job_seconds;
