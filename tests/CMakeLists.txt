@@ -1,8 +1,22 @@
 # One test executable per folder: tests/<folder>/*.cc (tests and their helpers) -> g2dp_<folder>_tests.
 # tests/testing/ holds header-only helpers any of them may include.
 include(GoogleTest)
-set(G2DP_SHARED_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+# Recorded driving data lives beside the checkout (../shared/data); a clone made elsewhere from a
+# local checkout (git clone . /tmp/x/fresh) reads the data beside that origin instead.
+set(g2dp_data_guess "${PROJECT_SOURCE_DIR}/../shared/data")
+if(NOT EXISTS "${g2dp_data_guess}")
+  execute_process(COMMAND git -C "${PROJECT_SOURCE_DIR}" config --get remote.origin.url
+                  OUTPUT_VARIABLE g2dp_origin OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  if(g2dp_origin AND EXISTS "${g2dp_origin}/../shared/data")
+    get_filename_component(g2dp_data_guess "${g2dp_origin}/../shared/data" ABSOLUTE)
+  endif()
+endif()
+set(G2DP_SHARED_DATA_DIR "${g2dp_data_guess}" CACHE PATH
     "Recorded driving data (read in place, never copied)")
+if(NOT EXISTS "${G2DP_SHARED_DATA_DIR}")
+  message(WARNING "G2DP_SHARED_DATA_DIR=${G2DP_SHARED_DATA_DIR} does not exist: the importer "
+                  "tests that read recorded data will fail; pass -DG2DP_SHARED_DATA_DIR=<path>")
+endif()
 
 # Test properties: one BLAS thread; under the sanitizers every UBSan finding aborts the test
 # (UBSan only prints by default, which a passing test would hide). ENVIRONMENT_MODIFICATION
