@@ -8,10 +8,10 @@
 # as the effects the table compares; on 504 it is +-0.6 (grid against unguided) to +-2.8 (with
 # pdm against without; docs/guidance.md, "On a larger suite"). The switch was made on
 # 2026-12-24, before any hard-type row had run.
-# It takes about 15 h on two processes here (from the val rows' mean wall time per run, before
-# the 2026-12-24 IndexedPolygon speed-up; the ipopt rows are most of it), more than one
-# sitting: the rows so far are committed in experiments/results/partial/main_table.csv.gz (read by
-# no table), and two shards as processes go on from them (README, "Experiments"):
+# It takes about 11 to 12 h on two processes here (the rows' wall times so far, `g2dp experiment
+# cost`; the ipopt rows are most of it), more than one sitting: the rows so far are committed in
+# experiments/results/partial/main_table.csv.gz (read by no table), and two shards as processes
+# go on from them (README, "Experiments"):
 #   for k in 1 2; do g2dp experiment run experiments/ablations/main_table.yaml --shard $k/2 \
 #     --threads 1 --resume-from experiments/results/partial/main_table.csv.gz & done; wait
 name: main_table
@@ -19,6 +19,7 @@ description: Every planner x refiner on val, hard_large, interplan, ngsim and ta
 suites: [val, hard_large, interplan, ngsim, tafbw]
 modes: [nr, r]
 baseline: G2DP unguided
+overview: true  # first the paper's layout: a column per suite and mode
 variants:
   - {label: Log replay, planner: log_replay}
   - {label: IDM, planner: idm}

@@ -49,14 +49,24 @@ Interval Scaled(Interval i, double scale) {
 
 std::string Cell(const Interval& i, bool delta) { return FormatInterval(i, 1.0, delta); }
 
-// The suites and modes of the rows, in first-seen order.
-std::vector<std::pair<std::string, std::string>> SuiteModes(
-    const std::vector<ExperimentRow>& rows) {
+// The index of `name` in `order`, or order.size() when it is not there.
+size_t RankIn(const std::vector<std::string>& order, const std::string& name) {
+  return static_cast<size_t>(std::find(order.begin(), order.end(), name) - order.begin());
+}
+
+// The suites and modes of the rows: in the order of options.suites, then options.modes; those
+// not listed after them, in first-seen order.
+std::vector<std::pair<std::string, std::string>> SuiteModes(const std::vector<ExperimentRow>& rows,
+                                                            const ReportOptions& options) {
   std::vector<std::pair<std::string, std::string>> out;
   for (const ExperimentRow& r : rows) {
     const std::pair<std::string, std::string> key{r.suite, r.row.mode};
     if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
   }
+  std::stable_sort(out.begin(), out.end(), [&](const auto& a, const auto& b) {
+    return std::make_pair(RankIn(options.suites, a.first), RankIn(options.modes, a.second)) <
+           std::make_pair(RankIn(options.suites, b.first), RankIn(options.modes, b.second));
+  });
   return out;
 }
 
@@ -155,8 +165,6 @@ void FailureCountTable(std::ostream& out, const std::vector<ExperimentRow>& rows
   }
 }
 
-// Each run's mean planner time per call over the variant's ok runs: median, p90 and the median's
-// ratio to the baseline's.
 // with - without on the units both share.
 UnitValues DifferenceOf(const UnitValues& without, const UnitValues& with) {
   UnitValues out;
@@ -164,6 +172,46 @@ UnitValues DifferenceOf(const UnitValues& without, const UnitValues& with) {
   Shared(without, with, &before, &out.values, &out.units);
   for (size_t i = 0; i < before.size(); ++i) out.values[i] -= before[i];
   return out;
+}
+
+// The paper's layout: a row per variant, a column per (suite, mode); each cell the score
+// "value [CI]" (deltas: false) or the paired delta to the baseline (deltas: true, the baseline's
+// row left out).
+void OverviewTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
+                   const std::vector<std::string>& order, const std::string& baseline, bool deltas,
+                   const ReportOptions& options) {
+  const auto suite_modes = SuiteModes(rows, options);
+  out << "#### "
+      << (deltas ? "Score delta vs " + baseline + " [paired 95 % CI]" : "Score [95 % CI]")
+      << " by suite and mode (failed runs: " << FailurePolicyToString(options.failures)
+      << ")\n\n| Variant |";
+  std::vector<UnitValues> base;  // the baseline's scores of each (suite, mode), read once
+  for (const auto& [suite, mode] : suite_modes) {
+    out << " " << suite << " " << (mode == "nr" ? "NR" : "R") << " |";
+    base.push_back(ValuesOf(rows, baseline, suite, mode, "score", options.failures));
+  }
+  out << "\n|---|";
+  for (size_t k = 0; k < suite_modes.size(); ++k) out << "---:|";
+  out << "\n";
+  for (const std::string& variant : order) {
+    if (deltas && variant == baseline) continue;
+    out << "| " << variant << " |";
+    for (size_t k = 0; k < suite_modes.size(); ++k) {
+      const auto& [suite, mode] = suite_modes[k];
+      const UnitValues v = ValuesOf(rows, variant, suite, mode, "score", options.failures);
+      std::vector<double> shared_base, shared_v;
+      Shared(base[k], v, &shared_base, &shared_v);
+      if (v.values.empty() || (deltas && shared_v.empty())) {
+        out << " missing |";
+      } else if (deltas) {
+        out << " " << Cell(PairedDelta(base[k], v, options.bootstrap), true) << " |";
+      } else {
+        out << " " << Cell(Scaled(BootstrapMean(v.values, options.bootstrap), 100.0), false)
+            << " |";
+      }
+    }
+    out << "\n";
+  }
 }
 
 void DependencyTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
@@ -196,7 +244,7 @@ void ComparisonTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
   out << "\n|---|---|";
   for (size_t i = 0; i < options.comparisons.size(); ++i) out << "---:|";
   out << "\n";
-  for (const auto& [suite, mode] : SuiteModes(rows)) {
+  for (const auto& [suite, mode] : SuiteModes(rows, options)) {
     out << "| " << suite << " | " << (mode == "nr" ? "NR" : "R") << " |";
     for (const auto& [a, b] : options.comparisons) {
       const UnitValues with = ValuesOf(rows, a, suite, mode, "score", options.failures);
@@ -212,6 +260,8 @@ void ComparisonTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
   }
 }
 
+// Each run's mean planner time per call over the variant's ok runs: median, p90 and the median's
+// ratio to the baseline's.
 void LatencyTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
                   const std::vector<std::string>& order, const std::string& baseline,
                   const std::string& suite, const std::string& mode) {
@@ -336,7 +386,13 @@ std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
     throw std::invalid_argument("report: the baseline '" + baseline + "' is not a variant");
   }
   std::ostringstream out;
-  for (const auto& [suite, mode] : SuiteModes(rows)) {
+  if (options.overview) {
+    OverviewTable(out, rows, order, baseline, false, options);
+    out << "\n";
+    OverviewTable(out, rows, order, baseline, true, options);
+    out << "\n";
+  }
+  for (const auto& [suite, mode] : SuiteModes(rows, options)) {
     out << "#### " << suite << " " << (mode == "nr" ? "NR" : "R")
         << " (failed runs: " << FailurePolicyToString(options.failures) << ")\n\n";
     ScoreTable(out, rows, order, baseline, suite, mode, options);

@@ -1,6 +1,9 @@
 // Tables of an experiment's rows with confidence intervals (statistics.h): one pair of Markdown
 // tables per (suite, mode), variants in the experiment's order.
 //
+//   overview (ReportOptions::overview), first: the paper's layout, | Variant | <suite> NR |
+//                 <suite> R | ... |, the score "value [CI]" of each variant per (suite, mode), then
+//                 the same grid of paired deltas to the baseline.
 //   score table:  | Variant | N | failed | score [95 % CI] | delta to the baseline [paired 95 % CI]
 //   | metric table: | Variant | <metric> ... |  cells "value [CI]", and for the other variants also
 //                 "delta [paired CI]"; " *" marks a delta whose interval excludes 0.
@@ -41,6 +44,11 @@ struct ReportOptions {
   std::vector<std::string> metrics = {"no_at_fault_collisions", "drivable_area_compliance",
                                       "ttc_within_bound",       "progress_along_route",
                                       "making_progress",        "comfort"};
+  // The order of the (suite, mode) sections and columns: by these lists (an experiment's
+  // `suites` and `modes`), then those they do not name in the rows' order.
+  std::vector<std::string> suites;
+  std::vector<std::string> modes;
+  bool overview = false;        // begin with the score and delta tables over every (suite, mode)
   bool failure_counts = false;  // add the failure-count table of each (suite, mode)
   bool by_type = false;         // add the score table by scenario type of each (suite, mode)
   bool latency = false;         // add the planner-time table of each (suite, mode)

@@ -116,6 +116,9 @@ std::vector<std::string> Experiment::Labels() const {
 
 ReportOptions ReportOptionsOf(const Experiment& e) {
   ReportOptions options;
+  options.suites = e.suites;
+  options.modes = e.modes;
+  options.overview = e.overview;
   options.failure_counts = e.failure_counts;
   options.by_type = e.by_type;
   options.latency = e.latency;
@@ -126,8 +129,8 @@ ReportOptions ReportOptionsOf(const Experiment& e) {
 
 Experiment ParseExperiment(const ConfigNode& node) {
   RequireKnownKeys(node, {"name", "description", "suites", "modes", "seeds", "baseline", "limit",
-                          "stride", "simulator", "diagnostics", "failure_counts", "by_type",
-                          "latency", "dependency", "comparisons", "variants"});
+                          "stride", "simulator", "diagnostics", "overview", "failure_counts",
+                          "by_type", "latency", "dependency", "comparisons", "variants"});
   Experiment e;
   e.source = node.source();
   if (!node.Has("name")) throw ConfigError(node.Where("name") + " is missing");
@@ -159,6 +162,7 @@ Experiment ParseExperiment(const ConfigNode& node) {
                         level + "'");
     }
   }
+  if (node.Has("overview")) e.overview = config_internal::ReadScalar<bool>(node, "overview");
   if (node.Has("failure_counts")) {
     e.failure_counts = config_internal::ReadScalar<bool>(node, "failure_counts");
   }

@@ -17,6 +17,8 @@
 //                               # diagnostics of every guided-planner variant (experiments/
 //                               # assembly/open_loop_diagnostics.h: a second, unguided sampling
 //                               # and an occupancy prediction per call); to diagnostics.csv
+//   overview: false             # the report begins with the score (and delta) of each variant
+//                               # per suite and mode in one table, the paper's layout
 //   failure_counts: false       # the report adds the scenes below 1 on each metric per variant
 //   by_type: false              # the report adds the score of each variant by scenario type
 //   latency: false              # the report adds each variant's planner ms per call
@@ -74,6 +76,7 @@ struct Experiment {
   enum class Diagnostics { kNone, kClosedLoop, kAll };
   Diagnostics diagnostics = Diagnostics::kNone;
   bool records_diagnostics() const { return diagnostics != Diagnostics::kNone; }
+  bool overview = false;        // the report's tables over every (suite, mode)
   bool failure_counts = false;  // the report's failure-count tables (experiment_report.h)
   bool by_type = false;         // the report's score-by-type tables
   bool latency = false;         // the report's planner-time tables

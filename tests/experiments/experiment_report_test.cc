@@ -1,7 +1,8 @@
 // The optional tables of an experiment report on hand-made rows. Failure counts: a metric below 1
 // counts, a failed run counts on every metric under the default policy and on none when excluded,
 // a missing variant is listed. Scores by scenario type: the means and paired deltas per type.
-// Planner time: median, p90 and the ratio to the baseline over ok runs. No optional table appears
+// Planner time: median, p90 and the ratio to the baseline over ok runs. The overview: the score
+// and paired delta of each variant per (suite, mode) in one grid. No optional table appears
 // unless asked for, and asking changes no other table.
 #include "experiments/report/experiment_report.h"
 
@@ -148,6 +149,51 @@ TEST(ExperimentReportTest, ComparisonsKnownAnswer) {
   EXPECT_NE(report.find(table), std::string::npos) << report;
   const std::string plain = ExperimentReport(rows, order, "P");
   EXPECT_EQ(report.substr(0, plain.size()), plain);
+}
+
+// The overview grid: a column per (suite, mode) in the rows' order (or the experiment's), "missing"
+// where a variant has no rows; the baseline has no row in the delta grid; the tables after it are
+// unchanged.
+TEST(ExperimentReportTest, OverviewKnownAnswer) {
+  std::vector<ExperimentRow> rows;
+  const double p[] = {0.5, 0.7, 0.2};
+  const char* scenarios[] = {"a", "b", "c"};
+  for (const char* suite : {"s", "t"}) {
+    for (int i = 0; i < 3; ++i) {
+      for (const auto& [variant, value] :
+           std::vector<std::pair<std::string, double>>{{"P", p[i]}, {"P+", p[i] + 0.1}}) {
+        if (variant == "P+" && std::string(suite) == "t") continue;
+        rows.push_back(Row(variant, scenarios[i]));
+        rows.back().suite = suite;
+        rows.back().row.scores.score = value;
+      }
+    }
+  }
+  ReportOptions options;
+  options.overview = true;
+  const std::vector<std::string> order = {"P", "P+", "Q"};
+  const std::string report = ExperimentReport(rows, order, "P", options);
+  const std::string scores =
+      "#### Score [95 % CI] by suite and mode (failed runs: zero)\n\n"
+      "| Variant | s NR | t NR |\n|---|---:|---:|\n"
+      "| P | 46.67 [";
+  EXPECT_EQ(report.find(scores), 0u) << report;
+  EXPECT_NE(report.find("| P+ | 56.67 ["), std::string::npos) << report;
+  EXPECT_NE(report.find("] | missing |\n| Q | missing | missing |\n"), std::string::npos) << report;
+  const std::string deltas =
+      "#### Score delta vs P [paired 95 % CI] by suite and mode (failed runs: zero)\n\n"
+      "| Variant | s NR | t NR |\n|---|---:|---:|\n"
+      "| P+ | +10.00 [+10.00, +10.00] * | missing |\n"
+      "| Q | missing | missing |\n";
+  EXPECT_NE(report.find(deltas), std::string::npos) << report;
+  const std::string plain = ExperimentReport(rows, order, "P");
+  EXPECT_EQ(plain.find("by suite and mode"), std::string::npos) << plain;
+  ASSERT_GE(report.size(), plain.size());
+  EXPECT_EQ(report.substr(report.size() - plain.size()), plain);
+  options.suites = {"t", "s"};  // the experiment's order, not the rows'
+  const std::string reordered = ExperimentReport(rows, order, "P", options);
+  EXPECT_NE(reordered.find("| Variant | t NR | s NR |"), std::string::npos) << reordered;
+  EXPECT_LT(reordered.find("#### t NR"), reordered.find("#### s NR")) << reordered;
 }
 
 }  // namespace

@@ -119,6 +119,9 @@ TEST_F(ExperimentTest, FileErrorsNameTheField) {
             std::string::npos);
   EXPECT_NE(error(base + "failure_counts: some\n").find("'failure_counts'"), std::string::npos);
   EXPECT_NE(error(base + "by_type: 2\n").find("'by_type'"), std::string::npos);
+  EXPECT_NE(error(base + "overview: wide\n").find("'overview'"), std::string::npos);
+  EXPECT_TRUE(
+      ReportOptionsOf(ParseExperiment(ConfigNode::FromString(base + "overview: true\n"))).overview);
   EXPECT_NE(error(base + "latency: often\n").find("'latency'"), std::string::npos);
   EXPECT_TRUE(
       ReportOptionsOf(ParseExperiment(ConfigNode::FromString(base + "latency: true\n"))).latency);
