@@ -10,9 +10,10 @@ CELLS = [
 Reads the committed experiment rows (`experiments/results/<name>.csv.gz`, or the folder in
 `$G2DP_RESULTS_DIR`) and draws the paper's figures with 95 % bootstrap intervals over scenarios
 (paired for deltas, 2000 resamples, seeded): per-metric deltas with whiskers, the occupancy-weight
-curve, the scale x window heatmap, the footprint-aggregation bars and the refinement dependency.
+curve, the scale x window heatmap, the footprint-aggregation bars, the refinement dependency and
+the main table's score deltas per suite and mode.
 A figure whose experiment has no rows yet says so instead. Exported by `notebooks_export/export.sh`."""),
-("code", """import glob, os
+("code", """import glob, os, re
 import numpy as np
 import pandas as pd
 import matplotlib
@@ -47,6 +48,25 @@ def paired(df, baseline, variant, metric, suite, mode):
     b = sel[sel.variant == variant].set_index(["scenario_id", "seed"])[metric]
     shared = a.index.intersection(b.index)
     return bootstrap(100.0 * (b[shared] - a[shared]))
+
+def experiment_order(name):
+    # The variant labels and the baseline of experiments/ablations/<name>.yaml (flow-style
+    # variant entries), or ([], None) when the file is not there.
+    path = os.path.join("..", "experiments", "ablations", name + ".yaml")
+    if not os.path.exists(path):
+        return [], None
+    text = open(path).read()
+    labels = [l.strip() for l in re.findall(r"[{]label: ([^,}]+)", text)]
+    baseline = re.search(r"^baseline: (.+)$", text, re.M)
+    return labels, baseline.group(1).strip() if baseline else None
+
+SUITE_ORDER = ["val", "hard", "hard_large", "interplan", "ngsim", "tafbw", "tune"]
+
+def suite_modes(df):
+    # The (suite, mode) pairs of the rows: suites in SUITE_ORDER (others after), NR before R.
+    pairs = {(s, m) for s, m in zip(df.suite, df["mode"])}
+    rank = lambda s: SUITE_ORDER.index(s) if s in SUITE_ORDER else len(SUITE_ORDER)
+    return sorted(pairs, key=lambda p: (rank(p[0]), p[0], p[1] != "nr"))
 
 def save(fig, name):
     fig.tight_layout()
@@ -164,6 +184,43 @@ if df is not None:
     ax.set_xticks([t[0] for t in ticks], [t[1] for t in ticks], fontsize=7)
     ax.set_ylabel("with - without (x100)")
     save(fig, "refinement_dependency")
+"""),
+("markdown", """## Main table: score delta to the baseline per suite and mode
+
+Each cell is a variant's paired score delta to the baseline (G2DP unguided) on one suite and mode;
+`*` marks a delta whose 95 % interval excludes 0."""),
+("code", """df = rows("main_table")
+if df is not None:
+    labels, baseline = experiment_order("main_table")
+    present = list(df.variant.unique())
+    labels = [v for v in labels if v in present] + [v for v in present if v not in labels]
+    baseline = baseline if baseline in present else labels[0]
+    variants = [v for v in labels if v != baseline]
+    columns = suite_modes(df)
+    delta = np.full((len(variants), len(columns)), np.nan)
+    marks = [["" for _ in columns] for _ in variants]
+    for i, v in enumerate(variants):
+        for j, (suite, mode) in enumerate(columns):
+            sel = df[(df.suite == suite) & (df["mode"] == mode)]
+            if not ((sel.variant == v).any() and (sel.variant == baseline).any()):
+                continue
+            e, lo, hi = paired(df, baseline, v, "score", suite, mode)
+            delta[i, j] = e
+            marks[i][j] = f"{e:+.1f}" + ("*" if lo > 0 or hi < 0 else "")
+    limit = 10.0  # the colours saturate here, so that the baselines' large deltas do not wash
+                  # out the learned planners'; the cells' text gives every value
+    fig, ax = plt.subplots(figsize=(1.0 * len(columns) + 3.5, 0.36 * len(variants) + 1.6))
+    im = ax.imshow(delta, cmap="RdBu", vmin=-limit, vmax=limit, aspect="auto")
+    ax.set_xticks(range(len(columns)), [f"{s} {m.upper()}" for s, m in columns], rotation=30,
+                  ha="right")
+    ax.set_yticks(range(len(variants)), variants)
+    for i in range(len(variants)):
+        for j in range(len(columns)):
+            dark = np.isfinite(delta[i, j]) and abs(delta[i, j]) > 0.6 * limit
+            ax.text(j, i, marks[i][j] or "-", ha="center", va="center", fontsize=7,
+                    color="w" if dark else "k")
+    fig.colorbar(im, ax=ax, extend="both", label=f"score delta to {baseline} (x100)")
+    save(fig, "main_table_deltas")
 """),
 ]
 

@@ -36,12 +36,14 @@ write("occupancy_gamma", ["None", "gamma 0", "gamma 0.5", "gamma 1.0"], ("nr", "
 write("scale_window", ["None"] + [f"scale {s} window {w}" for s in ("1.0", "5.0") for w in ("[7, 8]", "[6, 8]")], ("r",))
 write("footprint_aggregation", ["None", "mean", "max", "top-15"], ("nr", "r"))
 write("refinement_dependency", ["None", "None + pdm", "Grid", "Grid + pdm"], ("nr", "r"))
+write("main_table", ["G2DP grid", "G2DP unguided", "G2DP grid + pdm"], ("nr", "r"))
 PY
 G2DP_RESULTS_DIR="$work/results" G2DP_FIGURES_DIR="$work/figures" G2DP_HTML_DIR="$work/html" \
   "$source_dir/notebooks_export/export.sh" >"$work/export.log" 2>&1 || { cat "$work/export.log"; exit 1; }
 test -s "$work/html/figures.html" || { echo "no exported page"; exit 1; }
-for f in guidance_modality_deltas occupancy_gamma scale_window footprint_aggregation refinement_dependency; do
+for f in guidance_modality_deltas occupancy_gamma scale_window footprint_aggregation refinement_dependency \
+         main_table_deltas; do
   test -s "$work/figures/$f.png" || { echo "figure $f.png missing"; cat "$work/export.log"; exit 1; }
 done
 if grep -q "Traceback" "$work/html/figures.html"; then echo "a cell raised"; exit 1; fi
-echo "notebooks test passed: the page and 5 figures were exported"
+echo "notebooks test passed: the page and 6 figures were exported"
