@@ -140,7 +140,7 @@ std::string Report(const ReportArgs& args, const Experiment& e) {
           ? ReadDiagnostics(CommittedDiagnostics(e))
           : ReadDiagnosticsDir(fs::path(rows_path).parent_path().string());
   return ExperimentReport(rows, e.Labels(), e.baseline, options) +
-         DiagnosticsReport(rows, diagnostics, e.Labels(), options.bootstrap, e.baseline);
+         DiagnosticsReport(rows, diagnostics, e.Labels(), options, e.baseline);
 }
 
 std::string ReadText(const std::string& path) {

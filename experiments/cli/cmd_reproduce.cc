@@ -114,7 +114,7 @@ int UpdateDocs(const std::vector<Experiment>& experiments, const std::string& re
       const std::string table =
           ExperimentReport(rows, e.Labels(), e.baseline, ReportOptionsOf(e)) +
           DiagnosticsReport(rows, ReadDiagnostics(results + "/" + e.name + ".diagnostics.csv.gz"),
-                            e.Labels(), {}, e.baseline);
+                            e.Labels(), ReportOptionsOf(e), e.baseline);
       text = WithExperimentBlock(text, e.name, table, doc);
       ++updated;
     }

@@ -76,18 +76,18 @@ std::string Cell(const UnitDiagnostics& units, const UnitDiagnostics* baseline,
 
 std::string DiagnosticsReport(const std::vector<ExperimentRow>& rows,
                               const DiagnosticsByKey& diagnostics,
-                              const std::vector<std::string>& order,
-                              const BootstrapOptions& bootstrap, const std::string& baseline) {
-  std::set<std::pair<std::string, std::string>> suite_modes;
+                              const std::vector<std::string>& order, const ReportOptions& options,
+                              const std::string& baseline) {
+  std::vector<ExperimentRow> with_diagnostics;
   std::set<std::string> names;
   for (const ExperimentRow& row : rows) {
     const auto it = diagnostics.find(row.Key());
     if (it == diagnostics.end()) continue;
-    suite_modes.insert({row.suite, row.row.mode});
+    with_diagnostics.push_back(row);
     for (const auto& entry : it->second) names.insert(entry.first);
   }
   std::ostringstream out;
-  for (const auto& [suite, mode] : suite_modes) {
+  for (const auto& [suite, mode] : ReportSuiteModes(with_diagnostics, options)) {
     const UnitDiagnostics base = VariantDiagnostics(rows, diagnostics, baseline, suite, mode);
     out << "#### " << suite << " " << (mode == "nr" ? "NR" : "R")
         << (base.empty() ? ": open-loop diagnostics" : ": diagnostics")
@@ -104,7 +104,7 @@ std::string DiagnosticsReport(const std::vector<ExperimentRow>& rows,
         const bool paired = v != baseline && !base.empty();
         out << " "
             << Cell(VariantDiagnostics(rows, diagnostics, v, suite, mode), paired ? &base : nullptr,
-                    name, bootstrap)
+                    name, options.bootstrap)
             << " |";
       }
       out << "\n";

@@ -16,15 +16,15 @@
 #include <vector>
 
 #include "experiments/report/diagnostics_rows.h"
-#include "experiments/report/statistics.h"
+#include "experiments/report/experiment_report.h"
 
 namespace g2dp {
 
-// Empty when no row has diagnostics.
+// Empty when no row has diagnostics. The (suite, mode) tables follow ReportSuiteModes(options);
+// options.bootstrap gives the intervals.
 std::string DiagnosticsReport(const std::vector<ExperimentRow>& rows,
                               const DiagnosticsByKey& diagnostics,
                               const std::vector<std::string>& order,
-                              const BootstrapOptions& bootstrap = {},
-                              const std::string& baseline = "");
+                              const ReportOptions& options = {}, const std::string& baseline = "");
 
 }  // namespace g2dp

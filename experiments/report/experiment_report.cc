@@ -54,22 +54,6 @@ size_t RankIn(const std::vector<std::string>& order, const std::string& name) {
   return static_cast<size_t>(std::find(order.begin(), order.end(), name) - order.begin());
 }
 
-// The suites and modes of the rows: in the order of options.suites, then options.modes; those
-// not listed after them, in first-seen order.
-std::vector<std::pair<std::string, std::string>> SuiteModes(const std::vector<ExperimentRow>& rows,
-                                                            const ReportOptions& options) {
-  std::vector<std::pair<std::string, std::string>> out;
-  for (const ExperimentRow& r : rows) {
-    const std::pair<std::string, std::string> key{r.suite, r.row.mode};
-    if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
-  }
-  std::stable_sort(out.begin(), out.end(), [&](const auto& a, const auto& b) {
-    return std::make_pair(RankIn(options.suites, a.first), RankIn(options.modes, a.second)) <
-           std::make_pair(RankIn(options.suites, b.first), RankIn(options.modes, b.second));
-  });
-  return out;
-}
-
 void ScoreTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
                 const std::vector<std::string>& order, const std::string& baseline,
                 const std::string& suite, const std::string& mode, const ReportOptions& options) {
@@ -180,7 +164,7 @@ UnitValues DifferenceOf(const UnitValues& without, const UnitValues& with) {
 void OverviewTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
                    const std::vector<std::string>& order, const std::string& baseline, bool deltas,
                    const ReportOptions& options) {
-  const auto suite_modes = SuiteModes(rows, options);
+  const auto suite_modes = ReportSuiteModes(rows, options);
   out << "#### "
       << (deltas ? "Score delta vs " + baseline + " [paired 95 % CI]" : "Score [95 % CI]")
       << " by suite and mode (failed runs: " << FailurePolicyToString(options.failures)
@@ -244,7 +228,7 @@ void ComparisonTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
   out << "\n|---|---|";
   for (size_t i = 0; i < options.comparisons.size(); ++i) out << "---:|";
   out << "\n";
-  for (const auto& [suite, mode] : SuiteModes(rows, options)) {
+  for (const auto& [suite, mode] : ReportSuiteModes(rows, options)) {
     out << "| " << suite << " | " << (mode == "nr" ? "NR" : "R") << " |";
     for (const auto& [a, b] : options.comparisons) {
       const UnitValues with = ValuesOf(rows, a, suite, mode, "score", options.failures);
@@ -342,6 +326,20 @@ void ByTypeTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
 
 }  // namespace
 
+std::vector<std::pair<std::string, std::string>> ReportSuiteModes(
+    const std::vector<ExperimentRow>& rows, const ReportOptions& options) {
+  std::vector<std::pair<std::string, std::string>> out;
+  for (const ExperimentRow& r : rows) {
+    const std::pair<std::string, std::string> key{r.suite, r.row.mode};
+    if (std::find(out.begin(), out.end(), key) == out.end()) out.push_back(key);
+  }
+  std::stable_sort(out.begin(), out.end(), [&](const auto& a, const auto& b) {
+    return std::make_pair(RankIn(options.suites, a.first), RankIn(options.modes, a.second)) <
+           std::make_pair(RankIn(options.suites, b.first), RankIn(options.modes, b.second));
+  });
+  return out;
+}
+
 const char* FailurePolicyToString(FailurePolicy policy) {
   return policy == FailurePolicy::kExclude ? "exclude" : "zero";
 }
@@ -392,7 +390,7 @@ std::string ExperimentReport(const std::vector<ExperimentRow>& rows,
     OverviewTable(out, rows, order, baseline, true, options);
     out << "\n";
   }
-  for (const auto& [suite, mode] : SuiteModes(rows, options)) {
+  for (const auto& [suite, mode] : ReportSuiteModes(rows, options)) {
     out << "#### " << suite << " " << (mode == "nr" ? "NR" : "R")
         << " (failed runs: " << FailurePolicyToString(options.failures) << ")\n\n";
     ScoreTable(out, rows, order, baseline, suite, mode, options);

@@ -62,6 +62,11 @@ struct ReportOptions {
   std::vector<std::array<std::string, 2>> comparisons;
 };
 
+// The (suite, mode) pairs of `rows`, in the order of options.suites, then of options.modes; the
+// pairs they do not name after those, in the rows' order.
+std::vector<std::pair<std::string, std::string>> ReportSuiteModes(
+    const std::vector<ExperimentRow>& rows, const ReportOptions& options);
+
 // One variant's value of `column` (score or a metric) on each unit, and the units' keys.
 struct UnitValues {
   std::vector<std::string> units;  // "scenario|seed", sorted

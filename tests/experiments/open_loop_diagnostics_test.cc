@@ -253,5 +253,29 @@ TEST(DiagnosticsReportTest, OtherRowsShowThePairedChangeFromTheBaseline) {
   EXPECT_NE(table.find("| calls | 150.0000 | 150.0000 |"), std::string::npos) << table;
 }
 
+// The tables follow the experiment's suites and modes (ReportOptions), as the report's sections.
+TEST(DiagnosticsReportTest, TablesFollowTheExperimentsSuitesAndModes) {
+  std::vector<ExperimentRow> rows;
+  DiagnosticsByKey diagnostics;
+  for (const char* suite : {"ngsim", "tafbw"}) {
+    for (const char* mode : {"nr", "r"}) {
+      rows.push_back(Row("Grid", "s0", {}));
+      rows.back().suite = suite;
+      rows.back().row.mode = mode;
+      diagnostics[rows.back().Key()] = {{"calls", 150.0}};
+    }
+  }
+  ReportOptions options;
+  options.suites = {"tafbw", "ngsim"};
+  options.modes = {"r", "nr"};
+  const std::string table = DiagnosticsReport(rows, diagnostics, {"Grid"}, options);
+  const size_t first = table.find("#### tafbw R"), second = table.find("#### tafbw NR"),
+               third = table.find("#### ngsim R"), fourth = table.find("#### ngsim NR");
+  ASSERT_NE(fourth, std::string::npos) << table;
+  EXPECT_LT(first, second) << table;
+  EXPECT_LT(second, third) << table;
+  EXPECT_LT(third, fourth) << table;
+}
+
 }  // namespace
 }  // namespace g2dp
