@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <set>
 #include <stdexcept>
 #include <thread>
@@ -21,6 +22,7 @@
 #include "experiments/assembly/planner_registry.h"
 #include "experiments/assembly/refined_planner.h"
 #include "experiments/report/diagnostics_rows.h"
+#include "experiments/sweep/experiment_status.h"
 #include "experiments/sweep/progress.h"
 #include "experiments/sweep/run_provenance.h"
 #include "scenarios/scenario_io.h"
@@ -240,8 +242,12 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
   summary.rows_path = RowsPath(options.out_dir, options.shard);
   summary.repaired = RepairTornLastLine(summary.rows_path);
   std::set<std::string> done;  // in any rows file of the folder: shards skip rows.csv's seed
+  std::vector<ExperimentRow> previous;  // their wall times weigh the ETA
   for (const fs::path& file : RunFolderFiles(options.out_dir, "rows", ".csv")) {
-    for (const ExperimentRow& row : ReadExperimentRows(file.string())) done.insert(row.Key());
+    for (ExperimentRow& row : ReadExperimentRows(file.string())) {
+      done.insert(row.Key());
+      previous.push_back(std::move(row));
+    }
   }
   if (!fs::exists(summary.rows_path) || fs::file_size(summary.rows_path) == 0) {
     std::ofstream(summary.rows_path) << ExperimentCsvHeader() << "\n";
@@ -286,6 +292,8 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
     diagnostics = std::make_unique<LineAppender>(path);
   }
   Progress progress("experiment " + experiment.name, jobs.size(), options.interactive);
+  const std::vector<double> expected_s = ExpectedWallTimes(jobs, previous);
+  progress.set_total_weight(std::accumulate(expected_s.begin(), expected_s.end(), 0.0));
   std::mutex create_mutex;
   std::atomic<size_t> next{0}, failed{0};
   const auto start = std::chrono::steady_clock::now();
@@ -300,7 +308,7 @@ RunSummary RunExperiment(const Experiment& experiment, const RunOptions& options
         }
         rows.Append(ExperimentCsvRow(row));
       }
-      progress.Done();
+      progress.Done(expected_s[i]);
     }
   };
   const int threads = options.threads > 0

@@ -45,6 +45,20 @@ WallMeans MeanWallTimes(const std::vector<ExperimentRow>& done) {
   return means;
 }
 
+// w(variant, suite), else w(variant); false when the variant has no row.
+bool MeanWallTime(const WallMeans& means, const ExperimentJob& job, double* wall_s) {
+  const auto in_suite = means.by_suite.find({job.variant, job.suite});
+  const auto in_variant = means.by_variant.find(job.variant);
+  if (in_suite != means.by_suite.end()) {
+    *wall_s = in_suite->second;
+  } else if (in_variant != means.by_variant.end()) {
+    *wall_s = in_variant->second;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 // "42m07s" below an hour, else "7.4 h".
 std::string Duration(double seconds) {
   if (seconds < 3600.0) return Progress::Clock(seconds);
@@ -80,12 +94,9 @@ ExperimentStatus StatusOf(const Experiment& experiment, const std::vector<Experi
       ++status.done;
       continue;
     }
-    const auto in_suite = means.by_suite.find({job.variant, job.suite});
-    const auto in_variant = means.by_variant.find(job.variant);
-    if (in_suite != means.by_suite.end()) {
-      status.remaining_s += in_suite->second;
-    } else if (in_variant != means.by_variant.end()) {
-      status.remaining_s += in_variant->second;
+    double wall_s = 0.0;
+    if (MeanWallTime(means, job, &wall_s)) {
+      status.remaining_s += wall_s;
     } else {
       ++status.unestimated_jobs;
     }
@@ -100,6 +111,21 @@ ExperimentStatus StatusOf(const Experiment& experiment, const std::vector<Experi
     }
   }
   return status;
+}
+
+std::vector<double> ExpectedWallTimes(const std::vector<ExperimentJob>& jobs,
+                                      const std::vector<ExperimentRow>& rows) {
+  const WallMeans means = MeanWallTimes(rows);
+  double fallback = 0.0;
+  for (const auto& [variant, mean] : means.by_variant) fallback += mean;
+  fallback = means.by_variant.empty() ? 1.0 : fallback / means.by_variant.size();
+  std::vector<double> out;
+  for (const ExperimentJob& job : jobs) {
+    double wall_s = fallback;
+    MeanWallTime(means, job, &wall_s);
+    out.push_back(wall_s);
+  }
+  return out;
 }
 
 std::string StatusReport(const ExperimentStatus& status, int workers) {

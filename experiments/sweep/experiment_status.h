@@ -37,6 +37,12 @@ struct ExperimentStatus {
 ExperimentStatus StatusOf(const Experiment& experiment, const std::vector<ExperimentJob>& jobs,
                           const std::vector<ExperimentRow>& rows);
 
+// Each job's expected wall time from `rows`: w(variant, suite) as above, a variant without rows
+// the mean of the other variants' means, 1 s when no row has one. The weights of a run's ETA
+// (Progress), so that an experiment whose variants differ in cost is not timed by the first few.
+std::vector<double> ExpectedWallTimes(const std::vector<ExperimentJob>& jobs,
+                                      const std::vector<ExperimentRow>& rows);
+
 // | variant | suite | done / jobs | mean wall s per row |, then a summary line: the share done
 // and the rest's wall time on `workers` workers.
 std::string StatusReport(const ExperimentStatus& status, int workers);

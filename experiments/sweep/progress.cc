@@ -13,6 +13,7 @@ namespace g2dp {
 Progress::Progress(std::string what, size_t total, int interactive, std::ostream* out)
     : what_(std::move(what)),
       total_(total),
+      total_weight_(static_cast<double>(total)),
       live_(interactive < 0 ? isatty(STDERR_FILENO) != 0 : interactive != 0),
       out_(out ? out : &std::cerr),
       start_(std::chrono::steady_clock::now()) {}
@@ -24,12 +25,17 @@ std::string Progress::Clock(double seconds) {
   return out.str();
 }
 
-void Progress::Done() {
+double Progress::Eta(double elapsed_s, double done, double total) {
+  return done > 0.0 ? elapsed_s * std::max(0.0, total - done) / done : 0.0;
+}
+
+void Progress::Done(double weight) {
   std::lock_guard<std::mutex> lock(mutex_);
   ++done_;
+  done_weight_ += weight;
   const double elapsed =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-  const double eta = done_ > 0 ? elapsed / done_ * (total_ - done_) : 0.0;
+  const double eta = Eta(elapsed, done_weight_, total_weight_);
   if (live_) {
     *out_ << "\r" << what_ << " [" << done_ << "/" << total_ << "] " << Clock(elapsed)
           << " elapsed, ETA " << Clock(eta) << "   " << std::flush;

@@ -76,5 +76,26 @@ TEST(ExperimentStatusTest, LongRestsAreGivenInHours) {
   EXPECT_NE(StatusReport(status, 1).find("about 14.0 h on 1 worker ("), std::string::npos);
 }
 
+// The ETA's weights: each job's suite mean, else its variant's, else the mean of the variants'
+// means; 1 s each without any row.
+TEST(ExperimentStatusTest, ExpectedWallTimesOfJobs) {
+  Experiment e = TwoVariants();
+  e.variants.push_back({"C", "idm", {}, "none", {}, {}});
+  const std::vector<ExperimentRow> rows = {Row("A", "s1", 0, 1.0), Row("A", "s1", 1, 3.0),
+                                           Row("A", "s2", 0, 6.0), Row("B", "s2", 0, 4.0)};
+  const std::vector<ExperimentJob> jobs = {{"A", "s1", "nr", 0, "s1/s1_5.json.gz"},
+                                           {"A", "s2", "nr", 0, "s2/s2_5.json.gz"},
+                                           {"B", "s1", "nr", 0, "s1/s1_5.json.gz"},
+                                           {"C", "s1", "nr", 0, "s1/s1_5.json.gz"}};
+  // A: s1 2, s2 6, over its rows 10/3; B: s1 unseen, its mean 4; C: no row, (10/3 + 4) / 2.
+  const std::vector<double> w = ExpectedWallTimes(jobs, rows);
+  ASSERT_EQ(w.size(), 4u);
+  EXPECT_DOUBLE_EQ(w[0], 2.0);
+  EXPECT_DOUBLE_EQ(w[1], 6.0);
+  EXPECT_DOUBLE_EQ(w[2], 4.0);
+  EXPECT_DOUBLE_EQ(w[3], (10.0 / 3.0 + 4.0) / 2.0);
+  EXPECT_EQ(ExpectedWallTimes(jobs, {}), std::vector<double>(4, 1.0));
+}
+
 }  // namespace
 }  // namespace g2dp

@@ -1,4 +1,5 @@
-// Progress lines in log mode: one per finished tenth, and one whenever the interval passed.
+// Progress lines in log mode: one per finished tenth, and one whenever the interval passed. The
+// ETA scales the elapsed time by the weight left over the weight done.
 #include "experiments/sweep/progress.h"
 
 #include <gtest/gtest.h>
@@ -42,6 +43,24 @@ TEST(ProgressTest, LiveModeRewritesOneLine) {
   progress.Finish();
   EXPECT_EQ(Lines(out.str()), 1);
   EXPECT_NE(out.str().find("\rsimulate idm [3/3]"), std::string::npos);
+}
+
+TEST(ProgressTest, EtaScalesTheElapsedTimeByTheWeightLeft) {
+  EXPECT_DOUBLE_EQ(Progress::Eta(60.0, 1.0, 4.0), 180.0);  // a quarter done in a minute
+  EXPECT_DOUBLE_EQ(Progress::Eta(60.0, 6.0, 8.0), 20.0);   // three quarters of the weight
+  EXPECT_DOUBLE_EQ(Progress::Eta(60.0, 0.0, 8.0), 0.0);    // nothing done yet: no estimate
+  EXPECT_DOUBLE_EQ(Progress::Eta(60.0, 9.0, 8.0), 0.0);    // heavier than expected: never < 0
+}
+
+// Items done count the lines; their weights only the ETA: the light half of the items done
+// leaves most of the weight, and the line says so.
+TEST(ProgressTest, WeightsMoveTheEtaNotTheCount) {
+  std::ostringstream out;
+  Progress progress("experiment x", 2, 0, &out);
+  progress.set_total_weight(100.0);
+  progress.Done(0.0);  // weighs nothing: no estimate yet, however long it took
+  EXPECT_NE(out.str().find("50 % (1/2)"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("ETA 0m00s"), std::string::npos) << out.str();
 }
 
 }  // namespace
