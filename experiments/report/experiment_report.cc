@@ -159,8 +159,8 @@ UnitValues DifferenceOf(const UnitValues& without, const UnitValues& with) {
 }
 
 // The paper's layout: a row per variant, a column per (suite, mode); each cell the score
-// "value [CI]" (deltas: false) or the paired delta to the baseline (deltas: true, the baseline's
-// row left out).
+// "value [CI]" with its failed runs' count where there are any (deltas: false), or the paired
+// delta to the baseline (deltas: true, the baseline's row left out).
 void OverviewTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
                    const std::vector<std::string>& order, const std::string& baseline, bool deltas,
                    const ReportOptions& options) {
@@ -185,13 +185,14 @@ void OverviewTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
       const UnitValues v = ValuesOf(rows, variant, suite, mode, "score", options.failures);
       std::vector<double> shared_base, shared_v;
       Shared(base[k], v, &shared_base, &shared_v);
+      const std::string failed = std::to_string(v.failed) + " failed";
       if (v.values.empty() || (deltas && shared_v.empty())) {
-        out << " missing |";
+        out << " " << (v.values.empty() && v.failed > 0 ? "all " + failed : "missing") << " |";
       } else if (deltas) {
         out << " " << Cell(PairedDelta(base[k], v, options.bootstrap), true) << " |";
       } else {
         out << " " << Cell(Scaled(BootstrapMean(v.values, options.bootstrap), 100.0), false)
-            << " |";
+            << (v.failed > 0 ? " (" + failed + ")" : "") << " |";
       }
     }
     out << "\n";

@@ -2,8 +2,9 @@
 // tables per (suite, mode), variants in the experiment's order.
 //
 //   overview (ReportOptions::overview), first: the paper's layout, | Variant | <suite> NR |
-//                 <suite> R | ... |, the score "value [CI]" of each variant per (suite, mode), then
-//                 the same grid of paired deltas to the baseline.
+//                 <suite> R | ... |, the score "value [CI]" of each variant per (suite, mode)
+//                 ("(N failed)" after it where N runs failed), then the same grid of paired
+//                 deltas to the baseline.
 //   score table:  | Variant | N | failed | score [95 % CI] | delta to the baseline [paired 95 % CI]
 //   | metric table: | Variant | <metric> ... |  cells "value [CI]", and for the other variants also
 //                 "delta [paired CI]"; " *" marks a delta whose interval excludes 0.

@@ -151,9 +151,10 @@ TEST(ExperimentReportTest, ComparisonsKnownAnswer) {
   EXPECT_EQ(report.substr(0, plain.size()), plain);
 }
 
-// The overview grid: a column per (suite, mode) in the rows' order (or the experiment's), "missing"
-// where a variant has no rows; the baseline has no row in the delta grid; the tables after it are
-// unchanged.
+// The overview grid: a column per (suite, mode) in the rows' order (or the experiment's),
+// "missing" where a variant has no rows, a failed run's count beside the score, "all N failed"
+// where failed runs are all there is; the baseline has no row in the delta grid; the tables after
+// it are unchanged.
 TEST(ExperimentReportTest, OverviewKnownAnswer) {
   std::vector<ExperimentRow> rows;
   const double p[] = {0.5, 0.7, 0.2};
@@ -169,6 +170,8 @@ TEST(ExperimentReportTest, OverviewKnownAnswer) {
       }
     }
   }
+  rows.push_back(Row("Q", "a"));  // Q's only run failed: counted as 0, and said so
+  rows.back().row.status = "failed";
   ReportOptions options;
   options.overview = true;
   const std::vector<std::string> order = {"P", "P+", "Q"};
@@ -179,12 +182,14 @@ TEST(ExperimentReportTest, OverviewKnownAnswer) {
       "| P | 46.67 [";
   EXPECT_EQ(report.find(scores), 0u) << report;
   EXPECT_NE(report.find("| P+ | 56.67 ["), std::string::npos) << report;
-  EXPECT_NE(report.find("] | missing |\n| Q | missing | missing |\n"), std::string::npos) << report;
+  EXPECT_NE(report.find("] | missing |\n| Q | 0.00 [0.00, 0.00] (1 failed) | missing |\n"),
+            std::string::npos)
+      << report;
   const std::string deltas =
       "#### Score delta vs P [paired 95 % CI] by suite and mode (failed runs: zero)\n\n"
       "| Variant | s NR | t NR |\n|---|---:|---:|\n"
       "| P+ | +10.00 [+10.00, +10.00] * | missing |\n"
-      "| Q | missing | missing |\n";
+      "| Q | -50.00 [-50.00, -50.00] * | missing |\n";
   EXPECT_NE(report.find(deltas), std::string::npos) << report;
   const std::string plain = ExperimentReport(rows, order, "P");
   EXPECT_EQ(plain.find("by suite and mode"), std::string::npos) << plain;
@@ -194,6 +199,9 @@ TEST(ExperimentReportTest, OverviewKnownAnswer) {
   const std::string reordered = ExperimentReport(rows, order, "P", options);
   EXPECT_NE(reordered.find("| Variant | t NR | s NR |"), std::string::npos) << reordered;
   EXPECT_LT(reordered.find("#### t NR"), reordered.find("#### s NR")) << reordered;
+  options.failures = FailurePolicy::kExclude;  // Q's failed run left out: nothing to show
+  const std::string excluded = ExperimentReport(rows, order, "P", options);
+  EXPECT_NE(excluded.find("| Q | missing | all 1 failed |\n"), std::string::npos) << excluded;
 }
 
 }  // namespace
