@@ -188,7 +188,7 @@ if df is not None:
 ("markdown", """## Main table: score delta to the baseline per suite and mode
 
 Each cell is a variant's paired score delta to the baseline (G2DP unguided) on one suite and mode;
-`*` marks a delta whose 95 % interval excludes 0."""),
+`*` marks a delta whose 95 % interval excludes 0, "failed" a variant whose every run there failed."""),
 ("code", """df = rows("main_table")
 if df is not None:
     labels, baseline = experiment_order("main_table")
@@ -203,6 +203,9 @@ if df is not None:
         for j, (suite, mode) in enumerate(columns):
             sel = df[(df.suite == suite) & (df["mode"] == mode)]
             if not ((sel.variant == v).any() and (sel.variant == baseline).any()):
+                continue
+            if (sel[sel.variant == v].status != "ok").all():  # e.g. log replay without a log
+                marks[i][j] = "failed"
                 continue
             e, lo, hi = paired(df, baseline, v, "score", suite, mode)
             delta[i, j] = e

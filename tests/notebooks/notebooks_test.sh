@@ -25,7 +25,8 @@ def write(name, variants, modes=("nr",)):
                     score = 0.5 + 0.1 * ((i + s) % 4)
                     row = dict.fromkeys(header, "0")
                     row.update(variant=v, suite="tune", seed="0", scenario_id=f"tune_x_{s:04d}",
-                               scenario_type="x", mode=mode, planner=v, status="ok", error="",
+                               scenario_type="x", mode=mode, planner=v,
+                               status="failed" if v == "Log replay" else "ok", error="",
                                score=score, comfort_violation="", min_ttc="inf")
                     for m in ("no_at_fault_collisions", "drivable_area_compliance",
                               "ttc_within_bound", "progress_along_route", "comfort"):
@@ -36,7 +37,7 @@ write("occupancy_gamma", ["None", "gamma 0", "gamma 0.5", "gamma 1.0"], ("nr", "
 write("scale_window", ["None"] + [f"scale {s} window {w}" for s in ("1.0", "5.0") for w in ("[7, 8]", "[6, 8]")], ("r",))
 write("footprint_aggregation", ["None", "mean", "max", "top-15"], ("nr", "r"))
 write("refinement_dependency", ["None", "None + pdm", "Grid", "Grid + pdm"], ("nr", "r"))
-write("main_table", ["G2DP grid", "G2DP unguided", "G2DP grid + pdm"], ("nr", "r"))
+write("main_table", ["G2DP grid", "G2DP unguided", "G2DP grid + pdm", "Log replay"], ("nr", "r"))
 PY
 G2DP_RESULTS_DIR="$work/results" G2DP_FIGURES_DIR="$work/figures" G2DP_HTML_DIR="$work/html" \
   "$source_dir/notebooks_export/export.sh" >"$work/export.log" 2>&1 || { cat "$work/export.log"; exit 1; }
