@@ -183,8 +183,8 @@ void OverviewTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
     for (size_t k = 0; k < suite_modes.size(); ++k) {
       const auto& [suite, mode] = suite_modes[k];
       const UnitValues v = ValuesOf(rows, variant, suite, mode, "score", options.failures);
-      std::vector<double> shared_base, shared_v;
-      Shared(base[k], v, &shared_base, &shared_v);
+      std::vector<double> shared_base, shared_v;  // a delta needs a unit both have
+      if (deltas) Shared(base[k], v, &shared_base, &shared_v);
       const std::string failed = std::to_string(v.failed) + " failed";
       if (v.values.empty() || (deltas && shared_v.empty())) {
         out << " " << (v.values.empty() && v.failed > 0 ? "all " + failed : "missing") << " |";
