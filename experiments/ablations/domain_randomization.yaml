@@ -25,6 +25,7 @@ name: domain_randomization
 description: G2DP trained on train against train_dr (domain randomisation), with and without the ego's speed as an input (raw or with state dropout), on tafbw, ngsim and tune
 suites: [tafbw, ngsim, tune]
 modes: [nr, r]
+overview: true  # first a score grid per suite and mode, then the paired deltas
 simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true

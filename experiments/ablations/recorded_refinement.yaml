@@ -19,6 +19,7 @@ name: recorded_refinement
 description: the shipped refiners after the learned planners on the recorded suites, against IDM
 suites: [ngsim, tafbw]
 modes: [nr, r]
+overview: true  # first a score grid per suite and mode, then the paired deltas
 simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true

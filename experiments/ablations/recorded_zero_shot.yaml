@@ -18,6 +18,7 @@ name: recorded_zero_shot
 description: baselines, G2DP and G2DP-dagger (per-call and shared noise, unguided and grid) on tafbw and ngsim
 suites: [tafbw, ngsim]
 modes: [nr, r]
+overview: true  # first a score grid per suite and mode, then the paired deltas
 simulator: {route_continuation: 0}
 diagnostics: closed_loop
 failure_counts: true

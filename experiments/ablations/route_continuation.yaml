@@ -26,6 +26,7 @@ name: route_continuation
 description: the planner's route run on 200 m past its last lane, for IDM and the learned planners, on tune, ngsim and tafbw, NR and R
 suites: [tune, ngsim, tafbw]
 modes: [nr, r]
+overview: true  # first a score grid per suite and mode, then the paired deltas
 diagnostics: closed_loop
 failure_counts: true
 baseline: G2DP unguided
