@@ -29,7 +29,9 @@ METRICS = ["score", "no_at_fault_collisions", "drivable_area_compliance", "ttc_w
 def rows(name):
     path = os.path.join(RESULTS, name + ".csv.gz")
     if not os.path.exists(path):
-        print(f"{name}: no rows at {path} (run g2dp experiment run experiments/ablations/{name}.yaml)")
+        # the file's name only: the exported page must not carry this machine's paths
+        print(f"{name}: no rows yet, {name}.csv.gz is missing "
+              f"(run g2dp experiment run experiments/ablations/{name}.yaml)")
         return None
     df = pd.read_csv(path)
     for m in METRICS:  # failed runs count as 0, as the suite score does
