@@ -18,7 +18,8 @@
 //
 // Rows of a run land in runs/experiments/<name>/ (rows.csv or rows.shard-K-of-N.csv); the
 // committed rows of an experiment are experiments/results/<name>.csv.gz (merge --out), which
-// `report` reads by default when present. A doc embeds a report between the lines
+// `report` reads by default when present (else the run folder's files, shards included, so a
+// running experiment can be read). A doc embeds a report between the lines
 // `<!-- experiment: <name> -->` and `<!-- /experiment: <name> -->`.
 #include <algorithm>
 #include <filesystem>
@@ -122,23 +123,28 @@ struct ReportArgs {
   std::string file, rows, failed = "zero", update, check, baseline;
 };
 
+// The rows to report: --rows (a rows file, or a run folder), else the committed rows, else the run
+// folder's. A run folder's rows are all its files joined (rows.csv and every shard's), so a sharded
+// run can be read while it runs.
 std::string Report(const ReportArgs& args, const Experiment& e) {
   std::string rows_path = args.rows;
   if (rows_path.empty()) {
-    rows_path = fs::exists(CommittedRows(e)) ? CommittedRows(e) : DefaultRunDir(e) + "/rows.csv";
+    rows_path = fs::exists(CommittedRows(e)) ? CommittedRows(e) : DefaultRunDir(e);
   }
-  if (!fs::exists(rows_path)) {
+  const bool folder = fs::is_directory(rows_path);
+  if (!fs::exists(rows_path) || (folder && RunFolderFiles(rows_path, "rows", ".csv").empty())) {
     throw std::runtime_error("experiment " + e.name + ": no rows at " + rows_path +
                              " (run `g2dp experiment run " + e.source + "` first)");
   }
   ReportOptions options = ReportOptionsOf(e);
   options.failures = StringToFailurePolicy(args.failed);
-  const std::vector<ExperimentRow> rows = ReadExperimentRows(rows_path);
+  const std::vector<ExperimentRow> rows =
+      folder ? MergeShardRows(rows_path) : ReadExperimentRows(rows_path);
   // Diagnostics beside the rows: the committed <name>.diagnostics.csv.gz, or the run folder's.
   const DiagnosticsByKey diagnostics =
       rows_path == CommittedRows(e)
           ? ReadDiagnostics(CommittedDiagnostics(e))
-          : ReadDiagnosticsDir(fs::path(rows_path).parent_path().string());
+          : ReadDiagnosticsDir(folder ? rows_path : fs::path(rows_path).parent_path().string());
   return ExperimentReport(rows, e.Labels(), e.baseline, options) +
          DiagnosticsReport(rows, diagnostics, e.Labels(), options, e.baseline);
 }
@@ -295,7 +301,8 @@ void AddExperimentCommands(CLI::App& app) {
   cmd = group->add_subcommand("report", "Tables with 95 % intervals and paired deltas");
   cmd->add_option("file", report->file, "experiment file")->required();
   cmd->add_option("--rows", report->rows,
-                  "rows file (default experiments/results/<name>.csv.gz, else the run folder's)");
+                  "rows file or run folder (default experiments/results/<name>.csv.gz, else "
+                  "runs/experiments/<name>: all its rows files, shards included)");
   cmd->add_option("--failed", report->failed, "failed runs: zero (count as 0) | exclude")
       ->check(CLI::IsMember({"zero", "exclude"}));
   cmd->add_option("--update", report->update, "rewrite the experiment's block in this doc");

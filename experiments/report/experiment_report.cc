@@ -158,9 +158,25 @@ UnitValues DifferenceOf(const UnitValues& without, const UnitValues& with) {
   return out;
 }
 
+// Runs of one variant on one (suite, mode): its scored units, and its failed runs when those are
+// left out of the values.
+size_t RunsOf(const UnitValues& v, FailurePolicy failures) {
+  return v.values.size() + (failures == FailurePolicy::kExclude ? v.failed : 0);
+}
+
+// " (3 failed, 21 of 268 runs)": what a cell holds beyond its value, or "".
+std::string CellNote(int failed, size_t runs, size_t most) {
+  std::vector<std::string> notes;
+  if (failed > 0) notes.push_back(std::to_string(failed) + " failed");
+  if (runs < most) notes.push_back(std::to_string(runs) + " of " + std::to_string(most) + " runs");
+  if (notes.empty()) return "";
+  return " (" + notes[0] + (notes.size() > 1 ? ", " + notes[1] : "") + ")";
+}
+
 // The paper's layout: a row per variant, a column per (suite, mode); each cell the score
-// "value [CI]" with its failed runs' count where there are any (deltas: false), or the paired
-// delta to the baseline (deltas: true, the baseline's row left out).
+// "value [CI]" (deltas: false), or the paired delta to the baseline (deltas: true, the baseline's
+// row left out). A cell says how many of its runs failed, and how many runs it holds when that is
+// fewer than the column's most (an experiment still running): such a cell is not yet comparable.
 void OverviewTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
                    const std::vector<std::string>& order, const std::string& baseline, bool deltas,
                    const ReportOptions& options) {
@@ -170,9 +186,16 @@ void OverviewTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
       << " by suite and mode (failed runs: " << FailurePolicyToString(options.failures)
       << ")\n\n| Variant |";
   std::vector<UnitValues> base;  // the baseline's scores of each (suite, mode), read once
+  std::vector<size_t> most;      // the most runs any variant has on it
   for (const auto& [suite, mode] : suite_modes) {
     out << " " << suite << " " << (mode == "nr" ? "NR" : "R") << " |";
     base.push_back(ValuesOf(rows, baseline, suite, mode, "score", options.failures));
+    most.push_back(0);
+    for (const std::string& variant : order) {
+      most.back() = std::max(most.back(),
+                             RunsOf(ValuesOf(rows, variant, suite, mode, "score", options.failures),
+                                    options.failures));
+    }
   }
   out << "\n|---|";
   for (size_t k = 0; k < suite_modes.size(); ++k) out << "---:|";
@@ -189,10 +212,11 @@ void OverviewTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
       if (v.values.empty() || (deltas && shared_v.empty())) {
         out << " " << (v.values.empty() && v.failed > 0 ? "all " + failed : "missing") << " |";
       } else if (deltas) {
-        out << " " << Cell(PairedDelta(base[k], v, options.bootstrap), true) << " |";
+        out << " " << Cell(PairedDelta(base[k], v, options.bootstrap), true)
+            << CellNote(0, shared_v.size(), most[k]) << " |";
       } else {
         out << " " << Cell(Scaled(BootstrapMean(v.values, options.bootstrap), 100.0), false)
-            << (v.failed > 0 ? " (" + failed + ")" : "") << " |";
+            << CellNote(v.failed, RunsOf(v, options.failures), most[k]) << " |";
       }
     }
     out << "\n";

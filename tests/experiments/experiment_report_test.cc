@@ -172,9 +172,11 @@ TEST(ExperimentReportTest, OverviewKnownAnswer) {
   }
   rows.push_back(Row("Q", "a"));  // Q's only run failed: counted as 0, and said so
   rows.back().row.status = "failed";
+  rows.push_back(Row("H", "b"));  // H has 1 of the 3 runs P has on s: said too
+  rows.back().row.scores.score = p[1];
   ReportOptions options;
   options.overview = true;
-  const std::vector<std::string> order = {"P", "P+", "Q"};
+  const std::vector<std::string> order = {"P", "P+", "Q", "H"};
   const std::string report = ExperimentReport(rows, order, "P", options);
   const std::string scores =
       "#### Score [95 % CI] by suite and mode (failed runs: zero)\n\n"
@@ -182,14 +184,17 @@ TEST(ExperimentReportTest, OverviewKnownAnswer) {
       "| P | 46.67 [";
   EXPECT_EQ(report.find(scores), 0u) << report;
   EXPECT_NE(report.find("| P+ | 56.67 ["), std::string::npos) << report;
-  EXPECT_NE(report.find("] | missing |\n| Q | 0.00 [0.00, 0.00] (1 failed) | missing |\n"),
-            std::string::npos)
+  EXPECT_NE(
+      report.find("] | missing |\n| Q | 0.00 [0.00, 0.00] (1 failed, 1 of 3 runs) | missing |\n"
+                  "| H | 70.00 [70.00, 70.00] (1 of 3 runs) | missing |\n"),
+      std::string::npos)
       << report;
   const std::string deltas =
       "#### Score delta vs P [paired 95 % CI] by suite and mode (failed runs: zero)\n\n"
       "| Variant | s NR | t NR |\n|---|---:|---:|\n"
       "| P+ | +10.00 [+10.00, +10.00] * | missing |\n"
-      "| Q | -50.00 [-50.00, -50.00] * | missing |\n";
+      "| Q | -50.00 [-50.00, -50.00] * (1 of 3 runs) | missing |\n"
+      "| H | +0.00 [+0.00, +0.00] (1 of 3 runs) | missing |\n";
   EXPECT_NE(report.find(deltas), std::string::npos) << report;
   const std::string plain = ExperimentReport(rows, order, "P");
   EXPECT_EQ(plain.find("by suite and mode"), std::string::npos) << plain;

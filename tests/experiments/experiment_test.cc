@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "experiments/cli/commands.h"
 #include "experiments/report/diagnostics_rows.h"
 #include "experiments/report/experiment_report.h"
 #include "experiments/sweep/experiment_runner.h"
@@ -218,6 +219,36 @@ TEST_F(ExperimentTest, RowsRoundTripPlainAndCompressedAndDropATornLine) {
     FAIL() << "a malformed row was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(s.rows_path + ":20"), std::string::npos) << e.what();
+  }
+}
+
+// `g2dp experiment report --rows DIR` reads every rows file of a run folder, shards included, as
+// their merge would: a sharded run can be read while it runs. A folder without rows is named.
+TEST_F(ExperimentTest, ReportReadsARunFoldersShards) {
+  Run("sharded", 1, Shard::Parse("1/2"));
+  Run("sharded", 1, Shard::Parse("2/2"));
+  ASSERT_FALSE(fs::exists(dir_ / "sharded" / "rows.csv"));
+  WriteExperimentRows((dir_ / "merged.csv").string(), MergeShardRows((dir_ / "sharded").string()));
+  const auto report = [&](const std::string& rows) {
+    CLI::App app{"g2dp"};
+    AddExperimentCommands(app);
+    std::vector<std::string> args = {"experiment", "report", (dir_ / "tiny.yaml").string(),
+                                     "--rows", rows};
+    std::reverse(args.begin(), args.end());
+    testing::internal::CaptureStdout();
+    app.parse(args);
+    return testing::internal::GetCapturedStdout();
+  };
+  const std::string from_folder = report((dir_ / "sharded").string());
+  EXPECT_NE(from_folder.find("| CV | 3 | 0 |"), std::string::npos) << from_folder;
+  EXPECT_EQ(from_folder, report((dir_ / "merged.csv").string()));
+  fs::create_directories(dir_ / "empty");
+  try {
+    report((dir_ / "empty").string());
+    ADD_FAILURE() << "a report of a folder without rows succeeded";
+  } catch (const std::exception& e) {
+    testing::internal::GetCapturedStdout();
+    EXPECT_NE(std::string(e.what()).find((dir_ / "empty").string()), std::string::npos) << e.what();
   }
 }
 
