@@ -8,12 +8,12 @@
 # as the effects the table compares; on 504 it is +-0.6 (grid against unguided) to +-2.8 (with
 # pdm against without; docs/guidance.md, "On a larger suite"). The switch was made on
 # 2026-12-24, before any hard-type row had run.
-# It takes about 11 to 12 h on two processes here (the rows' wall times so far, `g2dp experiment
-# cost`; the ipopt rows are most of it), more than one sitting: the rows so far are committed in
-# experiments/results/partial/main_table.csv.gz (read by no table), and two shards as processes
-# go on from them (README, "Experiments"):
+# It took 22h38 of job time, 11h19 on two processes here (`g2dp experiment cost`; the ipopt rows
+# are two thirds of it), more than one sitting: it ran as two shards, resumed from the rows so far
+# (README, "Experiments"), and its rows are experiments/results/main_table.csv.gz
+# (docs/main_table.md). To rerun rows in a fresh checkout:
 #   for k in 1 2; do g2dp experiment run experiments/ablations/main_table.yaml --shard $k/2 \
-#     --threads 1 --resume-from experiments/results/partial/main_table.csv.gz & done; wait
+#     --threads 1 --resume-from experiments/results/main_table.csv.gz --rerun suite=... & done; wait
 name: main_table
 description: Every planner x refiner on val, hard_large, interplan, ngsim and tafbw (NR, R)
 suites: [val, hard_large, interplan, ngsim, tafbw]

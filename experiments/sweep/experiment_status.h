@@ -1,5 +1,5 @@
 // `g2dp experiment status`: how far a run folder is through an experiment's jobs, and what the
-// rest will take, for runs longer than one sitting (main_table: about 11 to 12 h on two processes).
+// rest will take, for runs longer than one sitting (main_table: 11h19 on two processes).
 //
 // Per variant and suite: the jobs, the rows done (a row of any rows file of the folder whose key
 // is a job's, JobKey), and the mean wall time per done row. The estimate of the rest is
