@@ -166,11 +166,13 @@ size_t RunsOf(const UnitValues& v, FailurePolicy failures) {
 
 // " (3 failed, 21 of 268 runs)": what a cell holds beyond its value, or "".
 std::string CellNote(int failed, size_t runs, size_t most) {
-  std::vector<std::string> notes;
-  if (failed > 0) notes.push_back(std::to_string(failed) + " failed");
-  if (runs < most) notes.push_back(std::to_string(runs) + " of " + std::to_string(most) + " runs");
-  if (notes.empty()) return "";
-  return " (" + notes[0] + (notes.size() > 1 ? ", " + notes[1] : "") + ")";
+  std::string note;
+  if (failed > 0) note = std::to_string(failed) + " failed";
+  if (runs < most) {
+    note +=
+        (note.empty() ? "" : ", ") + std::to_string(runs) + " of " + std::to_string(most) + " runs";
+  }
+  return note.empty() ? "" : " (" + note + ")";
 }
 
 // The paper's layout: a row per variant, a column per (suite, mode); each cell the score
@@ -185,27 +187,35 @@ void OverviewTable(std::ostream& out, const std::vector<ExperimentRow>& rows,
       << (deltas ? "Score delta vs " + baseline + " [paired 95 % CI]" : "Score [95 % CI]")
       << " by suite and mode (failed runs: " << FailurePolicyToString(options.failures)
       << ")\n\n| Variant |";
-  std::vector<UnitValues> base;  // the baseline's scores of each (suite, mode), read once
-  std::vector<size_t> most;      // the most runs any variant has on it
   for (const auto& [suite, mode] : suite_modes) {
     out << " " << suite << " " << (mode == "nr" ? "NR" : "R") << " |";
-    base.push_back(ValuesOf(rows, baseline, suite, mode, "score", options.failures));
-    most.push_back(0);
-    for (const std::string& variant : order) {
-      most.back() = std::max(most.back(),
-                             RunsOf(ValuesOf(rows, variant, suite, mode, "score", options.failures),
-                                    options.failures));
-    }
   }
   out << "\n|---|";
   for (size_t k = 0; k < suite_modes.size(); ++k) out << "---:|";
   out << "\n";
-  for (const std::string& variant : order) {
-    if (deltas && variant == baseline) continue;
-    out << "| " << variant << " |";
+  // Every cell's scores, read once; the baseline's (read even when it is not in `order`) and the
+  // most runs any variant has in each column.
+  const auto scores_of = [&](const std::string& variant) {
+    std::vector<UnitValues> columns;
+    for (const auto& [suite, mode] : suite_modes) {
+      columns.push_back(ValuesOf(rows, variant, suite, mode, "score", options.failures));
+    }
+    return columns;
+  };
+  std::vector<std::vector<UnitValues>> scores;
+  for (const std::string& variant : order) scores.push_back(scores_of(variant));
+  const std::vector<UnitValues> base = scores_of(baseline);
+  std::vector<size_t> most(suite_modes.size(), 0);
+  for (const std::vector<UnitValues>& columns : scores) {
+    for (size_t k = 0; k < columns.size(); ++k) {
+      most[k] = std::max(most[k], RunsOf(columns[k], options.failures));
+    }
+  }
+  for (size_t i = 0; i < order.size(); ++i) {
+    if (deltas && order[i] == baseline) continue;
+    out << "| " << order[i] << " |";
     for (size_t k = 0; k < suite_modes.size(); ++k) {
-      const auto& [suite, mode] = suite_modes[k];
-      const UnitValues v = ValuesOf(rows, variant, suite, mode, "score", options.failures);
+      const UnitValues& v = scores[i][k];
       std::vector<double> shared_base, shared_v;  // a delta needs a unit both have
       if (deltas) Shared(base[k], v, &shared_base, &shared_v);
       const std::string failed = std::to_string(v.failed) + " failed";
